@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.20)
+# C is needed as soon as VTK pulls in its MPI-aware components (VTK-NOTES pitfall 10).
+project(imphoton VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(IMPHOTON_VTK "Build the VTK layer (mesh readers, VTK module) against ParaView's VTK" ON)
+option(IMPHOTON_BENCH "Build the Google Benchmark programs" OFF)
+option(IMPHOTON_TESTS "Build the test suite" ON)
+option(IMPHOTON_WERROR "Treat warnings as errors" OFF)
+
+# Warnings live in one INTERFACE target that every project target links (pbrt's habit).
+add_library(imphoton_warnings INTERFACE)
+target_compile_options(imphoton_warnings INTERFACE -Wall -Wextra -Wdouble-promotion)
+if (IMPHOTON_WERROR)
+  target_compile_options(imphoton_warnings INTERFACE -Werror)
+endif ()
+
+find_package(TBB REQUIRED CONFIG)
+find_package(embree 3.13 REQUIRED CONFIG)
+find_package(OpenEXR 3.1 REQUIRED CONFIG)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if (IMPHOTON_VTK)
+  # ParaView 5.11 bundles VTK 9.2; its CMake package lives beside ParaView's (VTK-NOTES).
+  if (NOT VTK_DIR AND EXISTS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
+    set(VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
+  endif ()
+  find_package(VTK 9.1 COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry IOPLY
+               IOXML)
+  if (NOT VTK_FOUND)
+    message(WARNING "VTK not found: mesh files (OBJ/STL/PLY/VTP) will not be readable. "
+                    "Install paraview-dev python3-paraview or pass -DIMPHOTON_VTK=OFF.")
+    set(IMPHOTON_VTK OFF)
+  endif ()
+endif ()
+
+add_subdirectory(lib)
+if (IMPHOTON_VTK)
+  add_subdirectory(vtkmodule)
+endif ()
+add_subdirectory(apps)
+
+if (IMPHOTON_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif ()
+if (IMPHOTON_BENCH)
+  add_subdirectory(tests/bench)
+endif ()

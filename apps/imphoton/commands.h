@@ -1,0 +1,18 @@
+#pragma once
+// One file per subcommand; each registers its options on the CLI11 app and returns the
+// function that runs it.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "imphoton/io/scene_json.h"
+
+namespace imphoton::cli {
+
+using Runner = std::function<int()>;
+
+Runner addRenderCommand(CLI::App& app);
+
+/// The mesh reader of this build (VTK's readers when built with VTK, else none).
+io::MeshLoader meshLoader();
+
+}  // namespace imphoton::cli

@@ -1,0 +1,31 @@
+// imphoton: the command line. One subcommand per file (render_command.cpp, ...).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "commands.h"
+#include "imphoton/core/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "imphoton — physically based lighting simulation: luminance images in cd/m² with a per-pixel\n"
+        "error estimate, by stochastic bidirectional ray tracing with caustic photon and imphoton maps.\n"
+        "Run 'imphoton SUBCOMMAND --help' for the options of each subcommand."};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "imphoton 0.1.0");
+    const auto runRender = imphoton::cli::addRenderCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        if (app.got_subcommand("render")) return runRender();
+    } catch (const imphoton::InputError& e) {
+        std::fprintf(stderr, "imphoton: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "imphoton: failure: %s\n", e.what());
+        return 3;
+    }
+    return 0;
+}

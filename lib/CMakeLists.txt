@@ -1,0 +1,30 @@
+# libimphoton: the renderer (no file formats, no VTK) ...
+add_library(imphoton_core STATIC
+  imphoton/core/distribution.cpp
+  imphoton/geometry/shapes.cpp
+  imphoton/geometry/embree_scene.cpp
+  imphoton/materials/material.cpp
+  imphoton/lights/area.cpp
+  imphoton/lights/envmap.cpp
+  imphoton/scene/camera.cpp
+  imphoton/scene/scene.cpp
+  imphoton/integrators/direct_lighting.cpp
+  imphoton/integrators/path_tracer.cpp
+  imphoton/render/film.cpp
+  imphoton/render/renderer.cpp)
+add_library(imphoton::core ALIAS imphoton_core)
+target_include_directories(imphoton_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_core PUBLIC TBB::tbb PRIVATE embree imphoton_warnings)
+set_target_properties(imphoton_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ... and its I/O: scene JSON, EXR, PNG, convergence log. Third-party formats stay here.
+add_library(imphoton_io STATIC
+  imphoton/io/scene_json.cpp
+  imphoton/io/exr.cpp
+  imphoton/io/png.cpp
+  imphoton/io/convergence_log.cpp)
+add_library(imphoton::io ALIAS imphoton_io)
+target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_io PUBLIC imphoton_core
+  PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR ${OpenCV_LIBS} imphoton_warnings)
+set_target_properties(imphoton_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

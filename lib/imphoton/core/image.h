@@ -1,0 +1,17 @@
+#pragma once
+// A plain linear-RGB raster, row-major from the top row; used for textures and environment
+// maps, which io/ reads and hands to the library (the library itself never reads files).
+#include <vector>
+
+#include "imphoton/core/rgb.h"
+
+namespace imphoton {
+
+struct ImageRgb {
+    int width = 0, height = 0;
+    std::vector<Rgb> pixels;
+    const Rgb& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
+    bool empty() const { return pixels.empty(); }
+};
+
+}  // namespace imphoton

@@ -1,0 +1,24 @@
+#pragma once
+// Triangle meshes as flat arrays (what Embree and VTK both hold), in render coordinates.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "imphoton/core/vec.h"
+
+namespace imphoton {
+
+struct TriangleMesh {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;  ///< optional per-vertex shading normals (empty = flat)
+    std::vector<Vec2> uvs;      ///< optional per-vertex texture coordinates
+    std::vector<std::array<uint32_t, 3>> triangles;
+};
+
+/// An exact sphere (Embree user geometry): optics want true normals, not facets.
+struct Sphere {
+    Vec3 center;
+    float radius = 0;
+};
+
+}  // namespace imphoton

@@ -1,0 +1,27 @@
+#include "imphoton/integrators/direct_lighting.h"
+
+namespace imphoton {
+
+Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
+                   Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays) {
+    const Distribution1D& sel = scene.lightSelection();
+    const float uSel = rng.uniform();
+    const Vec2 u{rng.uniform(), rng.uniform()};
+    if (sel.empty()) return {};
+    const size_t li = sel.sample(uSel);
+    const float pmf = sel.pmf(li);
+    if (pmf <= 0.f) return {};
+    const auto ls = sampleLight(scene.lights()[li], hit.p, u);
+    if (!ls || ls->pdf <= 0.f || ls->L.isBlack()) return {};
+    const Rgb f = bsdf.f(wo, ls->wi, mode);
+    if (f.isBlack()) return {};
+    const float cosI = std::fabs(dot(ls->wi, hit.ns));
+    ++*rays;
+    if (!scene.visible(hit, *ls)) return {};
+    if (ls->delta) return f * ls->L * (cosI / pmf);
+    const float lightPdf = pmf * ls->pdf;
+    const float w = misWithBsdf ? powerHeuristic(lightPdf, bsdf.pdf(wo, ls->wi, mode)) : 1.f;
+    return f * ls->L * (cosI * w / lightPdf);
+}
+
+}  // namespace imphoton

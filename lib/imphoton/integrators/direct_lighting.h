@@ -1,0 +1,21 @@
+#pragma once
+// Next-event estimation with multiple importance sampling, shared by every integrator so
+// that all methods compute direct light the same way.
+#include "imphoton/core/rng.h"
+#include "imphoton/materials/material.h"
+#include "imphoton/scene/scene.h"
+
+namespace imphoton {
+
+/// One light sample for the vertex `hit` with BSDF `bsdf` and outgoing direction wo:
+/// light chosen by power, MIS (power heuristic) against BSDF sampling unless the light is
+/// a delta light or `misWithBsdf` is false (then weight 1). Returns the radiance toward wo
+/// (not multiplied by the path throughput). Increments *rays by the shadow rays traced.
+Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
+                   Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays);
+
+/// MIS weight for radiance found by BSDF sampling on an emitter or at infinity, given the
+/// BSDF pdf of the sampled direction and the light-sampling pdf of the same direction.
+inline float bsdfMisWeight(float bsdfPdf, float lightPdf) { return powerHeuristic(bsdfPdf, lightPdf); }
+
+}  // namespace imphoton

@@ -1,0 +1,65 @@
+#include "imphoton/io/convergence_log.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace imphoton::io {
+
+namespace {
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+}  // namespace
+
+std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s, const LogContext& ctx) {
+    using nlohmann::json;
+    json j;
+    j["method"] = r.method;
+    j["scene"] = ctx.scenePath;
+    j["output"] = ctx.outputPath;
+    j["width"] = ctx.width;
+    j["height"] = ctx.height;
+    j["triangles"] = ctx.triangles;
+    j["lights"] = ctx.lights;
+    j["settings"] = {{"method", s.method},       {"time_s", s.timeS},     {"target_error", s.targetError},
+                     {"spp", s.spp},             {"phases", s.phases},    {"samples_per_phase", s.samplesPerPhase},
+                     {"seed", s.seed},           {"threads", s.threads},  {"max_depth", s.maxDepth}};
+    j["passes"] = json::array({json{{"name", "path_tracing"}, {"ran", true}, {"reason", r.methodReason}}});
+    j["stop_reason"] = r.stopReason;
+    j["total_time_s"] = r.totalTimeS;
+    j["dropped_samples"] = r.droppedSamples;
+    j["truncated_paths"] = r.truncatedPaths;
+    j["error_kind"] = "relative RMS standard error over light-carrying pixels (noise only)";
+    json phases = json::array();
+    for (const PhaseRecord& p : r.phases) {
+        phases.push_back({{"phase", p.phase},
+                          {"time_s", p.timeS},
+                          {"phase_time_s", p.phaseTimeS},
+                          {"estimated_error", finiteOrNull(p.estimatedError)},
+                          {"fraction_above_target", p.fractionAboveTarget},
+                          {"samples_per_pixel", p.samplesPerPixel},
+                          {"paths", p.stats.paths},
+                          {"rays", p.stats.rays},
+                          {"photons", 0},
+                          {"caustic_photons", 0},
+                          {"imphotons", 0},
+                          {"map_bytes", 0},
+                          {"dropped_samples", p.stats.droppedSamples},
+                          {"truncated_paths", p.stats.truncatedPaths},
+                          {"steps", {{"backward_s", p.phaseTimeS}}}});
+    }
+    j["phases"] = phases;
+    return j.dump(2);
+}
+
+void writeConvergenceLog(const std::string& path, const RenderResult& r, const RenderSettings& s,
+                         const LogContext& ctx) {
+    const std::string tmp = path + ".partial";
+    {
+        std::ofstream f(tmp);
+        if (!f) throw std::runtime_error(path + ": cannot write the convergence log");
+        f << convergenceLogJson(r, s, ctx) << "\n";
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+}  // namespace imphoton::io

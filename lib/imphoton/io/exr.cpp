@@ -1,0 +1,135 @@
+#include "imphoton/io/exr.h"
+
+#include <ImfChannelList.h>
+#include <ImfDoubleAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
+
+#include <filesystem>
+
+#include "imphoton/core/error.h"
+
+namespace imphoton::io {
+
+void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes& attrs) {
+    const int w = film.width(), h = film.height();
+    const size_t n = static_cast<size_t>(w) * h;
+    std::vector<float> R(n), G(n), B(n), Y(n), E(n);
+    for (size_t i = 0; i < n; ++i) {
+        const Rgb c = film.mean(i);
+        R[i] = c.r, G[i] = c.g, B[i] = c.b;
+        Y[i] = static_cast<float>(film.meanY(i));
+        const double se = film.stdErrY(i);
+        E[i] = std::isfinite(se) ? static_cast<float>(se) : std::numeric_limits<float>::infinity();
+    }
+    Imf::Header header(w, h);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    for (const char* c : {"R", "G", "B", "Y", "Y.stderr"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+    for (const auto& [k, v] : attrs.strings) header.insert(k, Imf::StringAttribute(v));
+    for (const auto& [k, v] : attrs.numbers) header.insert(k, Imf::DoubleAttribute(v));
+    Imf::FrameBuffer fb;
+    auto slice = [&](const char* name, std::vector<float>& data) {
+        fb.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data.data()), sizeof(float),
+                                   sizeof(float) * static_cast<size_t>(w)));
+    };
+    slice("R", R), slice("G", G), slice("B", B), slice("Y", Y), slice("Y.stderr", E);
+    // Write to a temporary and rename: an interrupted write never leaves a broken file.
+    const std::string tmp = path + ".partial";
+    {
+        Imf::OutputFile file(tmp.c_str(), header);
+        file.setFrameBuffer(fb);
+        file.writePixels(h);
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+namespace {
+
+struct RawExr {
+    int width = 0, height = 0;
+    std::map<std::string, std::vector<float>> channels;
+    ExrAttributes attrs;
+};
+
+RawExr readRaw(const std::string& path) {
+    if (!std::filesystem::exists(path)) throw InputError(path + ": file not found");
+    RawExr out;
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i dw = file.header().dataWindow();
+        out.width = dw.max.x - dw.min.x + 1;
+        out.height = dw.max.y - dw.min.y + 1;
+        const size_t n = static_cast<size_t>(out.width) * out.height;
+        Imf::FrameBuffer fb;
+        for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+            auto& v = out.channels[it.name()];
+            v.assign(n, 0.f);
+            char* base = reinterpret_cast<char*>(v.data()) -
+                         (static_cast<ptrdiff_t>(dw.min.x) + static_cast<ptrdiff_t>(dw.min.y) * out.width) *
+                             static_cast<ptrdiff_t>(sizeof(float));
+            fb.insert(it.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * out.width));
+        }
+        file.setFrameBuffer(fb);
+        file.readPixels(dw.min.y, dw.max.y);
+        for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+            if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+                out.attrs.strings[it.name()] = s->value();
+            else if (const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&it.attribute()))
+                out.attrs.numbers[it.name()] = d->value();
+        }
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path + ": not a readable OpenEXR file (" + e.what() + ")");
+    }
+    return out;
+}
+
+}  // namespace
+
+ImageRgb readExrRgb(const std::string& path) {
+    RawExr raw = readRaw(path);
+    ImageRgb img;
+    img.width = raw.width;
+    img.height = raw.height;
+    const size_t n = static_cast<size_t>(raw.width) * raw.height;
+    img.pixels.resize(n);
+    const bool rgb = raw.channels.count("R") && raw.channels.count("G") && raw.channels.count("B");
+    if (!rgb && !raw.channels.count("Y")) throw InputError(path + ": has neither R, G, B nor Y channels");
+    for (size_t i = 0; i < n; ++i) {
+        img.pixels[i] = rgb ? Rgb(raw.channels["R"][i], raw.channels["G"][i], raw.channels["B"][i])
+                            : Rgb(raw.channels["Y"][i]);
+    }
+    return img;
+}
+
+ExrLuminance readExrLuminance(const std::string& path) {
+    RawExr raw = readRaw(path);
+    ExrLuminance out;
+    out.width = raw.width;
+    out.height = raw.height;
+    out.attrs = raw.attrs;
+    const size_t n = static_cast<size_t>(raw.width) * raw.height;
+    const bool rgb = raw.channels.count("R") && raw.channels.count("G") && raw.channels.count("B");
+    if (raw.channels.count("Y")) {
+        out.Y = raw.channels["Y"];
+    } else if (rgb) {
+        out.Y.resize(n);
+        for (size_t i = 0; i < n; ++i)
+            out.Y[i] = Rgb(raw.channels["R"][i], raw.channels["G"][i], raw.channels["B"][i]).luminance();
+    } else {
+        throw InputError(path + ": has no Y channel (nor R, G, B to compute it from)");
+    }
+    if (raw.channels.count("Y.stderr")) out.Ystderr = raw.channels["Y.stderr"];
+    if (rgb) {
+        out.rgb.resize(n);
+        for (size_t i = 0; i < n; ++i)
+            out.rgb[i] = Rgb(raw.channels["R"][i], raw.channels["G"][i], raw.channels["B"][i]);
+    }
+    return out;
+}
+
+}  // namespace imphoton::io

@@ -1,0 +1,34 @@
+#pragma once
+// OpenEXR in and out (OpenEXR is used only in exr.cpp).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "imphoton/core/image.h"
+#include "imphoton/render/film.h"
+
+namespace imphoton::io {
+
+/// Header attributes written with the image: strings and numbers.
+struct ExrAttributes {
+    std::map<std::string, std::string> strings;
+    std::map<std::string, double> numbers;
+};
+
+/// Writes R, G, B, Y (cd/m²) and Y.stderr as 32-bit float channels (half floats end at
+/// 65504, far below the sun's 1.6e9 cd/m²). Throws std::runtime_error on I/O failure.
+void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes& attrs);
+
+/// Reads an RGB(A) or Y-only EXR as linear RGB. Throws InputError naming the file.
+ImageRgb readExrRgb(const std::string& path);
+
+/// A luminance image with its header, for analysis and tests.
+struct ExrLuminance {
+    int width = 0, height = 0;
+    std::vector<float> Y, Ystderr;  ///< Ystderr empty if the file has no such channel
+    std::vector<Rgb> rgb;           ///< empty if the file has no R, G, B
+    ExrAttributes attrs;
+};
+ExrLuminance readExrLuminance(const std::string& path);
+
+}  // namespace imphoton::io

@@ -1,0 +1,56 @@
+#include "imphoton/io/png.h"
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "imphoton/core/error.h"
+
+namespace imphoton::io {
+
+ImageRgb readImage(const std::string& path) {
+    if (!std::filesystem::exists(path)) throw InputError(path + ": file not found");
+    cv::Mat m = cv::imread(path, cv::IMREAD_COLOR | cv::IMREAD_ANYDEPTH);
+    if (m.empty()) throw InputError(path + ": not a readable image (PNG, JPEG or TIFF expected)");
+    cv::Mat f;
+    const double scale = m.depth() == CV_16U ? 1.0 / 65535.0 : (m.depth() == CV_8U ? 1.0 / 255.0 : 1.0);
+    m.convertTo(f, CV_32FC3, scale);
+    ImageRgb img;
+    img.width = f.cols;
+    img.height = f.rows;
+    img.pixels.resize(static_cast<size_t>(f.cols) * f.rows);
+    for (int y = 0; y < f.rows; ++y)
+        for (int x = 0; x < f.cols; ++x) {
+            const cv::Vec3f bgr = f.at<cv::Vec3f>(y, x);
+            img.pixels[static_cast<size_t>(y) * f.cols + x] =
+                Rgb(srgbToLinear(bgr[2]), srgbToLinear(bgr[1]), srgbToLinear(bgr[0]));
+        }
+    return img;
+}
+
+void writePreviewPng(const std::string& path, const Film& film) {
+    const int w = film.width(), h = film.height();
+    double logSum = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < static_cast<size_t>(w) * h; ++i) {
+        if (!film.hasView(i)) continue;
+        logSum += std::log(1e-4 + std::max(0.0, film.meanY(i)));
+        ++n;
+    }
+    const double key = n ? std::exp(logSum / static_cast<double>(n)) : 1.0;
+    const float exposure = static_cast<float>(0.18 / std::max(key, 1e-12));
+    cv::Mat out(h, w, CV_8UC3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = static_cast<size_t>(y) * w + x;
+            const Rgb c = film.mean(i) * exposure;
+            const float Y = std::max(0.f, c.luminance());
+            const Rgb t = Y > 0.f ? c * (1.f / (1.f + Y)) : Rgb();
+            auto enc = [](float v) {
+                return static_cast<uint8_t>(std::lround(255.f * linearToSrgb(clamp(v, 0.f, 1.f))));
+            };
+            out.at<cv::Vec3b>(y, x) = cv::Vec3b(enc(t.b), enc(t.g), enc(t.r));
+        }
+    if (!cv::imwrite(path, out)) throw std::runtime_error(path + ": cannot write the PNG preview");
+}
+
+}  // namespace imphoton::io

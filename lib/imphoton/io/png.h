@@ -1,0 +1,18 @@
+#pragma once
+// 8/16-bit images through OpenCV (used only in png.cpp): textures in, previews out.
+#include <string>
+
+#include "imphoton/core/image.h"
+#include "imphoton/render/film.h"
+
+namespace imphoton::io {
+
+/// Reads PNG/JPEG/TIFF as linear RGB in [0, 1] (sRGB decoded). Throws InputError.
+ImageRgb readImage(const std::string& path);
+
+/// Tone-mapped preview: exposure from the log-average luminance (key 0.18), Reinhard's
+/// L/(1+L) on luminance with hue kept, sRGB encoding. Only for looking at; the numbers are
+/// in the EXR.
+void writePreviewPng(const std::string& path, const Film& film);
+
+}  // namespace imphoton::io

@@ -1,0 +1,430 @@
+#include "imphoton/io/scene_json.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "imphoton/core/error.h"
+#include "imphoton/io/exr.h"
+#include "imphoton/io/png.h"
+
+namespace imphoton::io {
+
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string typeName(const json& j) {
+    return j.is_null() ? "null" : j.type_name();
+}
+
+/// A JSON object being read: remembers the keys asked for, so that finish() can reject the
+/// rest (Mitsuba's unqueried-key rule), and prefixes every message with the key path.
+class Node {
+public:
+    Node(const json& j, std::string path, const std::string* label)
+        : m_j(j), m_path(std::move(path)), m_label(label) {
+        if (!m_j.is_object()) fail("must be an object, got " + typeName(m_j));
+    }
+
+    [[noreturn]] void fail(const std::string& msg) const { failAt(m_path, msg); }
+    [[noreturn]] void failAt(const std::string& path, const std::string& msg) const {
+        throw InputError(*m_label + ": " + (path.empty() ? std::string() : path + ": ") + msg);
+    }
+    std::string keyPath(const std::string& key) const { return m_path.empty() ? key : m_path + "." + key; }
+
+    bool has(const std::string& key) {
+        m_used.insert(key);
+        return m_j.contains(key);
+    }
+    const json& get(const std::string& key) {
+        if (!has(key)) fail("missing required key '" + key + "'");
+        return m_j.at(key);
+    }
+    Node child(const std::string& key) { return Node(get(key), keyPath(key), m_label); }
+
+    double number(const std::string& key) {
+        const json& v = get(key);
+        if (!v.is_number()) failAt(keyPath(key), "must be a number, got " + typeName(v));
+        const double d = v.get<double>();
+        if (!std::isfinite(d)) failAt(keyPath(key), "must be finite");
+        return d;
+    }
+    double number(const std::string& key, double def) { return has(key) ? number(key) : def; }
+    int integer(const std::string& key, int def) {
+        if (!has(key)) return def;
+        const json& v = m_j.at(key);
+        if (!v.is_number_integer()) failAt(keyPath(key), "must be an integer, got " + typeName(v));
+        const auto i = v.get<int64_t>();
+        if (i < INT32_MIN || i > INT32_MAX) failAt(keyPath(key), "out of range");
+        return static_cast<int>(i);
+    }
+    bool boolean(const std::string& key, bool def) {
+        if (!has(key)) return def;
+        const json& v = m_j.at(key);
+        if (!v.is_boolean()) failAt(keyPath(key), "must be true or false, got " + typeName(v));
+        return v.get<bool>();
+    }
+    std::string string(const std::string& key) {
+        const json& v = get(key);
+        if (!v.is_string()) failAt(keyPath(key), "must be a string, got " + typeName(v));
+        return v.get<std::string>();
+    }
+    std::string string(const std::string& key, const std::string& def) { return has(key) ? string(key) : def; }
+    Vec3d vec3(const std::string& key) {
+        const json& v = get(key);
+        if (!v.is_array() || v.size() != 3) failAt(keyPath(key), "must be an array of 3 numbers");
+        double c[3];
+        for (int i = 0; i < 3; ++i) {
+            if (!v[i].is_number()) failAt(keyPath(key), "must be an array of 3 numbers");
+            c[i] = v[i].get<double>();
+            if (!std::isfinite(c[i])) failAt(keyPath(key), "must be finite");
+        }
+        return {c[0], c[1], c[2]};
+    }
+    Vec3d vec3(const std::string& key, Vec3d def) { return has(key) ? vec3(key) : def; }
+    /// A grey value or an [r,g,b] triple, each component in [lo, hi].
+    Rgb rgb(const std::string& key, double lo, double hi) {
+        const json& v = get(key);
+        double c[3];
+        if (v.is_number()) {
+            c[0] = c[1] = c[2] = v.get<double>();
+        } else if (v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() && v[2].is_number()) {
+            for (int i = 0; i < 3; ++i) c[i] = v[i].get<double>();
+        } else {
+            failAt(keyPath(key), "must be a number or an array [r, g, b]");
+        }
+        for (double x : c) {
+            if (!std::isfinite(x)) failAt(keyPath(key), "must be finite");
+            if (x < lo) failAt(keyPath(key), lo == 0 ? "must not be negative" : "must be >= " + num(lo));
+            if (x > hi) failAt(keyPath(key), "must be <= " + num(hi));
+        }
+        return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+    }
+    Rgb rgb(const std::string& key, double lo, double hi, Rgb def) { return has(key) ? rgb(key, lo, hi) : def; }
+
+    void finish() const {
+        for (auto it = m_j.begin(); it != m_j.end(); ++it)
+            if (!m_used.count(it.key())) failAt(keyPath(it.key()), "unknown key");
+    }
+    static std::string num(double d) {
+        std::ostringstream o;
+        o << d;
+        return o.str();
+    }
+    const std::string& path() const { return m_path; }
+    const std::string& label() const { return *m_label; }
+
+private:
+    const json& m_j;
+    std::string m_path;
+    const std::string* m_label;
+    std::set<std::string> m_used;
+};
+
+struct Ctx {
+    std::string label;
+    fs::path baseDir;
+    const MeshLoader* meshLoader;
+    std::vector<std::string>* warnings;
+    std::string resolve(const std::string& p) const {
+        const fs::path fp(p);
+        return (fp.is_absolute() ? fp : baseDir / fp).lexically_normal().string();
+    }
+};
+
+void positive(Node& n, const std::string& key, double v) {
+    if (!(v > 0)) n.failAt(n.keyPath(key), "must be > 0");
+}
+
+CameraDesc parseCamera(Node n) {
+    CameraDesc c;
+    const std::string type = n.string("type", "perspective");
+    if (type == "perspective")
+        c.type = CameraType::Perspective;
+    else if (type == "fisheye")
+        c.type = CameraType::Fisheye;
+    else
+        n.failAt(n.keyPath("type"), "unknown camera type '" + type + "' (expected perspective or fisheye)");
+    c.position = n.vec3("position");
+    c.lookAt = n.vec3("look_at");
+    c.up = n.vec3("up", {0, 0, 1});
+    c.fovDeg = n.number("fov_deg", c.type == CameraType::Fisheye ? 180.0 : 40.0);
+    const double maxFov = c.type == CameraType::Perspective ? 179.0 : 360.0;
+    if (!(c.fovDeg > 0 && c.fovDeg <= maxFov))
+        n.failAt(n.keyPath("fov_deg"), "must be in (0, " + Node::num(maxFov) + "]");
+    c.width = n.integer("width", 320);
+    c.height = n.integer("height", 240);
+    if (c.width <= 0) n.failAt(n.keyPath("width"), "must be a positive integer");
+    if (c.height <= 0) n.failAt(n.keyPath("height"), "must be a positive integer");
+    if (static_cast<int64_t>(c.width) * c.height > (int64_t{1} << 28))
+        n.fail("image of " + std::to_string(c.width) + " x " + std::to_string(c.height) + " pixels is too large");
+    if (c.type == CameraType::Fisheye) {
+        const std::string proj = n.string("projection", "equidistant");
+        if (proj == "equidistant")
+            c.projection = FisheyeProjection::Equidistant;
+        else if (proj == "equisolid")
+            c.projection = FisheyeProjection::Equisolid;
+        else
+            n.failAt(n.keyPath("projection"), "unknown projection '" + proj + "' (expected equidistant or equisolid)");
+    }
+    const Vec3d fwd = c.lookAt - c.position;
+    if (length(fwd) == 0) n.failAt(n.keyPath("look_at"), "must differ from position");
+    if (length(c.up) == 0 || length(cross(normalize(fwd), normalize(c.up))) < 1e-6)
+        n.failAt(n.keyPath("up"), "must not be zero or parallel to the view direction");
+    n.finish();
+    return c;
+}
+
+Material parseMaterial(Node n, const std::string& name, const Ctx& ctx) {
+    const std::string type = n.string("type");
+    Material m;
+    if (type == "diffuse") {
+        m = Material::diffuse(n.rgb("reflectance", 0, 1));
+    } else if (type == "mirror") {
+        m = Material::mirror(n.rgb("reflectance", 0, 1, Rgb(1.f)));
+    } else if (type == "dielectric") {
+        const double ior = n.number("ior", 1.5);
+        if (!(ior > 1)) n.failAt(n.keyPath("ior"), "must be > 1");
+        m = Material::dielectric(static_cast<float>(ior));
+    } else if (type == "coated") {
+        const Rgb r = n.rgb("reflectance", 0, 1), t = n.rgb("transmittance", 0, 1);
+        for (int i = 0; i < 3; ++i)
+            if (r[i] + t[i] > 1.f + 1e-6f) n.fail("reflectance + transmittance must not exceed 1");
+        m = Material::coated(r, t);
+    } else if (type == "glossy") {
+        const double rough = n.number("roughness", 0.2);
+        if (!(rough > 0 && rough <= 1)) n.failAt(n.keyPath("roughness"), "must be in (0, 1]");
+        m = Material::glossy(n.rgb("reflectance", 0, 1, Rgb(0.9f)), static_cast<float>(rough));
+    } else if (type == "emitter") {
+        m = Material::emitter(n.rgb("luminance", 0, kInf), n.rgb("reflectance", 0, 1, Rgb(0.f)));
+        m.twoSided = n.boolean("two_sided", false);
+        m.blackLevel = static_cast<float>(n.number("black_level", 0.0));
+        if (m.blackLevel < 0 || m.blackLevel > 1) n.failAt(n.keyPath("black_level"), "must be in [0, 1]");
+        if (n.has("texture")) {
+            const std::string file = ctx.resolve(n.string("texture"));
+            try {
+                m.texture = std::make_shared<ImageRgb>(readImage(file));
+            } catch (const InputError& e) {
+                n.failAt(n.keyPath("texture"), e.what());
+            }
+        }
+    } else if (type == "absorber") {
+    } else {
+        n.failAt(n.keyPath("type"), "unknown material type '" + type +
+                                        "' (expected diffuse, mirror, dielectric, coated, glossy, emitter or absorber)");
+    }
+    m.name = name;
+    n.finish();
+    return m;
+}
+
+ObjectDesc parseObject(Node n, const std::map<std::string, uint32_t>& materials, const Ctx& ctx) {
+    ObjectDesc o;
+    o.name = n.label() + ": " + n.path();
+    const std::string matName = n.string("material");
+    const auto it = materials.find(matName);
+    if (it == materials.end()) n.failAt(n.keyPath("material"), "unknown material '" + matName + "'");
+    o.material = it->second;
+    if (n.has("name")) o.name += " (" + n.string("name") + ")";
+    const bool hasMesh = n.has("mesh"), hasShape = n.has("shape");
+    if (hasMesh == hasShape) n.fail("needs exactly one of 'mesh' (a file) or 'shape'");
+    if (hasMesh) {
+        const std::string file = ctx.resolve(n.string("mesh"));
+        if (!*ctx.meshLoader) n.failAt(n.keyPath("mesh"), "mesh files need the VTK readers, which this build lacks");
+        if (!fs::exists(file)) n.failAt(n.keyPath("mesh"), "file not found: " + file);
+        try {
+            o.mesh = (*ctx.meshLoader)(file);
+        } catch (const InputError& e) {
+            n.failAt(n.keyPath("mesh"), e.what());
+        }
+        const double scale = n.number("scale", 1.0);
+        positive(n, "scale", scale);
+        const Vec3d tr = n.vec3("translate", {0, 0, 0});
+        for (auto& p : o.mesh.positions) p = p * scale + tr;
+        if (o.mesh.triangles.empty()) n.failAt(n.keyPath("mesh"), "file has no triangles: " + file);
+        o.name += " (" + file + ")";
+    } else {
+        const std::string shape = n.string("shape");
+        if (shape == "sphere") {
+            o.kind = ObjectDesc::Kind::Sphere;
+            o.center = n.vec3("center");
+            o.radius = n.number("radius");
+            positive(n, "radius", o.radius);
+        } else if (shape == "rectangle") {
+            o.mesh = makeRectangle(n.vec3("corner"), n.vec3("u"), n.vec3("v"));
+        } else if (shape == "quad") {
+            const json& v = n.get("vertices");
+            if (!v.is_array() || v.size() != 4) n.failAt(n.keyPath("vertices"), "must be an array of 4 points");
+            std::array<Vec3d, 4> q;
+            for (int i = 0; i < 4; ++i) {
+                if (!v[i].is_array() || v[i].size() != 3 || !v[i][0].is_number() || !v[i][1].is_number() ||
+                    !v[i][2].is_number())
+                    n.failAt(n.keyPath("vertices") + "[" + std::to_string(i) + "]", "must be an array of 3 numbers");
+                q[i] = {v[i][0].get<double>(), v[i][1].get<double>(), v[i][2].get<double>()};
+            }
+            o.mesh = makeQuad(q);
+        } else if (shape == "box") {
+            const Vec3d size = n.vec3("size");
+            if (!(size.x > 0 && size.y > 0 && size.z > 0)) n.failAt(n.keyPath("size"), "must be > 0 in x, y and z");
+            o.mesh = makeBox(n.vec3("center"), size, n.number("rotation_z_deg", 0.0));
+        } else if (shape == "disk") {
+            const double r = n.number("radius");
+            positive(n, "radius", r);
+            const Vec3d nrm = n.vec3("normal", {0, 0, 1});
+            if (length(nrm) == 0) n.failAt(n.keyPath("normal"), "must not be zero");
+            const int seg = n.integer("segments", 64);
+            if (seg < 3) n.failAt(n.keyPath("segments"), "must be >= 3");
+            o.mesh = makeDisk(n.vec3("center"), nrm, r, seg);
+        } else {
+            n.failAt(n.keyPath("shape"), "unknown shape '" + shape + "' (expected sphere, rectangle, quad, box or disk)");
+        }
+    }
+    n.finish();
+    return o;
+}
+
+LightDesc parseLight(Node n, const Ctx& ctx) {
+    LightDesc l;
+    const std::string type = n.string("type");
+    if (type == "point" || type == "spot") {
+        l.type = type == "point" ? LightDesc::Type::Point : LightDesc::Type::Spot;
+        l.position = n.vec3("position");
+        l.intensity = n.rgb("intensity", 0, kInf);
+        if (l.type == LightDesc::Type::Spot) {
+            l.direction = n.vec3("direction");
+            if (length(l.direction) == 0) n.failAt(n.keyPath("direction"), "must not be zero");
+            l.innerDeg = n.number("inner_deg", 30);
+            l.outerDeg = n.number("outer_deg", 35);
+            if (!(l.innerDeg >= 0 && l.innerDeg <= l.outerDeg && l.outerDeg <= 180))
+                n.fail("need 0 <= inner_deg <= outer_deg <= 180");
+        }
+    } else if (type == "sun") {
+        l.type = LightDesc::Type::Sun;
+        l.direction = n.vec3("direction");
+        if (length(l.direction) == 0) n.failAt(n.keyPath("direction"), "must not be zero");
+        l.illuminance = n.rgb("illuminance", 0, kInf);
+        l.angularDiameterDeg = n.number("angular_diameter_deg", 0.533);
+        if (!(l.angularDiameterDeg > 0 && l.angularDiameterDeg < 90))
+            n.failAt(n.keyPath("angular_diameter_deg"), "must be in (0, 90)");
+    } else if (type == "sky") {
+        const std::string model = n.string("model", "uniform");
+        if (model != "uniform")
+            n.failAt(n.keyPath("model"), "unknown sky model '" + model + "' (expected uniform)");
+        l.type = LightDesc::Type::UniformSky;
+        l.luminance = n.rgb("luminance", 0, kInf);
+    } else if (type == "envmap") {
+        l.type = LightDesc::Type::EnvMap;
+        const std::string file = ctx.resolve(n.string("file"));
+        try {
+            l.envmap = std::make_shared<ImageRgb>(readExrRgb(file));
+        } catch (const InputError& e) {
+            n.failAt(n.keyPath("file"), e.what());
+        }
+        for (const Rgb& p : l.envmap->pixels)
+            if (!p.isFinite() || p.r < 0 || p.g < 0 || p.b < 0)
+                n.failAt(n.keyPath("file"), "environment map has negative or non-finite pixels: " + file);
+        l.scale = n.number("scale", 1.0);
+        if (l.scale < 0) n.failAt(n.keyPath("scale"), "must not be negative");
+    } else {
+        n.failAt(n.keyPath("type"), "unknown light type '" + type + "' (expected point, spot, sun, sky or envmap)");
+    }
+    n.finish();
+    return l;
+}
+
+RenderSettings parseRender(Node n) {
+    RenderSettings r;
+    r.method = n.string("method", "auto");
+    if (r.method != "auto" && r.method != "pt")
+        n.failAt(n.keyPath("method"), "unknown method '" + r.method + "' (expected auto or pt)");
+    r.timeS = n.number("time", 0);
+    if (r.timeS < 0) n.failAt(n.keyPath("time"), "must be >= 0 seconds");
+    r.targetError = n.number("target_error", 0);
+    if (r.targetError < 0) n.failAt(n.keyPath("target_error"), "must be >= 0");
+    const int seed = n.integer("seed", 1);
+    if (seed < 0) n.failAt(n.keyPath("seed"), "must be >= 0");
+    r.seed = static_cast<uint64_t>(seed);
+    r.spp = n.integer("spp", 0);
+    if (r.spp < 0) n.failAt(n.keyPath("spp"), "must be >= 0");
+    r.phases = n.integer("phases", 0);
+    if (r.phases < 0) n.failAt(n.keyPath("phases"), "must be >= 0");
+    r.samplesPerPhase = n.integer("samples_per_phase", r.samplesPerPhase);
+    if (r.samplesPerPhase < 1) n.failAt(n.keyPath("samples_per_phase"), "must be >= 1");
+    r.maxDepth = n.integer("max_depth", r.maxDepth);
+    if (r.maxDepth < 1) n.failAt(n.keyPath("max_depth"), "must be >= 1");
+    n.finish();
+    return r;
+}
+
+}  // namespace
+
+SceneFile parseScene(const std::string& text, const std::string& label, const std::string& baseDir,
+                     const MeshLoader& meshLoader) {
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        const auto p = what.find("parse error");
+        throw InputError(label + ": invalid JSON: " + (p != std::string::npos ? what.substr(p) : what));
+    }
+    SceneFile out;
+    Ctx ctx{label, baseDir, &meshLoader, &out.warnings};
+    Node root(j, "", &ctx.label);
+
+    out.scene.camera = parseCamera(root.child("camera"));
+
+    std::map<std::string, uint32_t> matIndex;
+    if (root.has("materials")) {
+        const json& mats = root.get("materials");
+        if (!mats.is_object()) root.failAt("materials", "must be an object of named materials");
+        for (auto it = mats.begin(); it != mats.end(); ++it) {
+            matIndex[it.key()] = static_cast<uint32_t>(out.scene.materials.size());
+            out.scene.materials.push_back(parseMaterial(Node(it.value(), "materials." + it.key(), &ctx.label),
+                                                        it.key(), ctx));
+        }
+    }
+    if (root.has("objects")) {
+        const json& objs = root.get("objects");
+        if (!objs.is_array()) root.failAt("objects", "must be an array");
+        for (size_t i = 0; i < objs.size(); ++i)
+            out.scene.objects.push_back(
+                parseObject(Node(objs[i], "objects[" + std::to_string(i) + "]", &ctx.label), matIndex, ctx));
+    }
+    if (root.has("lights")) {
+        const json& ls = root.get("lights");
+        if (!ls.is_array()) root.failAt("lights", "must be an array");
+        for (size_t i = 0; i < ls.size(); ++i)
+            out.scene.lights.push_back(parseLight(Node(ls[i], "lights[" + std::to_string(i) + "]", &ctx.label), ctx));
+    }
+    if (root.has("environment"))
+        root.failAt("environment",
+                    "site-based sun and sky are not available yet; use explicit 'sun' and 'sky' lights");
+    if (root.has("render")) out.render = parseRender(root.child("render"));
+    root.finish();
+
+    if (out.scene.objects.empty() && out.scene.lights.empty())
+        throw InputError(label + ": scene is empty: no objects and no lights");
+    for (const ObjectDesc& o : out.scene.objects)
+        if (o.kind == ObjectDesc::Kind::Mesh)
+            for (const Vec3d& p : o.mesh.positions)
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                    throw InputError(o.name + ": vertex coordinates must be finite (found NaN or Inf)");
+    return out;
+}
+
+SceneFile loadSceneFile(const std::string& path, const MeshLoader& meshLoader) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw InputError(path + ": cannot open the scene file");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const fs::path base = fs::path(path).parent_path();
+    return parseScene(ss.str(), path, base.empty() ? "." : base.string(), meshLoader);
+}
+
+}  // namespace imphoton::io

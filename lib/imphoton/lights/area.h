@@ -1,0 +1,33 @@
+#pragma once
+// An emissive object (every triangle of an emitter mesh, or an emitter sphere) as one light.
+// Points are sampled uniformly by area, which for a uniform luminance is sampling by power;
+// objects are chosen by power in light_sampler.h. Emission is Lambertian: luminance L
+// (cd/m², optionally textured) on the side the normal faces, or both with "two_sided".
+#include "imphoton/core/distribution.h"
+#include "imphoton/geometry/mesh.h"
+#include "imphoton/lights/light_sample.h"
+#include "imphoton/materials/material.h"
+
+namespace imphoton {
+
+class AreaLight {
+public:
+    AreaLight(const TriangleMesh* mesh, const Material* material);
+    AreaLight(const Sphere* sphere, const Material* material);
+
+    std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const;
+    /// Solid-angle pdf at p of having sampled the point pl (normal nl) on this light.
+    float pdfLi(Vec3 p, Vec3 pl, Vec3 nl) const;
+    float power() const;
+    float area() const { return m_area; }
+    const Material& material() const { return *m_material; }
+
+private:
+    const TriangleMesh* m_mesh = nullptr;
+    const Sphere* m_sphere = nullptr;
+    const Material* m_material;
+    Distribution1D m_triangles;
+    float m_area = 0;
+};
+
+}  // namespace imphoton

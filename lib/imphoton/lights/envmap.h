@@ -1,0 +1,34 @@
+#pragma once
+// Environment map: a latitude–longitude image of luminance in cd/m², importance-sampled by
+// luminance × sin(theta). Layout (Z up): column u = phi / 2pi with phi = atan2(y, x)
+// measured from +X toward +Y; row v = theta / pi with theta from the zenith, so the top row
+// is the zenith and the bottom row the nadir.
+// Scene keys: "file" (EXR, linear RGB in cd/m²), "scale" (default 1).
+#include <memory>
+
+#include "imphoton/core/distribution.h"
+#include "imphoton/core/image.h"
+#include "imphoton/lights/light_sample.h"
+
+namespace imphoton {
+
+class EnvMapLight {
+public:
+    EnvMapLight(std::shared_ptr<const ImageRgb> image, float scale);
+
+    Rgb Le(Vec3 w) const;
+    float pdfLi(Vec3 w) const;
+    std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const;
+    float power(float sceneRadius) const;
+
+    static Vec3 directionOf(Vec2 uv);
+    static Vec2 uvOf(Vec3 w);
+
+private:
+    std::shared_ptr<const ImageRgb> m_image;
+    float m_scale;
+    Distribution2D m_dist;
+    Rgb m_mean;
+};
+
+}  // namespace imphoton

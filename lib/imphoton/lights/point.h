@@ -1,0 +1,67 @@
+#pragma once
+// Isotropic point source. Scene keys: "position" [m], "intensity" [cd] (grey or [r,g,b]).
+// E at distance d on a surface facing the source: I / d² (inverse-square law).
+#include "imphoton/lights/light_sample.h"
+
+namespace imphoton {
+
+struct PointLight {
+    Vec3 position;
+    Rgb intensity;  ///< cd
+
+    std::optional<LightSample> sampleLi(Vec3 p, Vec2) const {
+        const Vec3 d = position - p;
+        const float d2 = lengthSquared(d);
+        if (d2 == 0.f) return std::nullopt;
+        const float dist = std::sqrt(d2);
+        LightSample s;
+        s.L = intensity / d2;
+        s.wi = d / dist;
+        s.dist = dist;
+        s.pdf = 1.f;
+        s.delta = true;
+        s.pLight = position;
+        return s;
+    }
+    float power() const { return 4.f * kPi * intensity.luminance(); }
+};
+
+/// Point source with a cone: full intensity inside "inner_deg" of the axis, smooth
+/// (smoothstep in cos) falloff to zero at "outer_deg". Scene keys: "position", "direction",
+/// "intensity" [cd, on the axis], "inner_deg" (default 30), "outer_deg" (default 35).
+struct SpotLight {
+    Vec3 position;
+    Vec3 axis;  ///< unit
+    Rgb intensity;
+    float cosInner = 0, cosOuter = 0;
+
+    float falloff(float cosTheta) const {
+        if (cosTheta >= cosInner) return 1.f;
+        if (cosTheta <= cosOuter) return 0.f;
+        const float t = (cosTheta - cosOuter) / (cosInner - cosOuter);
+        return t * t * (3.f - 2.f * t);
+    }
+    std::optional<LightSample> sampleLi(Vec3 p, Vec2) const {
+        const Vec3 d = position - p;
+        const float d2 = lengthSquared(d);
+        if (d2 == 0.f) return std::nullopt;
+        const float dist = std::sqrt(d2);
+        const Vec3 wi = d / dist;
+        const float f = falloff(dot(-wi, axis));
+        if (f <= 0.f) return std::nullopt;
+        LightSample s;
+        s.L = intensity * (f / d2);
+        s.wi = wi;
+        s.dist = dist;
+        s.pdf = 1.f;
+        s.delta = true;
+        s.pLight = position;
+        return s;
+    }
+    float power() const {
+        // Exact for the constant part, midpoint rule for the smooth edge.
+        return 2.f * kPi * intensity.luminance() * (1.f - 0.5f * (cosInner + cosOuter));
+    }
+};
+
+}  // namespace imphoton

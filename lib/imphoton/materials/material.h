@@ -1,0 +1,92 @@
+#pragma once
+// Materials: parameters with typed constructors; at a hit, bsdfAt() returns a BSDF value
+// (a closed set, dispatched statically through std::variant) with textures resolved.
+// The emissive part of an emitter material is described by emission(); the area light that
+// samples it lives in lights/area.h.
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "imphoton/core/frame.h"
+#include "imphoton/core/image.h"
+#include "imphoton/materials/coated.h"
+#include "imphoton/materials/dielectric.h"
+#include "imphoton/materials/diffuse.h"
+#include "imphoton/materials/glossy.h"
+#include "imphoton/materials/mirror.h"
+
+namespace imphoton {
+
+using Bsdf = std::variant<DiffuseBsdf, MirrorBsdf, DielectricBsdf, CoatedBsdf, GgxBsdf, AbsorberBsdf>;
+
+enum class MaterialType { Diffuse, Mirror, Dielectric, Coated, Glossy, Emitter, Absorber };
+
+struct Material {
+    std::string name;
+    MaterialType type = MaterialType::Diffuse;
+    Rgb reflectance{0.f};
+    Rgb transmittance{0.f};
+    float ior = 1.5f;
+    float roughness = 0.2f;
+    // Emitter only: Lambertian luminance in cd/m²; with a texture t (linear, 0..1) the
+    // luminance is L * (black_level + (1 - black_level) * t): an LCD whose black pixels
+    // still pass a fraction of the backlight.
+    Rgb luminance{0.f};
+    std::shared_ptr<const ImageRgb> texture;
+    float blackLevel = 0.f;
+    bool twoSided = false;
+
+    static Material diffuse(Rgb rho) { return make(MaterialType::Diffuse, rho); }
+    static Material mirror(Rgb r) { return make(MaterialType::Mirror, r); }
+    static Material dielectric(float ior);
+    static Material coated(Rgb r, Rgb t);
+    static Material glossy(Rgb f0, float roughness);
+    static Material emitter(Rgb luminance, Rgb reflectance = Rgb(0.f));
+    static Material absorber() { return make(MaterialType::Absorber, Rgb()); }
+
+    bool isEmissive() const { return type == MaterialType::Emitter && !luminance.isBlack(); }
+    /// Emitted luminance at texture coordinate uv toward a direction with cosine cosOut
+    /// against the surface normal (negative: the back side).
+    Rgb emission(Vec2 uv, float cosOut) const;
+    /// Mean emitted luminance over the texture (for light power).
+    Rgb meanEmission() const;
+    Bsdf bsdfAt(Vec2 uv) const;
+
+private:
+    static Material make(MaterialType t, Rgb r) {
+        Material m;
+        m.type = t;
+        m.reflectance = r;
+        return m;
+    }
+};
+
+/// True for BSDFs that scatter only into discrete directions (mirror, glass, coating).
+inline bool isDeltaBsdf(const Bsdf& b) {
+    return std::visit([](const auto& m) { return m.isDelta(); }, b);
+}
+inline bool isAbsorber(const Bsdf& b) { return std::holds_alternative<AbsorberBsdf>(b); }
+
+/// A BSDF placed on a surface: world <-> local conversion around the shading frame.
+struct SurfaceBsdf {
+    Bsdf bsdf;
+    Frame frame;
+
+    Rgb f(Vec3 woW, Vec3 wiW, TransportMode mode) const {
+        const Vec3 wo = frame.toLocal(woW), wi = frame.toLocal(wiW);
+        return std::visit([&](const auto& m) { return m.f(wo, wi, mode); }, bsdf);
+    }
+    float pdf(Vec3 woW, Vec3 wiW, TransportMode mode) const {
+        const Vec3 wo = frame.toLocal(woW), wi = frame.toLocal(wiW);
+        return std::visit([&](const auto& m) { return m.pdf(wo, wi, mode); }, bsdf);
+    }
+    std::optional<BsdfSample> sample(Vec3 woW, float uc, Vec2 u, TransportMode mode) const {
+        const Vec3 wo = frame.toLocal(woW);
+        auto s = std::visit([&](const auto& m) { return m.sample(wo, uc, u, mode); }, bsdf);
+        if (s) s->wi = frame.toWorld(s->wi);
+        return s;
+    }
+    bool isDelta() const { return isDeltaBsdf(bsdf); }
+};
+
+}  // namespace imphoton

@@ -1,0 +1,79 @@
+#include "imphoton/render/film.h"
+
+#include <cmath>
+#include <limits>
+
+namespace imphoton {
+
+Film::Film(int width, int height, std::vector<uint8_t> view)
+    : m_width(width), m_height(height), m_view(std::move(view)) {
+    const size_t n = static_cast<size_t>(width) * height;
+    if (m_view.size() != n) m_view.assign(n, 1);
+    m_sumRgb.assign(3 * n, 0.0);
+    m_meanY.assign(n, 0.0);
+    m_m2Y.assign(n, 0.0);
+}
+
+void Film::addPhase(const PhaseImage& img) {
+    ++m_phases;
+    const double p = m_phases;
+    for (size_t i = 0; i < img.pixels.size(); ++i) {
+        const Rgb& c = img.pixels[i];
+        m_sumRgb[3 * i] += double{c.r};
+        m_sumRgb[3 * i + 1] += double{c.g};
+        m_sumRgb[3 * i + 2] += double{c.b};
+        const double y = c.luminance();
+        const double delta = y - m_meanY[i];
+        m_meanY[i] += delta / p;
+        m_m2Y[i] += delta * (y - m_meanY[i]);
+    }
+}
+
+Rgb Film::mean(size_t i) const {
+    if (m_phases == 0) return {};
+    const double inv = 1.0 / m_phases;
+    return {static_cast<float>(m_sumRgb[3 * i] * inv), static_cast<float>(m_sumRgb[3 * i + 1] * inv),
+            static_cast<float>(m_sumRgb[3 * i + 2] * inv)};
+}
+
+double Film::stdErrY(size_t i) const {
+    if (m_phases < 2) return std::numeric_limits<double>::infinity();
+    const double var = m_m2Y[i] / (m_phases - 1);
+    return std::sqrt(std::max(0.0, var) / m_phases);
+}
+
+double Film::meanImageLuminance() const {
+    double s = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < m_meanY.size(); ++i)
+        if (m_view[i]) s += m_meanY[i], ++n;
+    return n ? s / static_cast<double>(n) : 0.0;
+}
+
+double Film::relativeError() const {
+    if (m_phases < 2) return std::numeric_limits<double>::infinity();
+    const double floor = 0.01 * meanImageLuminance();
+    double s = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < m_meanY.size(); ++i) {
+        if (!m_view[i] || !(m_meanY[i] > 0)) continue;
+        const double rel = stdErrY(i) / std::max(m_meanY[i], floor);
+        s += rel * rel;
+        ++n;
+    }
+    return n ? std::sqrt(s / static_cast<double>(n)) : 0.0;
+}
+
+double Film::fractionAbove(double target) const {
+    if (m_phases < 2) return 1.0;
+    const double floor = 0.01 * meanImageLuminance();
+    size_t above = 0, n = 0;
+    for (size_t i = 0; i < m_meanY.size(); ++i) {
+        if (!m_view[i] || !(m_meanY[i] > 0)) continue;
+        ++n;
+        if (stdErrY(i) / std::max(m_meanY[i], floor) > target) ++above;
+    }
+    return n ? static_cast<double>(above) / static_cast<double>(n) : 0.0;
+}
+
+}  // namespace imphoton

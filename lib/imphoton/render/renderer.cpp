@@ -1,0 +1,134 @@
+#include "imphoton/render/renderer.h"
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "imphoton/core/error.h"
+
+namespace imphoton {
+
+namespace {
+
+void validate(const RenderSettings& s) {
+    if (s.timeS < 0 || !std::isfinite(s.timeS)) throw InputError("render.time: must be >= 0 seconds");
+    if (s.targetError < 0 || !std::isfinite(s.targetError))
+        throw InputError("render.target_error: must be >= 0");
+    if (s.spp < 0) throw InputError("render.spp: must be >= 0");
+    if (s.phases < 0) throw InputError("render.phases: must be >= 0");
+    if (s.samplesPerPhase < 1) throw InputError("render.samples_per_phase: must be >= 1");
+    if (s.threads < 0) throw InputError("render.threads: must be >= 0");
+    if (s.maxDepth < 1) throw InputError("render.max_depth: must be >= 1");
+}
+
+}  // namespace
+
+double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
+    if (r.phases.empty()) return -1;
+    const PhaseRecord& last = r.phases.back();
+    const double perPhase = last.timeS / last.phase;
+    double best = std::numeric_limits<double>::infinity();
+    if (s.timeS > 0) best = std::min(best, std::max(0.0, s.timeS - last.timeS));
+    if (s.phases > 0) best = std::min(best, perPhase * std::max(0, s.phases - last.phase));
+    if (s.spp > 0) {
+        const int needed = (s.spp + s.samplesPerPhase - 1) / s.samplesPerPhase;
+        best = std::min(best, perPhase * std::max(0, needed - last.phase));
+    }
+    if (s.targetError > 0 && std::isfinite(last.estimatedError) && last.estimatedError > 0) {
+        // Unbiased estimators: error ~ P^(-1/2), so P_needed = P (e / target)^2.
+        const double pNeeded = last.phase * std::pow(last.estimatedError / s.targetError, 2.0);
+        best = std::min(best, perPhase * std::max(0.0, std::max<double>(s.minPhases, pNeeded) - last.phase));
+    }
+    return std::isfinite(best) ? best : -1;
+}
+
+RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
+                    const PhaseCallback& onPhase) {
+    validate(settings);
+    auto integrator = makeIntegrator(settings.method);
+    if (!integrator)
+        throw InputError("render.method: unknown method '" + settings.method + "' (expected auto or pt)");
+
+    std::optional<tbb::global_control> threads;
+    if (settings.threads > 0)
+        threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(settings.threads));
+
+    const Camera& cam = scene.camera();
+    std::vector<uint8_t> view(static_cast<size_t>(cam.width()) * cam.height());
+    for (int y = 0; y < cam.height(); ++y)
+        for (int x = 0; x < cam.width(); ++x)
+            view[static_cast<size_t>(y) * cam.width() + x] = cam.pixelHasView(x, y) ? 1 : 0;
+
+    RenderResult res;
+    res.film = Film(cam.width(), cam.height(), std::move(view));
+    res.method = integrator->name();
+    res.methodReason = settings.method == "auto"
+                           ? "auto: the path tracer is the only method built so far"
+                           : "requested";
+
+    // Without any limit a render would never end: fall back to a modest fixed budget.
+    RenderSettings s = settings;
+    if (s.timeS <= 0 && s.targetError <= 0 && s.spp <= 0 && s.phases <= 0) s.phases = 16;
+
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+
+    PhaseImage img;
+    for (uint32_t phase = 0;; ++phase) {
+        PhaseContext ctx;
+        ctx.seed = s.seed;
+        ctx.phase = phase;
+        ctx.samplesPerPixel = s.samplesPerPhase;
+        ctx.maxDepth = s.maxDepth;
+        ctx.abort = interrupt ? &interrupt->abort : nullptr;
+        const double start = elapsed();
+        PhaseStats st = integrator->runPhase(scene, ctx, img);
+        if (st.aborted) {
+            res.stopReason = "interrupted (running phase discarded)";
+            break;
+        }
+        res.film.addPhase(img);
+        PhaseRecord rec;
+        rec.phase = static_cast<int>(phase + 1);
+        rec.timeS = elapsed();
+        rec.phaseTimeS = rec.timeS - start;
+        rec.estimatedError = res.film.relativeError();
+        rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
+        rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
+        rec.stats = st;
+        res.droppedSamples += st.droppedSamples;
+        res.truncatedPaths += st.truncatedPaths;
+        res.phases.push_back(rec);
+        res.totalTimeS = rec.timeS;
+        if (onPhase) onPhase(res, s);
+
+        if (interrupt && interrupt->stop) {
+            res.stopReason = "interrupted";
+            break;
+        }
+        if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError) {
+            res.stopReason = "target error reached";
+            break;
+        }
+        if (s.phases > 0 && rec.phase >= s.phases) {
+            res.stopReason = "phase count reached";
+            break;
+        }
+        if (s.spp > 0 && rec.samplesPerPixel >= s.spp) {
+            res.stopReason = "samples per pixel reached";
+            break;
+        }
+        // Do not start a phase that would end past the budget.
+        if (s.timeS > 0 && rec.timeS + rec.timeS / rec.phase > s.timeS && rec.phase >= 2) {
+            res.stopReason = "time budget reached";
+            break;
+        }
+    }
+    res.totalTimeS = elapsed();
+    return res;
+}
+
+}  // namespace imphoton

@@ -1,0 +1,65 @@
+#pragma once
+// The phase loop: run phases of the chosen integrator, accumulate them in the film,
+// estimate the error after each, and stop on whichever limit comes first — target error,
+// time budget, total samples per pixel, or phase count — or on an interrupt request.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "imphoton/integrators/integrator.h"
+#include "imphoton/render/film.h"
+
+namespace imphoton {
+
+struct RenderSettings {
+    std::string method = "auto";
+    double timeS = 0;          ///< wall-time budget; 0 = none
+    double targetError = 0;    ///< stop when Film::relativeError() <= this; 0 = none
+    int spp = 0;               ///< total samples per pixel; 0 = none
+    int phases = 0;            ///< phase count; 0 = none
+    int samplesPerPhase = 4;   ///< samples per pixel in one phase
+    int minPhases = 4;         ///< before trusting the error estimate for stopping
+    uint64_t seed = 1;
+    int threads = 0;           ///< 0 = all cores
+    int maxDepth = 1024;
+};
+
+struct PhaseRecord {
+    int phase = 0;            ///< 1-based
+    double timeS = 0;         ///< wall time since the render started
+    double phaseTimeS = 0;
+    double estimatedError = 0;
+    double fractionAboveTarget = 0;
+    int samplesPerPixel = 0;  ///< cumulative
+    PhaseStats stats;
+};
+
+struct RenderResult {
+    Film film;
+    std::string method;
+    std::string methodReason;
+    std::string stopReason;
+    std::vector<PhaseRecord> phases;
+    uint64_t droppedSamples = 0;
+    uint64_t truncatedPaths = 0;
+    double totalTimeS = 0;
+};
+
+/// Interrupt flags, typically set from a SIGINT handler: `stop` ends the render after the
+/// running phase; `abort` also abandons the running phase (its samples are discarded).
+struct InterruptFlags {
+    std::atomic<bool> stop{false};
+    std::atomic<bool> abort{false};
+};
+
+using PhaseCallback = std::function<void(const RenderResult&, const RenderSettings&)>;
+
+/// Throws InputError on inconsistent settings (e.g. an unknown method).
+RenderResult render(const Scene& scene, const RenderSettings& settings,
+                    InterruptFlags* interrupt = nullptr, const PhaseCallback& onPhase = {});
+
+/// Seconds still needed by the limit that will end the run first (negative: unknown).
+double estimateRemaining(const RenderResult& r, const RenderSettings& s);
+
+}  // namespace imphoton

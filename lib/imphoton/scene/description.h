@@ -1,0 +1,57 @@
+#pragma once
+// The plain-data scene description: what io/scene_json.cpp produces from a scene file and
+// what tests and the VTK layer build directly in C++. World coordinates in metres (double),
+// Z up; angles in degrees, as in the file. Scene::build turns it into render objects.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "imphoton/core/image.h"
+#include "imphoton/geometry/shapes.h"
+#include "imphoton/materials/material.h"
+#include "imphoton/scene/camera.h"
+
+namespace imphoton {
+
+struct CameraDesc {
+    CameraType type = CameraType::Perspective;
+    FisheyeProjection projection = FisheyeProjection::Equidistant;
+    Vec3d position{0, -3, 1}, lookAt{0, 0, 1}, up{0, 0, 1};
+    double fovDeg = 40;
+    int width = 320, height = 240;
+};
+
+struct ObjectDesc {
+    enum class Kind { Mesh, Sphere };
+    std::string name;  ///< for messages: e.g. "objects[3] (room.obj)"
+    Kind kind = Kind::Mesh;
+    MeshD mesh;
+    Vec3d center;
+    double radius = 0;
+    uint32_t material = 0;  ///< index into SceneDescription::materials
+};
+
+struct LightDesc {
+    enum class Type { Point, Spot, Sun, UniformSky, EnvMap };
+    Type type = Type::Point;
+    Vec3d position;
+    Vec3d direction{0, 0, 1};
+    Rgb intensity;    ///< point/spot, cd
+    double innerDeg = 30, outerDeg = 35;
+    Rgb illuminance;  ///< sun, lx normal to the beam
+    double angularDiameterDeg = 0.533;
+    Rgb luminance;    ///< sky, cd/m²
+    std::shared_ptr<const ImageRgb> envmap;
+    double scale = 1;
+};
+
+struct SceneDescription {
+    CameraDesc camera;
+    std::vector<Material> materials;
+    std::vector<ObjectDesc> objects;
+    std::vector<LightDesc> lights;
+};
+
+}  // namespace imphoton

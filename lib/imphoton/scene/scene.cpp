@@ -1,0 +1,240 @@
+#include "imphoton/scene/scene.h"
+
+#include <cmath>
+
+#include "imphoton/core/error.h"
+#include "imphoton/geometry/offset.h"
+
+namespace imphoton {
+
+namespace {
+
+bool finite(Vec3d v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+Camera buildCamera(const CameraDesc& c, Vec3d origin) {
+    if (c.width <= 0 || c.height <= 0)
+        throw InputError("camera: image size must be positive, got " + std::to_string(c.width) + " x " +
+                         std::to_string(c.height));
+    if (!finite(c.position) || !finite(c.lookAt) || !finite(c.up))
+        throw InputError("camera: position, look_at and up must be finite");
+    const Vec3d fwd = c.lookAt - c.position;
+    if (length(fwd) == 0) throw InputError("camera: look_at equals position");
+    if (length(cross(normalize(fwd), normalize(c.up))) < 1e-6)
+        throw InputError("camera: up is parallel to the view direction");
+    const double maxFov = c.type == CameraType::Perspective ? 179.0 : 360.0;
+    if (!(c.fovDeg > 0 && c.fovDeg <= maxFov))
+        throw InputError("camera.fov_deg: must be in (0, " + std::to_string(static_cast<int>(maxFov)) +
+                         "], got " + std::to_string(c.fovDeg));
+    return Camera(c.type, toFloat(c.position - origin), toFloat(c.lookAt - origin), toFloat(c.up),
+                  static_cast<float>(c.fovDeg), c.width, c.height, c.projection);
+}
+
+}  // namespace
+
+std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildReport* report) {
+    SceneBuildReport localReport;
+    SceneBuildReport& rep = report ? *report : localReport;
+    std::unique_ptr<Scene> s(new Scene());
+    s->m_origin = desc.camera.position;
+    s->m_camera = buildCamera(desc.camera, s->m_origin);
+    s->m_materials = desc.materials;
+
+    if (desc.objects.empty() && desc.lights.empty())
+        throw InputError("scene is empty: no objects and no lights");
+
+    Vec3 lo(kInf, kInf, kInf), hi(-kInf, -kInf, -kInf);
+    auto grow = [&](Vec3 p) {
+        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+    };
+
+    for (const ObjectDesc& o : desc.objects) {
+        if (o.material >= desc.materials.size())
+            throw InputError(o.name + ": material index out of range");
+        const Material& mat = s->m_materials[o.material];
+        GeomInfo gi;
+        gi.material = o.material;
+        if (o.kind == ObjectDesc::Kind::Sphere) {
+            if (!finite(o.center) || !std::isfinite(o.radius))
+                throw InputError(o.name + ": sphere centre and radius must be finite");
+            if (!(o.radius > 0)) throw InputError(o.name + ".radius: must be > 0");
+            s->m_spheres.push_back({toFloat(o.center - s->m_origin), static_cast<float>(o.radius)});
+            gi.sphere = &s->m_spheres.back();
+            grow(gi.sphere->center - Vec3(1, 1, 1) * gi.sphere->radius);
+            grow(gi.sphere->center + Vec3(1, 1, 1) * gi.sphere->radius);
+            const uint32_t id = s->m_embree.addSphere(gi.sphere);
+            if (mat.isEmissive()) {
+                gi.light = static_cast<int32_t>(s->m_lights.size());
+                s->m_lights.emplace_back(AreaLight(gi.sphere, &s->m_materials[o.material]));
+            }
+            if (s->m_geoms.size() <= id) s->m_geoms.resize(id + 1);
+            s->m_geoms[id] = gi;
+            continue;
+        }
+        // Triangle mesh: translate in double, narrow to float, drop what Embree cannot use.
+        TriangleMesh m;
+        m.positions.reserve(o.mesh.positions.size());
+        for (size_t i = 0; i < o.mesh.positions.size(); ++i) {
+            const Vec3d& p = o.mesh.positions[i];
+            if (!finite(p))
+                throw InputError(o.name + ": vertex " + std::to_string(i) + " is not finite (NaN or Inf)");
+            m.positions.push_back(toFloat(p - s->m_origin));
+        }
+        const bool hasN = o.mesh.normals.size() == o.mesh.positions.size();
+        const bool hasUv = o.mesh.uvs.size() == o.mesh.positions.size();
+        if (hasN) m.normals = o.mesh.normals;
+        if (hasUv) m.uvs = o.mesh.uvs;
+        size_t dropped = 0;
+        for (const auto& t : o.mesh.triangles) {
+            for (uint32_t k : t)
+                if (k >= m.positions.size())
+                    throw InputError(o.name + ": triangle index " + std::to_string(k) +
+                                     " out of range (" + std::to_string(m.positions.size()) + " vertices)");
+            const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+            const Vec3 n = cross(b - a, c - a);
+            if (!(lengthSquared(n) > 0.f) || !isFinite(n)) {
+                ++dropped;
+                continue;
+            }
+            m.triangles.push_back(t);
+        }
+        if (dropped > 0) {
+            rep.degenerateTrianglesDropped += dropped;
+            rep.warnings.push_back(o.name + ": dropped " + std::to_string(dropped) +
+                                   " degenerate triangle(s) (zero area)");
+        }
+        if (m.triangles.empty()) {
+            rep.warnings.push_back(o.name + ": no triangles left, object ignored");
+            continue;
+        }
+        for (const auto& t : m.triangles)
+            for (uint32_t k : t) grow(m.positions[k]);
+        rep.triangles += m.triangles.size();
+        s->m_triangleCount += m.triangles.size();
+        s->m_meshes.push_back(std::move(m));
+        gi.mesh = &s->m_meshes.back();
+        const uint32_t id = s->m_embree.addMesh(*gi.mesh);
+        if (mat.isEmissive()) {
+            gi.light = static_cast<int32_t>(s->m_lights.size());
+            s->m_lights.emplace_back(AreaLight(gi.mesh, &s->m_materials[o.material]));
+        }
+        if (s->m_geoms.size() <= id) s->m_geoms.resize(id + 1);
+        s->m_geoms[id] = gi;
+    }
+    s->m_embree.commit();
+
+    if (lo.x <= hi.x) {
+        s->m_radius = std::max(1e-6f, 0.5f * length(hi - lo));
+    }
+
+    for (size_t i = 0; i < desc.lights.size(); ++i) {
+        const LightDesc& l = desc.lights[i];
+        const std::string where = "lights[" + std::to_string(i) + "]";
+        switch (l.type) {
+            case LightDesc::Type::Point:
+                s->m_lights.emplace_back(PointLight{toFloat(l.position - s->m_origin), l.intensity});
+                break;
+            case LightDesc::Type::Spot: {
+                if (length(l.direction) == 0) throw InputError(where + ".direction: must not be zero");
+                if (!(l.innerDeg >= 0 && l.innerDeg <= l.outerDeg && l.outerDeg <= 180))
+                    throw InputError(where + ": need 0 <= inner_deg <= outer_deg <= 180");
+                SpotLight sp{toFloat(l.position - s->m_origin), toFloat(normalize(l.direction)),
+                             l.intensity, static_cast<float>(std::cos(degToRad(l.innerDeg))),
+                             static_cast<float>(std::cos(degToRad(l.outerDeg)))};
+                s->m_lights.emplace_back(sp);
+                break;
+            }
+            case LightDesc::Type::Sun:
+                if (length(l.direction) == 0) throw InputError(where + ".direction: must not be zero");
+                s->m_lights.emplace_back(
+                    SunLight::make(toFloat(normalize(l.direction)), l.illuminance, l.angularDiameterDeg));
+                break;
+            case LightDesc::Type::UniformSky:
+                s->m_lights.emplace_back(UniformSkyLight{l.luminance});
+                break;
+            case LightDesc::Type::EnvMap:
+                s->m_lights.emplace_back(EnvMapLight(l.envmap, static_cast<float>(l.scale)));
+                break;
+        }
+    }
+    if (s->m_lights.empty()) rep.warnings.push_back("the scene has no light: the image will be black");
+
+    std::vector<double> power;
+    for (size_t i = 0; i < s->m_lights.size(); ++i) {
+        power.push_back(lightPower(s->m_lights[i], s->m_radius));
+        if (isInfinite(s->m_lights[i])) s->m_infinite.push_back(static_cast<uint32_t>(i));
+    }
+    s->m_lightSelection = Distribution1D(std::move(power));
+    return s;
+}
+
+bool Scene::intersect(const Ray& ray, SurfaceHit* h) const {
+    RayHit rh;
+    if (!m_embree.intersect(ray, &rh)) return false;
+    const GeomInfo& g = m_geoms[rh.geomId];
+    h->t = rh.t;
+    h->geomId = rh.geomId;
+    h->primId = rh.primId;
+    h->materialId = g.material;
+    h->lightId = g.light;
+    if (g.mesh) {
+        const auto& tri = g.mesh->triangles[rh.primId];
+        const Vec3 p0 = g.mesh->positions[tri[0]], p1 = g.mesh->positions[tri[1]],
+                   p2 = g.mesh->positions[tri[2]];
+        const float b1 = rh.u, b2 = rh.v, b0 = 1.f - b1 - b2;
+        h->p = p0 * b0 + p1 * b1 + p2 * b2;
+        // pbrt-v4's bound for barycentric interpolation, doubled to cover Embree's own
+        // float arithmetic when the next ray is tested against this triangle.
+        h->pError = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * (2.f * gammaBound(7));
+        h->ng = normalize(cross(p1 - p0, p2 - p0));
+        if (!g.mesh->normals.empty()) {
+            const Vec3 n = g.mesh->normals[tri[0]] * b0 + g.mesh->normals[tri[1]] * b1 +
+                           g.mesh->normals[tri[2]] * b2;
+            h->ns = lengthSquared(n) > 0.f ? faceForward(normalize(n), h->ng) : h->ng;
+        } else {
+            h->ns = h->ng;
+        }
+        if (!g.mesh->uvs.empty()) {
+            const Vec2 t0 = g.mesh->uvs[tri[0]], t1 = g.mesh->uvs[tri[1]], t2 = g.mesh->uvs[tri[2]];
+            h->uv = {t0.x * b0 + t1.x * b1 + t2.x * b2, t0.y * b0 + t1.y * b1 + t2.y * b2};
+        } else {
+            h->uv = {b1, b2};
+        }
+    } else {
+        const Sphere& sp = *g.sphere;
+        // Re-project onto the sphere (pbrt-v4): the error is then a few ulps of |p|.
+        const Vec3d pd = toDouble(ray.o) + toDouble(ray.d) * static_cast<double>(rh.t);
+        const Vec3d n = normalize(pd - toDouble(sp.center));
+        h->p = toFloat(toDouble(sp.center) + n * static_cast<double>(sp.radius));
+        h->pError = (abs(h->p) + abs(sp.center)) * (2.f * gammaBound(5));
+        h->ng = h->ns = toFloat(n);
+        h->uv = {std::atan2(h->ng.y, h->ng.x) / (2.f * kPi) + 0.5f, safeAcos(h->ng.z) / kPi};
+    }
+    return true;
+}
+
+Ray Scene::spawnRay(const SurfaceHit& h, Vec3 w) const {
+    Ray r;
+    r.o = offsetRayOrigin(h.p, h.pError, h.ng, w);
+    r.d = w;
+    return r;
+}
+
+bool Scene::visible(const SurfaceHit& from, const LightSample& ls) const {
+    Ray r;
+    r.o = offsetRayOrigin(from.p, from.pError, from.ng, ls.wi);
+    if (std::isinf(ls.dist)) {
+        r.d = ls.wi;
+        r.tMax = kInf;
+        return !m_embree.occluded(r);
+    }
+    const Vec3 target =
+        ls.onSurface ? offsetRayOrigin(ls.pLight, ls.errLight, ls.nLight, -ls.wi) : ls.pLight;
+    const Vec3 d = target - r.o;
+    const float dist = length(d);
+    if (!(dist > 0.f)) return true;
+    r.d = d / dist;
+    r.tMax = dist * (1.f - 1e-6f);
+    return !m_embree.occluded(r);
+}
+
+}  // namespace imphoton

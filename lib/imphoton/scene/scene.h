@@ -1,0 +1,70 @@
+#pragma once
+// The render-ready scene: geometry in an Embree BVH, materials, lights and the camera, all in
+// render coordinates = world coordinates translated so that the camera sits at the origin
+// (pbrt-v4's camera-world space). Floats are densest near zero, so the geometry closest to
+// the eye — the optics of a HUD — gets the finest precision (ALGORITHMS.md §4.2).
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "imphoton/core/distribution.h"
+#include "imphoton/geometry/embree_scene.h"
+#include "imphoton/lights/light.h"
+#include "imphoton/scene/description.h"
+#include "imphoton/scene/hit.h"
+
+namespace imphoton {
+
+struct SceneBuildReport {
+    size_t triangles = 0;
+    size_t degenerateTrianglesDropped = 0;
+    std::vector<std::string> warnings;
+};
+
+class Scene {
+public:
+    /// Validates and builds; throws InputError naming the object or light at fault.
+    static std::unique_ptr<Scene> build(const SceneDescription& desc, SceneBuildReport* report = nullptr);
+
+    bool intersect(const Ray& ray, SurfaceHit* hit) const;
+    /// True when nothing blocks the segment from the surface point to the light sample.
+    bool visible(const SurfaceHit& from, const LightSample& ls) const;
+
+    const Camera& camera() const { return m_camera; }
+    const Material& material(uint32_t id) const { return m_materials[id]; }
+    const std::vector<Light>& lights() const { return m_lights; }
+    const Distribution1D& lightSelection() const { return m_lightSelection; }
+    const std::vector<uint32_t>& infiniteLights() const { return m_infinite; }
+    /// Radius of the bounding sphere of the geometry (m), for the power of infinite lights.
+    float radius() const { return m_radius; }
+    /// World position of the render-coordinate origin.
+    Vec3d origin() const { return m_origin; }
+    size_t triangleCount() const { return m_triangleCount; }
+    /// Spawn a ray leaving the hit in direction w, offset off the surface.
+    Ray spawnRay(const SurfaceHit& h, Vec3 w) const;
+
+private:
+    Scene() = default;
+    struct GeomInfo {
+        const TriangleMesh* mesh = nullptr;
+        const Sphere* sphere = nullptr;
+        uint32_t material = 0;
+        int32_t light = -1;
+    };
+
+    EmbreeScene m_embree;
+    std::deque<TriangleMesh> m_meshes;  // deque: stable addresses for Embree and lights
+    std::deque<Sphere> m_spheres;
+    std::vector<GeomInfo> m_geoms;      // by Embree geometry id
+    std::vector<Material> m_materials;
+    std::vector<Light> m_lights;
+    std::vector<uint32_t> m_infinite;
+    Distribution1D m_lightSelection;
+    Camera m_camera;
+    Vec3d m_origin;
+    float m_radius = 1;
+    size_t m_triangleCount = 0;
+};
+
+}  // namespace imphoton

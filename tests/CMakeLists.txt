@@ -1,0 +1,51 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests mix float and double freely in their reference arithmetic: no -Wdouble-promotion.
+add_library(imphoton_test_warnings INTERFACE)
+target_compile_options(imphoton_test_warnings INTERFACE -Wall -Wextra)
+
+# Unit tests of the library: sampling, BSDFs, lights, film.
+add_executable(imphoton_unit_tests
+  unit/sampling_test.cpp
+  unit/bsdf_test.cpp
+  unit/light_test.cpp
+  unit/film_test.cpp)
+target_link_libraries(imphoton_unit_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(imphoton_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Whole-scene renders against closed-form answers, with tolerances from the error estimate.
+add_executable(imphoton_scene_tests
+  scenes/analytic_test.cpp
+  scenes/determinism_test.cpp)
+target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)
+
+# Scene files and bad input: exact messages.
+add_executable(imphoton_io_tests cli/scene_file_test.cpp cli/exr_test.cpp)
+target_link_libraries(imphoton_io_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+if (IMPHOTON_VTK)
+  target_sources(imphoton_io_tests PRIVATE cli/mesh_file_test.cpp)
+  target_link_libraries(imphoton_io_tests PRIVATE imphoton_vtk_meshio)
+endif ()
+target_compile_definitions(imphoton_io_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(imphoton_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS io)
+
+# The command line itself.
+add_test(NAME cli.help COMMAND imphoton render --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--target-error" LABELS cli)
+add_test(NAME cli.missing_scene COMMAND imphoton render ${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.json)
+set_tests_properties(cli.missing_scene PROPERTIES WILL_FAIL TRUE LABELS cli)
+add_test(NAME cli.render_cornell
+  COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/cornell.exr
+          --width 32 --height 32 --phases 3 --quiet)
+set_tests_properties(cli.render_cornell PROPERTIES
+  PASS_REGULAR_EXPRESSION "luminance image: .*cornell.exr.*preview: .*cornell.png.*convergence log: .*cornell.log.json"
+  LABELS cli)
+add_test(NAME cli.bad_scene_message
+  COMMAND imphoton render ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/unknown_material.json)
+set_tests_properties(cli.bad_scene_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown_material.json: objects\\[0\\].material: unknown material 'steel'"
+  LABELS cli)

@@ -1,0 +1,46 @@
+// EXR output: channels, units and header attributes survive a round trip.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "imphoton/core/error.h"
+#include "imphoton/io/exr.h"
+
+using namespace imphoton;
+
+TEST(Exr, FilmRoundTripKeepsLuminanceErrorAndHeader) {
+    Film f(3, 2, {});
+    for (float v : {1.f, 3.f}) {
+        PhaseImage p{3, 2, std::vector<Rgb>(6, Rgb(v, 2 * v, 1.6e9f))};
+        f.addPhase(p);
+    }
+    io::ExrAttributes a;
+    a.strings["imphoton:units"] = "cd/m^2";
+    a.numbers["imphoton:fov_deg"] = 180;
+    const std::string path = (std::filesystem::temp_directory_path() / "imphoton_exr_test.exr").string();
+    io::writeFilmExr(path, f, a);
+    const io::ExrLuminance e = io::readExrLuminance(path);
+    ASSERT_EQ(e.width, 3);
+    ASSERT_EQ(e.height, 2);
+    const Rgb mean(2.f, 4.f, 1.6e9f);
+    EXPECT_FLOAT_EQ(e.Y[4], mean.luminance());  // far beyond half-float range: stored as float
+    EXPECT_FLOAT_EQ(e.rgb[4].g, 4.f);
+    ASSERT_EQ(e.Ystderr.size(), 6u);
+    EXPECT_NEAR(e.Ystderr[0], f.stdErrY(0), 1e-3 * f.stdErrY(0));
+    EXPECT_EQ(e.attrs.strings.at("imphoton:units"), "cd/m^2");
+    EXPECT_EQ(e.attrs.numbers.at("imphoton:fov_deg"), 180);
+    std::filesystem::remove(path);
+}
+
+TEST(Exr, NotAnExrGivesAClearError) {
+    const std::string path = (std::filesystem::temp_directory_path() / "imphoton_not.exr").string();
+    std::ofstream(path) << "hello";
+    try {
+        io::readExrLuminance(path);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path + ": not a readable OpenEXR file", 0), 0u) << e.what();
+    }
+    std::filesystem::remove(path);
+}

@@ -1,0 +1,160 @@
+// The scene file parser: every bad input gets a message naming the file, the key path and
+// what is wrong.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "imphoton/core/error.h"
+#include "imphoton/io/scene_json.h"
+
+using namespace imphoton;
+
+namespace {
+
+const std::string kCamera = R"("camera": {"position": [0, -3, 1], "look_at": [0, 0, 0]})";
+
+std::string messageOf(const std::string& text, const io::MeshLoader& loader = {}) {
+    try {
+        io::parseScene(text, "scene.json", "/scenes", loader);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+std::string withBody(const std::string& body) { return "{" + kCamera + ", " + body + "}"; }
+
+const std::string kLight = R"("lights": [{"type": "point", "position": [0, 0, 3], "intensity": 100}])";
+
+}  // namespace
+
+TEST(SceneFile, ParsesTheDesignExampleSubset) {
+    const auto sf = io::parseScene(withBody(R"(
+        "materials": {"white": {"type": "diffuse", "reflectance": 0.8},
+                      "glass": {"type": "dielectric", "ior": 1.52},
+                      "combiner": {"type": "coated", "reflectance": 0.25, "transmittance": 0.70},
+                      "lamp": {"type": "emitter", "luminance": [1000, 900, 800], "two_sided": true}},
+        "objects": [{"shape": "sphere", "center": [0, 0, 0.5], "radius": 0.5, "material": "glass"},
+                    {"shape": "rectangle", "corner": [0, 0, 0], "u": [1, 0, 0], "v": [0, 1, 0], "material": "lamp"},
+                    {"shape": "box", "center": [0, 0, 0], "size": [1, 2, 3], "rotation_z_deg": 15, "material": "white"},
+                    {"shape": "disk", "center": [0, 0, 2], "normal": [0, 0, -1], "radius": 0.2, "material": "combiner"}],
+        "lights": [{"type": "point", "position": [0, 0, 2], "intensity": 100},
+                   {"type": "sun", "direction": [0.3, 0.2, 0.9], "illuminance": 100000},
+                   {"type": "sky", "model": "uniform", "luminance": 5000}],
+        "render": {"method": "auto", "time": 60, "target_error": 0.02, "seed": 1})"),
+                                   "scene.json", ".", {});
+    EXPECT_EQ(sf.scene.materials.size(), 4u);
+    EXPECT_EQ(sf.scene.objects.size(), 4u);
+    EXPECT_EQ(sf.scene.objects[2].mesh.triangles.size(), 12u);
+    EXPECT_EQ(sf.scene.lights.size(), 3u);
+    EXPECT_EQ(sf.render.timeS, 60);
+    EXPECT_EQ(sf.render.targetError, 0.02);
+    EXPECT_EQ(sf.scene.materials[3].luminance.r, 1000.f);
+    EXPECT_TRUE(sf.scene.materials[3].twoSided);
+}
+
+TEST(SceneFile, UnknownKeyNamesItsPath) {
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"glass": {"type": "dielectric", "iorr": 1.5}}, )" + kLight)),
+              "scene.json: materials.glass.iorr: unknown key");
+    EXPECT_EQ(messageOf(withBody(R"("light": [], )" + kLight)), "scene.json: light: unknown key");
+}
+
+TEST(SceneFile, UnknownMaterial) {
+    EXPECT_EQ(messageOf(withBody(R"("objects": [{"shape": "sphere", "center": [0,0,0], "radius": 1, "material": "steel"}])")),
+              "scene.json: objects[0].material: unknown material 'steel'");
+}
+
+TEST(SceneFile, UnknownMaterialType) {
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"m": {"type": "velvet"}}, )" + kLight)),
+              "scene.json: materials.m.type: unknown material type 'velvet' (expected diffuse, mirror, "
+              "dielectric, coated, glossy, emitter or absorber)");
+}
+
+TEST(SceneFile, NaNAndInfiniteCoordinates) {
+    // JSON has no NaN literal: the parser reports where the file stops being JSON.
+    const std::string nan = messageOf(withBody(
+        R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [NaN, 0, 0], "radius": 1, "material": "w"}])"));
+    EXPECT_EQ(nan.rfind("scene.json: invalid JSON: parse error at line 1, column ", 0), 0u) << nan;
+    // An overflowing number parses as infinity, which is refused by key path.
+    EXPECT_EQ(messageOf(withBody(
+                  R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [1e999, 0, 0], "radius": 1, "material": "w"}])")),
+              "scene.json: objects[0].center: must be finite");
+}
+
+TEST(SceneFile, NegativeLuminanceAndOutOfRangeValues) {
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"screen": {"type": "emitter", "luminance": [100, -1, 100]}}, )" + kLight)),
+              "scene.json: materials.screen.luminance: must not be negative");
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"w": {"type": "diffuse", "reflectance": 1.2}}, )" + kLight)),
+              "scene.json: materials.w.reflectance: must be <= 1");
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"glass": {"type": "dielectric", "ior": 0.9}}, )" + kLight)),
+              "scene.json: materials.glass.ior: must be > 1");
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"c": {"type": "coated", "reflectance": 0.5, "transmittance": 0.6}}, )" + kLight)),
+              "scene.json: materials.c: reflectance + transmittance must not exceed 1");
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"w": {"type": "diffuse", "reflectance": "white"}}, )" + kLight)),
+              "scene.json: materials.w.reflectance: must be a number or an array [r, g, b]");
+    EXPECT_EQ(messageOf(withBody(R"("lights": [{"type": "point", "position": [0, 0, 3], "intensity": -5}])")),
+              "scene.json: lights[0].intensity: must not be negative");
+}
+
+TEST(SceneFile, ZeroSizeImages) {
+    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "width": 0}, )" + kLight + "}"),
+              "scene.json: camera.width: must be a positive integer");
+    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "height": -4}, )" + kLight + "}"),
+              "scene.json: camera.height: must be a positive integer");
+    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,-3,1]}, )" + kLight + "}"),
+              "scene.json: camera.look_at: must differ from position");
+}
+
+TEST(SceneFile, EmptySceneAndMissingCamera) {
+    EXPECT_EQ(messageOf("{" + kCamera + "}"), "scene.json: scene is empty: no objects and no lights");
+    EXPECT_EQ(messageOf(R"({"objects": []})"), "scene.json: missing required key 'camera'");
+    EXPECT_EQ(messageOf("[]"), "scene.json: must be an object, got array");
+}
+
+TEST(SceneFile, MissingFiles) {
+    const io::MeshLoader loader = [](const std::string&) -> MeshD { throw InputError("unreachable"); };
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"mesh": "room.obj", "material": "w"}])"),
+                        loader),
+              "scene.json: objects[0].mesh: file not found: /scenes/room.obj");
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"s": {"type": "emitter", "luminance": 100, "texture": "symbols.png"}}, )" + kLight)),
+              "scene.json: materials.s.texture: /scenes/symbols.png: file not found");
+    EXPECT_EQ(messageOf(withBody(R"("lights": [{"type": "envmap", "file": "sky.exr"}])")),
+              "scene.json: lights[0].file: /scenes/sky.exr: file not found");
+}
+
+TEST(SceneFile, ShapeAndObjectErrors) {
+    const std::string w = R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, )";
+    EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"shape": "torus", "material": "w"}])")),
+              "scene.json: objects[0].shape: unknown shape 'torus' (expected sphere, rectangle, quad, box or disk)");
+    EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"shape": "sphere", "center": [0,0,0], "radius": 0, "material": "w"}])")),
+              "scene.json: objects[0].radius: must be > 0");
+    EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"material": "w"}])")),
+              "scene.json: objects[0]: needs exactly one of 'mesh' (a file) or 'shape'");
+    EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"shape": "sphere", "center": [0,0], "radius": 1, "material": "w"}])")),
+              "scene.json: objects[0].center: must be an array of 3 numbers");
+}
+
+TEST(SceneFile, RenderBlockAndEnvironment) {
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"method": "magic"})")),
+              "scene.json: render.method: unknown method 'magic' (expected auto or pt)");
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"time": -1})")), "scene.json: render.time: must be >= 0 seconds");
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"spp": 1.5})")),
+              "scene.json: render.spp: must be an integer, got number");
+}
+
+TEST(SceneFile, TheCommittedScenesParse) {
+    for (const char* name : {"cornell.json"}) {
+        const std::string path = std::string(IMPHOTON_DATA_DIR) + "/scenes/" + name;
+        EXPECT_NO_THROW(io::loadSceneFile(path, {})) << path;
+    }
+}
+
+TEST(SceneFile, UnreadableFile) {
+    try {
+        io::loadSceneFile("/nonexistent/scene.json", {});
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "/nonexistent/scene.json: cannot open the scene file");
+    }
+}

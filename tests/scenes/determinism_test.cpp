@@ -1,0 +1,141 @@
+// Same seed, same image — whatever the number of threads.
+#include <gtest/gtest.h>
+
+#include "imphoton/core/error.h"
+#include "imphoton/render/renderer.h"
+#include "support/scenes.h"
+
+using namespace imphoton;
+using namespace imphoton::test;
+
+namespace {
+SceneDescription box() {
+    SceneDescription d;
+    d.camera.position = {0.5, -1.2, 0.5};
+    d.camera.lookAt = {0.5, 0.5, 0.5};
+    d.camera.width = 20;
+    d.camera.height = 16;
+    d.materials = {Material::diffuse(Rgb(0.7f, 0.6f, 0.5f)), Material::emitter(Rgb(50.f)),
+                   Material::glossy(Rgb(0.9f), 0.3f), Material::dielectric(1.5f)};
+    d.objects = {rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, "floor"),
+                 rectangle({0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 2, "back"),
+                 rectangle({0.3, 0.3, 0.99}, {0, 0.4, 0}, {0.4, 0, 0}, 1, "lamp"),
+                 sphere({0.5, 0.5, 0.25}, 0.2, 3, "ball")};
+    return d;
+}
+RenderResult run(const Scene& s, int threads, uint64_t seed) {
+    RenderSettings st;
+    st.method = "pt";
+    st.phases = 3;
+    st.samplesPerPhase = 2;
+    st.threads = threads;
+    st.seed = seed;
+    return render(s, st);
+}
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalImages) {
+    auto scene = Scene::build(box());
+    const RenderResult a = run(*scene, 1, 5), b = run(*scene, 2, 5), c = run(*scene, 2, 6);
+    size_t differ = 0;
+    for (size_t i = 0; i < 20 * 16; ++i) {
+        const Rgb x = a.film.mean(i), y = b.film.mean(i);
+        EXPECT_EQ(x.r, y.r);
+        EXPECT_EQ(x.g, y.g);
+        EXPECT_EQ(x.b, y.b);
+        EXPECT_EQ(a.film.stdErrY(i), b.film.stdErrY(i));
+        if (a.film.meanY(i) != c.film.meanY(i)) ++differ;
+    }
+    // A different seed is a different estimate.
+    EXPECT_GT(differ, 300u);
+    EXPECT_EQ(a.phases.back().stats.rays, b.phases.back().stats.rays);
+}
+
+TEST(Renderer, StopsOnPhasesSppAndTargetError) {
+    auto scene = Scene::build(box());
+    RenderSettings s;
+    s.method = "pt";
+    s.spp = 10;
+    s.samplesPerPhase = 4;
+    RenderResult r = render(*scene, s);
+    EXPECT_EQ(r.phases.size(), 3u);
+    EXPECT_EQ(r.stopReason, "samples per pixel reached");
+    s.spp = 0;
+    s.targetError = 0.2;
+    s.minPhases = 4;
+    r = render(*scene, s);
+    EXPECT_LE(r.phases.back().estimatedError, 0.2);
+    EXPECT_GE(r.phases.size(), 4u);
+    EXPECT_EQ(r.stopReason, "target error reached");
+    // The error estimate falls as phases accumulate (roughly as 1/sqrt(P)).
+    EXPECT_LT(r.phases.back().estimatedError, r.phases[1].estimatedError);
+}
+
+TEST(Renderer, InterruptStopsAfterThePhase) {
+    auto scene = Scene::build(box());
+    RenderSettings s;
+    s.method = "pt";
+    s.phases = 100;
+    InterruptFlags flags;
+    const RenderResult r = render(*scene, s, &flags, [&](const RenderResult& rr, const RenderSettings&) {
+        if (rr.phases.size() == 2) flags.stop = true;
+    });
+    EXPECT_EQ(r.phases.size(), 2u);
+    EXPECT_EQ(r.film.phases(), 2);
+    EXPECT_EQ(r.stopReason, "interrupted");
+}
+
+TEST(Renderer, UnknownMethodIsAnError) {
+    auto scene = Scene::build(box());
+    RenderSettings s;
+    s.method = "magic";
+    try {
+        render(*scene, s);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "render.method: unknown method 'magic' (expected auto or pt)");
+    }
+}
+
+TEST(SceneBuild, DegenerateTrianglesAreDroppedWithACount) {
+    SceneDescription d = box();
+    ObjectDesc o;
+    o.name = "scene.json: objects[4] (bad.obj)";
+    o.mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
+    o.mesh.triangles = {{0, 1, 2}, {0, 1, 3}, {2, 2, 1}};  // two of zero area
+    d.objects.push_back(o);
+    SceneBuildReport rep;
+    auto scene = Scene::build(d, &rep);
+    EXPECT_EQ(rep.degenerateTrianglesDropped, 2u);
+    ASSERT_EQ(rep.warnings.size(), 1u);
+    EXPECT_EQ(rep.warnings[0], "scene.json: objects[4] (bad.obj): dropped 2 degenerate triangle(s) (zero area)");
+}
+
+TEST(SceneBuild, NonFiniteVertexIsAnErrorNamingTheObject) {
+    SceneDescription d = box();
+    ObjectDesc o;
+    o.name = "scene.json: objects[4]";
+    o.mesh.positions = {{0, 0, 0}, {1, std::nan(""), 0}, {0, 1, 0}};
+    o.mesh.triangles = {{0, 1, 2}};
+    d.objects.push_back(o);
+    try {
+        Scene::build(d);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "scene.json: objects[4]: vertex 1 is not finite (NaN or Inf)");
+    }
+}
+
+TEST(SceneBuild, NoLightRendersBlackWithoutNaN) {
+    SceneDescription d = box();
+    d.objects.erase(d.objects.begin() + 2);  // the lamp
+    SceneBuildReport rep;
+    auto scene = Scene::build(d, &rep);
+    EXPECT_EQ(rep.warnings.back(), "the scene has no light: the image will be black");
+    RenderSettings s;
+    s.method = "pt";
+    s.phases = 2;
+    const RenderResult r = render(*scene, s);
+    EXPECT_EQ(r.droppedSamples, 0u);
+    for (size_t i = 0; i < 20 * 16; ++i) EXPECT_EQ(r.film.meanY(i), 0.0);
+}

@@ -1,0 +1,44 @@
+// The film's per-pixel statistics over phases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "imphoton/render/film.h"
+
+using namespace imphoton;
+
+namespace {
+PhaseImage constant(int w, int h, float v) {
+    PhaseImage p{w, h, std::vector<Rgb>(static_cast<size_t>(w) * h, Rgb(v))};
+    return p;
+}
+}  // namespace
+
+TEST(Film, StandardErrorOfTheMeanOverPhases) {
+    Film f(2, 1, {});
+    const float values[] = {1, 2, 3, 4, 6};
+    for (float v : values) {
+        PhaseImage p = constant(2, 1, 5.f);
+        p.pixels[0] = Rgb(v);
+        f.addPhase(p);
+    }
+    // Sample mean 3.2, sample variance 3.7, SE = sqrt(3.7/5).
+    EXPECT_NEAR(f.meanY(0), 3.2, 1e-6);
+    EXPECT_NEAR(f.stdErrY(0), std::sqrt(3.7 / 5), 1e-6);
+    EXPECT_NEAR(f.stdErrY(1), 0.0, 1e-12);
+    EXPECT_NEAR(f.mean(0).luminance(), 3.2f, 1e-5f);
+}
+
+TEST(Film, ErrorIsUndefinedBeforeTwoPhasesAndIgnoresDarkAndMaskedPixels) {
+    Film f(3, 1, {1, 1, 0});
+    PhaseImage a = constant(3, 1, 0.f), b = constant(3, 1, 0.f);
+    a.pixels[0] = Rgb(1.f), b.pixels[0] = Rgb(3.f);
+    a.pixels[2] = Rgb(100.f), b.pixels[2] = Rgb(0.f);  // masked: outside a fisheye circle
+    f.addPhase(a);
+    EXPECT_TRUE(std::isinf(f.relativeError()));
+    f.addPhase(b);
+    // Only pixel 0 carries light: mean 2, SE 1, relative error 0.5.
+    EXPECT_NEAR(f.relativeError(), 0.5, 1e-9);
+    EXPECT_NEAR(f.fractionAbove(0.4), 1.0, 1e-12);
+    EXPECT_NEAR(f.fractionAbove(0.6), 0.0, 1e-12);
+}

@@ -1,0 +1,123 @@
+// Lights: sampled estimates of illuminance against closed forms and numerical integration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "imphoton/core/rng.h"
+#include "imphoton/lights/light.h"
+
+using namespace imphoton;
+
+namespace {
+// Monte Carlo illuminance E = E[L max(0, n.wi) / pdf] on a receiver with normal n at p.
+template <class L>
+double illuminance(const L& light, Vec3 p, Vec3 n, int samples, uint64_t seed = 1) {
+    Pcg32 r(seed, 11);
+    double s = 0;
+    for (int i = 0; i < samples; ++i) {
+        auto ls = light.sampleLi(p, {r.uniform(), r.uniform()});
+        if (!ls || ls->pdf <= 0) continue;
+        s += double{ls->L.luminance()} * std::max(0.f, dot(n, ls->wi)) / ls->pdf;
+    }
+    return s / samples;
+}
+}  // namespace
+
+TEST(Sun, NormalIlluminanceAndDiskLuminance) {
+    const SunLight sun = SunLight::make(normalize(Vec3(0.3f, 0.2f, 0.9f)), Rgb(100000.f), 0.533);
+    // E_n = L pi sin^2(a) for a uniform disk: 100 klx gives ~1.45e9 cd/m².
+    const double a = 0.5 * 0.533 * std::numbers::pi / 180;
+    EXPECT_NEAR(sun.radiance.luminance(), 100000 / (std::numbers::pi * std::sin(a) * std::sin(a)), 1e3);
+    EXPECT_NEAR(illuminance(sun, {}, sun.direction, 20000), 100000.0, 10.0);
+    // On a horizontal plane: E_n cos(zenith).
+    EXPECT_NEAR(illuminance(sun, {}, {0, 0, 1}, 20000), 100000.0 * sun.direction.z, 20.0);
+    // Sampled directions lie in the disk and the pdf is consistent.
+    Pcg32 r(2, 2);
+    for (int i = 0; i < 1000; ++i) {
+        auto ls = sun.sampleLi({}, {r.uniform(), r.uniform()});
+        ASSERT_TRUE(ls);
+        EXPECT_TRUE(sun.inDisk(ls->wi));
+        EXPECT_FLOAT_EQ(sun.pdfLi(ls->wi), ls->pdf);
+    }
+    EXPECT_FALSE(sun.inDisk(normalize(Vec3(0, 0, 1))));
+}
+
+TEST(UniformSky, HorizontalAndVerticalIlluminance) {
+    UniformSkyLight sky{Rgb(5000.f)};
+    // Horizontal: E = pi L exactly (every cosine-weighted sample carries pi L).
+    EXPECT_NEAR(illuminance(sky, {}, {0, 0, 1}, 1000), std::numbers::pi * 5000, 1e-2);
+    // Vertical: half the hemisphere is sky, E = pi L / 2.
+    EXPECT_NEAR(illuminance(sky, {}, {1, 0, 0}, 400000), std::numbers::pi * 5000 / 2, 0.01 * 7854);
+}
+
+TEST(EnvMap, PdfIntegratesToOneAndImportanceSamplingIsUnbiased) {
+    auto img = std::make_shared<ImageRgb>();
+    img->width = 64;
+    img->height = 32;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < img->width; ++x) {
+            float v = 10.f + 5.f * static_cast<float>(x) / 64.f;
+            if (x == 10 && y == 8) v = 1e5f;  // a small bright spot: the case importance sampling is for
+            img->pixels.push_back(Rgb(v, 0.5f * v, 0.25f * v));
+        }
+    EnvMapLight env(img, 2.f);
+    // Reference: horizontal illuminance by quadrature over the pixels.
+    double eRef = 0, pdfIntegral = 0;
+    const int sub = 8;
+    for (int y = 0; y < img->height * sub; ++y)
+        for (int x = 0; x < img->width * sub; ++x) {
+            const Vec2 uv{(x + 0.5f) / (img->width * sub), (y + 0.5f) / (img->height * sub)};
+            const Vec3 w = EnvMapLight::directionOf(uv);
+            const double dOmega = 2 * std::numbers::pi * std::numbers::pi * std::sin(std::numbers::pi * uv.y) /
+                                  (double(img->width) * sub * img->height * sub);
+            eRef += double{env.Le(w).luminance()} * std::max(0.f, w.z) * dOmega;
+            pdfIntegral += double{env.pdfLi(w)} * dOmega;
+        }
+    EXPECT_NEAR(pdfIntegral, 1.0, 2e-3);
+    EXPECT_NEAR(illuminance(env, {}, {0, 0, 1}, 200000), eRef, 0.01 * eRef);
+    Pcg32 r(3, 3);
+    for (int i = 0; i < 500; ++i) {
+        auto ls = env.sampleLi({}, {r.uniform(), r.uniform()});
+        ASSERT_TRUE(ls);
+        EXPECT_NEAR(env.pdfLi(ls->wi), ls->pdf, 2e-3f * ls->pdf);
+    }
+}
+
+TEST(AreaLight, RectangleIlluminanceMatchesConfigurationFactor) {
+    // A Lambertian rectangle a x b at height h, receiver below one corner, facing up:
+    // E = pi L F with F = 1/(2 pi) [A/sqrt(1+A²) atan(B/sqrt(1+A²)) + B/sqrt(1+B²) atan(A/sqrt(1+B²))].
+    const double a = 0.6, b = 0.4, h = 0.5, L = 1000;
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 0.5f}, {0, 0.4f, 0.5f}, {0.6f, 0.4f, 0.5f}, {0.6f, 0, 0.5f}};  // normal -z
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+    Material m = Material::emitter(Rgb(static_cast<float>(L)));
+    AreaLight light(&mesh, &m);
+    const double A = a / h, B = b / h;
+    const double F = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+                      B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+                     (2 * std::numbers::pi);
+    const double eRef = std::numbers::pi * L * F;
+    EXPECT_NEAR(illuminance(light, {0, 0, 0}, {0, 0, 1}, 400000), eRef, 0.005 * eRef);
+    EXPECT_NEAR(light.power(), std::numbers::pi * a * b * L, 1e-3);
+    // Nothing is emitted backward: a receiver above the rectangle gets no light.
+    EXPECT_EQ(illuminance(light, {0.3f, 0.2f, 1.f}, {0, 0, -1}, 1000), 0.0);
+}
+
+TEST(PointLight, InverseSquareLaw) {
+    PointLight p{{0, 0, 2}, Rgb(100.f)};
+    auto ls = p.sampleLi({0, 0, 0}, {});
+    ASSERT_TRUE(ls);
+    EXPECT_FLOAT_EQ(ls->L.luminance(), 25.f);
+    EXPECT_TRUE(ls->delta);
+    EXPECT_NEAR(p.power(), 4 * std::numbers::pi * 100, 1e-3);
+}
+
+TEST(SpotLight, FullInsideInnerConeAndDarkOutside) {
+    SpotLight s{{0, 0, 1}, {0, 0, -1}, Rgb(50.f), std::cos(degToRad(20.f)), std::cos(degToRad(30.f))};
+    EXPECT_FLOAT_EQ(s.sampleLi({0, 0, 0}, {})->L.luminance(), 50.f);
+    EXPECT_FALSE(s.sampleLi({5, 0, 0}, {}).has_value());
+    const float mid = s.sampleLi({std::tan(degToRad(25.f)), 0, 0}, {})->L.luminance();
+    EXPECT_GT(mid, 0.f);
+    EXPECT_LT(mid, 50.f);
+}

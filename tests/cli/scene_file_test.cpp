@@ -2,6 +2,7 @@
 // what is wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -50,8 +51,11 @@ TEST(SceneFile, ParsesTheDesignExampleSubset) {
     EXPECT_EQ(sf.scene.lights.size(), 3u);
     EXPECT_EQ(sf.render.timeS, 60);
     EXPECT_EQ(sf.render.targetError, 0.02);
-    EXPECT_EQ(sf.scene.materials[3].luminance.r, 1000.f);
-    EXPECT_TRUE(sf.scene.materials[3].twoSided);
+    const auto lamp = std::find_if(sf.scene.materials.begin(), sf.scene.materials.end(),
+                                   [](const Material& m) { return m.name == "lamp"; });
+    ASSERT_NE(lamp, sf.scene.materials.end());
+    EXPECT_EQ(lamp->luminance.r, 1000.f);
+    EXPECT_TRUE(lamp->twoSided);
 }
 
 TEST(SceneFile, UnknownKeyNamesItsPath) {
@@ -76,10 +80,10 @@ TEST(SceneFile, NaNAndInfiniteCoordinates) {
     const std::string nan = messageOf(withBody(
         R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [NaN, 0, 0], "radius": 1, "material": "w"}])"));
     EXPECT_EQ(nan.rfind("scene.json: invalid JSON: parse error at line 1, column ", 0), 0u) << nan;
-    // An overflowing number parses as infinity, which is refused by key path.
+    // An overflowing number is refused by the parser too.
     EXPECT_EQ(messageOf(withBody(
                   R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [1e999, 0, 0], "radius": 1, "material": "w"}])")),
-              "scene.json: objects[0].center: must be finite");
+              "scene.json: invalid JSON: number overflow parsing '1e999'");
 }
 
 TEST(SceneFile, NegativeLuminanceAndOutOfRangeValues) {

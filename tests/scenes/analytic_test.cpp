@@ -157,14 +157,16 @@ TEST(AnalyticScene, GlassBeadInAUniformEnvironmentIsInvisible) {
     // A lossless dielectric in a uniform radiance field changes nothing: every path through
     // the 1 mm bead ends on L (sky above, an emitting 10 km ground below). Checks refraction,
     // total internal reflection, the radiance scaling by eta², and the offsets at the mm scale.
+    // The bead floats 0.6 mm above the ground, so that the gap between the ground's edge
+    // 5 km away and the sky's horizon is 1e-7 rad: no ray can slip through it.
     SceneDescription d;
-    d.camera.position = {0.003, 0.0005, 1.001};
-    d.camera.lookAt = {0, 0, 1.0};
+    d.camera.position = {0.003, 0.0005, 0.0012};
+    d.camera.lookAt = {0, 0, 0.0011};
     d.camera.up = {0, 0, 1};
     d.camera.fovDeg = 25;
     d.camera.width = d.camera.height = 16;
     d.materials = {Material::dielectric(1.52f), Material::emitter(Rgb(250.f))};
-    d.objects = {sphere({0, 0, 1.0}, 0.0005, 0, "bead"),
+    d.objects = {sphere({0, 0, 0.0011}, 0.0005, 0, "bead"),
                  rectangle({-5000, -5000, 0}, {10000, 0, 0}, {0, 10000, 0}, 1, "ground")};
     d.lights = {uniformSky(250.f)};
     auto scene = Scene::build(d);

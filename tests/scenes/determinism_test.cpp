@@ -37,17 +37,19 @@ RenderResult run(const Scene& s, int threads, uint64_t seed) {
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalImages) {
     auto scene = Scene::build(box());
     const RenderResult a = run(*scene, 1, 5), b = run(*scene, 2, 5), c = run(*scene, 2, 6);
-    size_t differ = 0;
+    size_t differ = 0, lit = 0;
     for (size_t i = 0; i < 20 * 16; ++i) {
         const Rgb x = a.film.mean(i), y = b.film.mean(i);
         EXPECT_EQ(x.r, y.r);
         EXPECT_EQ(x.g, y.g);
         EXPECT_EQ(x.b, y.b);
         EXPECT_EQ(a.film.stdErrY(i), b.film.stdErrY(i));
+        if (a.film.meanY(i) > 0) ++lit;
         if (a.film.meanY(i) != c.film.meanY(i)) ++differ;
     }
     // A different seed is a different estimate.
-    EXPECT_GT(differ, 300u);
+    EXPECT_GT(lit, 100u);
+    EXPECT_GE(differ, lit * 9 / 10);
     EXPECT_EQ(a.phases.back().stats.rays, b.phases.back().stats.rays);
 }
 

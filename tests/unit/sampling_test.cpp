@@ -105,10 +105,26 @@ TEST(Warps, PdfsIntegrateToOne) {
     EXPECT_NEAR(integrateOverSphere([](Vec3 w) { return double{cosineHemispherePdf(w.z)}; }), 1.0, 1e-3);
     EXPECT_NEAR(integrateOverSphere([](Vec3 w) { return w.z > 0 ? double{uniformHemispherePdf()} : 0.0; }), 1.0,
                 1e-3);
-    const float omc = 1.f - std::cos(0.3f);
-    EXPECT_NEAR(integrateOverSphere([&](Vec3 w) { return w.z >= 1 - omc ? double{uniformConePdf(omc)} : 0.0; },
-                                    1000),
-                1.0, 5e-3);
+}
+
+TEST(Warps, UniformConeCoversItsSolidAngleUniformly) {
+    // Uniform in solid angle within the cone means cos(theta) uniform on [1 - omc, 1]:
+    // mean 1 - omc/2, variance omc²/12. Also pdf * solid angle = 1.
+    for (float halfAngle : {0.3f, 0.00465f}) {  // a wide cone and the sun's disk
+        const float omc = 2.f * std::sin(0.5f * halfAngle) * std::sin(0.5f * halfAngle);
+        EXPECT_NEAR(uniformConePdf(omc) * 2 * std::numbers::pi * omc, 1.0, 1e-6);
+        Pcg32 r(7, 7);
+        double s = 0, s2 = 0;
+        const int n = 100000;
+        for (int i = 0; i < n; ++i) {
+            const Vec3 w = sampleUniformCone({r.uniform(), r.uniform()}, omc);
+            const double oneMinusCos = 1.0 - w.z;
+            ASSERT_LE(oneMinusCos, omc * 1.0001 + 1e-7);
+            s += oneMinusCos, s2 += oneMinusCos * oneMinusCos;
+        }
+        EXPECT_NEAR(s / n, omc / 2, 0.01 * omc + 2e-8);
+        EXPECT_NEAR(s2 / n, omc * omc / 3, 0.02 * omc * omc + 1e-14);
+    }
 }
 
 TEST(Warps, CosineHemisphereSamplesFitTheirPdf) {

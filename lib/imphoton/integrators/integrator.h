@@ -17,7 +17,7 @@ struct PhaseContext {
     uint64_t seed = 1;
     uint32_t phase = 0;
     int samplesPerPixel = 4;
-    int maxDepth = 1024;  ///< safety limit; Russian roulette ends paths long before it
+    int maxDepth = 16384;  ///< safety limit; Russian roulette ends paths long before it
     /// Polled between rows; when set the phase is abandoned and its result discarded.
     const std::atomic<bool>* abort = nullptr;
 };

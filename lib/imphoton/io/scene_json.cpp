@@ -368,10 +368,11 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // Drop nlohmann's "[json.exception.parse_error.101] " prefix; keep line and column.
         std::string what = e.what();
-        const auto p = what.find("parse error");
-        throw InputError(label + ": invalid JSON: " + (p != std::string::npos ? what.substr(p) : what));
+        const auto p = what.find("] ");
+        throw InputError(label + ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
     }
     SceneFile out;
     Ctx ctx{label, baseDir, &meshLoader, &out.warnings};

@@ -22,7 +22,7 @@ struct RenderSettings {
     int minPhases = 4;         ///< before trusting the error estimate for stopping
     uint64_t seed = 1;
     int threads = 0;           ///< 0 = all cores
-    int maxDepth = 1024;
+    int maxDepth = 16384;  ///< a safety net only: Russian roulette ends paths
 };
 
 struct PhaseRecord {

@@ -7,8 +7,10 @@
 
 int main(int argc, char** argv) {
     CLI::App app{
-        "imphoton — physically based lighting simulation: luminance images in cd/m² with a per-pixel\n"
-        "error estimate, by stochastic bidirectional ray tracing with caustic photon and imphoton maps.\n"
+        "imphoton — physically based lighting simulation: luminance images in cd/m² with a "
+        "per-pixel\n"
+        "error estimate, by stochastic bidirectional ray tracing with caustic photon and imphoton "
+        "maps.\n"
         "Run 'imphoton SUBCOMMAND --help' for the options of each subcommand."};
     app.require_subcommand(1);
     app.set_version_flag("--version", "imphoton 0.1.0");

@@ -17,7 +17,8 @@ std::string formatSeconds(double s) {
     if (s < 60)
         std::snprintf(buf, sizeof buf, "%.1f s", s);
     else
-        std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+        std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60),
+                      static_cast<int>(s) % 60);
     return buf;
 }
 
@@ -46,8 +47,9 @@ void Progress::update(const RenderResult& r, const RenderSettings& s) {
         std::snprintf(err, sizeof err, "%.3g %%", 100.0 * p.estimatedError);
     else
         std::snprintf(err, sizeof err, "--");
-    std::fprintf(stderr, "%s[%s] %3.0f%%  phase %d  %d spp  %s  error %s  ETA %s%s", m_tty ? "\r" : "",
-                 bar.c_str(), 100.0 * f, p.phase, p.samplesPerPixel, formatSeconds(p.timeS).c_str(), err,
+    std::fprintf(stderr, "%s[%s] %3.0f%%  phase %d  %d spp  %s  error %s  ETA %s%s",
+                 m_tty ? "\r" : "", bar.c_str(), 100.0 * f, p.phase, p.samplesPerPixel,
+                 formatSeconds(p.timeS).c_str(), err,
                  formatSeconds(estimateRemaining(r, s)).c_str(), m_tty ? "   " : "\n");
     std::fflush(stderr);
 }

@@ -8,12 +8,12 @@
 namespace imphoton::cli {
 
 class Progress {
-public:
+  public:
     explicit Progress(bool enabled);
     void update(const RenderResult& r, const RenderSettings& s);
     void finish();
 
-private:
+  private:
     bool m_enabled, m_tty;
     std::chrono::steady_clock::time_point m_lastPrint{};
     bool m_printed = false;

@@ -38,7 +38,9 @@ extern "C" void onSigint(int) {
     if (!g_interrupt) return;
     if (g_sigints == 1) {
         g_interrupt->stop = true;
-        const char msg[] = "\nimphoton: interrupt: finishing this phase, then writing (Ctrl-C again to stop now)\n";
+        const char msg[] =
+            "\nimphoton: interrupt: finishing this phase, then writing (Ctrl-C again to stop "
+            "now)\n";
         [[maybe_unused]] auto n = write(2, msg, sizeof msg - 1);
     } else if (g_sigints == 2) {
         g_interrupt->stop = true;
@@ -72,11 +74,11 @@ int run(const RenderOptions& o) {
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
     for (const auto& w : sf.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
-    for (const auto& w : report.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+    for (const auto& w : report.warnings)
+        std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
 
-    const std::string out = o.output.empty()
-                                ? std::filesystem::path(o.scene).stem().string() + ".exr"
-                                : o.output;
+    const std::string out =
+        o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".exr" : o.output;
     const std::string png = replaceExtension(out, ".png");
     const std::string log = o.log.empty() ? replaceExtension(out, ".log.json") : o.log;
     if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
@@ -86,15 +88,16 @@ int run(const RenderOptions& o) {
     g_interrupt = &flags;
     std::signal(SIGINT, onSigint);
     Progress progress(!o.quiet);
-    RenderResult r = render(*scene, s, &flags, [&](const RenderResult& rr, const RenderSettings& ss) {
-        progress.update(rr, ss);
-    });
+    RenderResult r =
+        render(*scene, s, &flags,
+               [&](const RenderResult& rr, const RenderSettings& ss) { progress.update(rr, ss); });
     progress.finish();
     std::signal(SIGINT, SIG_DFL);
     g_interrupt = nullptr;
 
     if (r.phases.empty()) {
-        std::fprintf(stderr, "imphoton: interrupted before the first phase completed; nothing written\n");
+        std::fprintf(stderr,
+                     "imphoton: interrupted before the first phase completed; nothing written\n");
         return 130;
     }
 
@@ -118,18 +121,19 @@ int run(const RenderOptions& o) {
     attrs.numbers["imphoton:dropped_samples"] = static_cast<double>(r.droppedSamples);
     io::writeFilmExr(out, r.film, attrs);
     io::writePreviewPng(png, r.film);
-    io::LogContext lc{o.scene, out, cam.width(), cam.height(), scene->triangleCount(), scene->lights().size()};
+    io::LogContext lc{
+        o.scene, out, cam.width(), cam.height(), scene->triangleCount(), scene->lights().size()};
     io::writeConvergenceLog(log, r, s, lc);
 
     const PhaseRecord& last = r.phases.back();
-    std::printf("rendered %s with %s: %d phases, %d spp, %.2f s, estimated error %.3g %% (%s)\n", o.scene.c_str(),
-                r.method.c_str(), last.phase, last.samplesPerPixel, r.totalTimeS, 100.0 * last.estimatedError,
-                r.stopReason.c_str());
+    std::printf("rendered %s with %s: %d phases, %d spp, %.2f s, estimated error %.3g %% (%s)\n",
+                o.scene.c_str(), r.method.c_str(), last.phase, last.samplesPerPixel, r.totalTimeS,
+                100.0 * last.estimatedError, r.stopReason.c_str());
     if (r.droppedSamples > 0)
         std::printf("warning: %llu samples were NaN/Inf/negative and dropped\n",
                     static_cast<unsigned long long>(r.droppedSamples));
-    std::printf("luminance image: %s\npreview:         %s\nconvergence log: %s\n", out.c_str(), png.c_str(),
-                log.c_str());
+    std::printf("luminance image: %s\npreview:         %s\nconvergence log: %s\n", out.c_str(),
+                png.c_str(), log.c_str());
     return flags.stop ? 130 : 0;
 }
 
@@ -140,30 +144,40 @@ Runner addRenderCommand(CLI::App& app) {
     CLI::App* c = app.add_subcommand(
         "render",
         "Render a scene file to a luminance image.\n"
-        "Writes OUT.exr (float channels R, G, B and Y in cd/m², Y.stderr = standard error of Y), a\n"
+        "Writes OUT.exr (float channels R, G, B and Y in cd/m², Y.stderr = standard error of Y), "
+        "a\n"
         "tone-mapped OUT.png beside it, and a JSON convergence log. Stops at the first of --time,\n"
         "--target-error, --spp and --phases (defaults from the scene's \"render\" block; with no\n"
         "limit at all, 16 phases). Ctrl-C finishes the running phase and writes; twice stops now.");
     c->add_option("scene", o->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
-    c->add_option("-o,--output", o->output, "Output EXR (default: SCENE-STEM.exr in the current folder)");
+    c->add_option("-o,--output", o->output,
+                  "Output EXR (default: SCENE-STEM.exr in the current folder)");
     c->add_option("--log", o->log, "Convergence log JSON (default: OUT.log.json)");
     c->add_option("--method", o->method, "Integrator: auto (default) or pt (path tracer)")
         ->check(CLI::IsMember({"auto", "pt"}));
     c->add_option("--time", o->timeS, "Wall-time budget in seconds (no new phase starts past it)")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--target-error", o->targetError,
-                  "Stop when the image's relative standard error (RMS over lit pixels) falls to this, "
-                  "e.g. 0.01 for 1 %")
+    c->add_option(
+         "--target-error", o->targetError,
+         "Stop when the image's relative standard error (RMS over lit pixels) falls to this, "
+         "e.g. 0.01 for 1 %")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--spp", o->spp, "Stop after this many samples per pixel in total")->check(CLI::NonNegativeNumber);
-    c->add_option("--phases", o->phases, "Stop after this many phases")->check(CLI::NonNegativeNumber);
-    c->add_option("--samples-per-phase", o->samplesPerPhase, "Samples per pixel in each phase (default 4)")
+    c->add_option("--spp", o->spp, "Stop after this many samples per pixel in total")
+        ->check(CLI::NonNegativeNumber);
+    c->add_option("--phases", o->phases, "Stop after this many phases")
+        ->check(CLI::NonNegativeNumber);
+    c->add_option("--samples-per-phase", o->samplesPerPhase,
+                  "Samples per pixel in each phase (default 4)")
         ->check(CLI::PositiveNumber);
-    c->add_option("--seed", o->seed, "Random seed (same seed, same image, whatever the thread count)")
+    c->add_option("--seed", o->seed,
+                  "Random seed (same seed, same image, whatever the thread count)")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
-    c->add_option("--width", o->width, "Image width in pixels (overrides the scene)")->check(CLI::PositiveNumber);
-    c->add_option("--height", o->height, "Image height in pixels (overrides the scene)")->check(CLI::PositiveNumber);
+    c->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+        ->check(CLI::PositiveNumber);
+    c->add_option("--width", o->width, "Image width in pixels (overrides the scene)")
+        ->check(CLI::PositiveNumber);
+    c->add_option("--height", o->height, "Image height in pixels (overrides the scene)")
+        ->check(CLI::PositiveNumber);
     c->add_flag("-q,--quiet", o->quiet, "No progress line");
     return [o] { return run(*o); };
 }

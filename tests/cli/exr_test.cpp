@@ -18,7 +18,8 @@ TEST(Exr, FilmRoundTripKeepsLuminanceErrorAndHeader) {
     io::ExrAttributes a;
     a.strings["imphoton:units"] = "cd/m^2";
     a.numbers["imphoton:fov_deg"] = 180;
-    const std::string path = (std::filesystem::temp_directory_path() / "imphoton_exr_test.exr").string();
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "imphoton_exr_test.exr").string();
     io::writeFilmExr(path, f, a);
     const io::ExrLuminance e = io::readExrLuminance(path);
     ASSERT_EQ(e.width, 3);
@@ -40,7 +41,8 @@ TEST(Exr, NotAnExrGivesAClearError) {
         io::readExrLuminance(path);
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()).rfind(path + ": not a readable OpenEXR file", 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind(path + ": not a readable OpenEXR file", 0), 0u)
+            << e.what();
     }
     std::filesystem::remove(path);
 }

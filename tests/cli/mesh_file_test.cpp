@@ -14,8 +14,9 @@ namespace fs = std::filesystem;
 TEST(MeshFile, ObjQuadsAreTriangulated) {
     const fs::path dir = fs::temp_directory_path() / "imphoton_mesh_test";
     fs::create_directories(dir);
-    std::ofstream(dir / "quad.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-                                       "f 1/1 2/2 3/3 4/4\n";
+    std::ofstream(dir / "quad.obj")
+        << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+           "f 1/1 2/2 3/3 4/4\n";
     const MeshD m = vtkio::readMesh((dir / "quad.obj").string());
     EXPECT_EQ(m.triangles.size(), 2u);
     EXPECT_EQ(m.positions.size(), 4u);
@@ -40,8 +41,9 @@ TEST(MeshFile, UnsupportedFormatAndGarbage) {
         vtkio::readMesh((dir / "x.dwg").string());
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), (dir / "x.dwg").string() +
-                                             ": unsupported mesh format '.dwg' (expected .obj, .stl, .ply or .vtp)");
+        EXPECT_EQ(std::string(e.what()),
+                  (dir / "x.dwg").string() +
+                      ": unsupported mesh format '.dwg' (expected .obj, .stl, .ply or .vtp)");
     }
     std::ofstream(dir / "bad.stl") << "this is not an stl file";
     EXPECT_THROW(vtkio::readMesh((dir / "bad.stl").string()), InputError);

@@ -24,9 +24,12 @@ std::string messageOf(const std::string& text, const io::MeshLoader& loader = {}
     return "(no error)";
 }
 
-std::string withBody(const std::string& body) { return "{" + kCamera + ", " + body + "}"; }
+std::string withBody(const std::string& body) {
+    return "{" + kCamera + ", " + body + "}";
+}
 
-const std::string kLight = R"("lights": [{"type": "point", "position": [0, 0, 3], "intensity": 100}])";
+const std::string kLight =
+    R"("lights": [{"type": "point", "position": [0, 0, 3], "intensity": 100}])";
 
 }  // namespace
 
@@ -59,20 +62,24 @@ TEST(SceneFile, ParsesTheDesignExampleSubset) {
 }
 
 TEST(SceneFile, UnknownKeyNamesItsPath) {
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"glass": {"type": "dielectric", "iorr": 1.5}}, )" + kLight)),
+    EXPECT_EQ(messageOf(withBody(
+                  R"("materials": {"glass": {"type": "dielectric", "iorr": 1.5}}, )" + kLight)),
               "scene.json: materials.glass.iorr: unknown key");
     EXPECT_EQ(messageOf(withBody(R"("light": [], )" + kLight)), "scene.json: light: unknown key");
 }
 
 TEST(SceneFile, UnknownMaterial) {
-    EXPECT_EQ(messageOf(withBody(R"("objects": [{"shape": "sphere", "center": [0,0,0], "radius": 1, "material": "steel"}])")),
-              "scene.json: objects[0].material: unknown material 'steel'");
+    EXPECT_EQ(
+        messageOf(withBody(
+            R"("objects": [{"shape": "sphere", "center": [0,0,0], "radius": 1, "material": "steel"}])")),
+        "scene.json: objects[0].material: unknown material 'steel'");
 }
 
 TEST(SceneFile, UnknownMaterialType) {
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"m": {"type": "velvet"}}, )" + kLight)),
-              "scene.json: materials.m.type: unknown material type 'velvet' (expected diffuse, mirror, "
-              "dielectric, coated, glossy, emitter or absorber)");
+    EXPECT_EQ(
+        messageOf(withBody(R"("materials": {"m": {"type": "velvet"}}, )" + kLight)),
+        "scene.json: materials.m.type: unknown material type 'velvet' (expected diffuse, mirror, "
+        "dielectric, coated, glossy, emitter or absorber)");
 }
 
 TEST(SceneFile, NaNAndInfiniteCoordinates) {
@@ -81,48 +88,70 @@ TEST(SceneFile, NaNAndInfiniteCoordinates) {
         R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [NaN, 0, 0], "radius": 1, "material": "w"}])"));
     EXPECT_EQ(nan.rfind("scene.json: invalid JSON: parse error at line 1, column ", 0), 0u) << nan;
     // An overflowing number is refused by the parser too.
-    EXPECT_EQ(messageOf(withBody(
-                  R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [1e999, 0, 0], "radius": 1, "material": "w"}])")),
-              "scene.json: invalid JSON: number overflow parsing '1e999'");
+    EXPECT_EQ(
+        messageOf(withBody(
+            R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"shape": "sphere", "center": [1e999, 0, 0], "radius": 1, "material": "w"}])")),
+        "scene.json: invalid JSON: number overflow parsing '1e999'");
 }
 
 TEST(SceneFile, NegativeLuminanceAndOutOfRangeValues) {
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"screen": {"type": "emitter", "luminance": [100, -1, 100]}}, )" + kLight)),
+    EXPECT_EQ(messageOf(withBody(
+                  R"("materials": {"screen": {"type": "emitter", "luminance": [100, -1, 100]}}, )" +
+                  kLight)),
               "scene.json: materials.screen.luminance: must not be negative");
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"w": {"type": "diffuse", "reflectance": 1.2}}, )" + kLight)),
+    EXPECT_EQ(messageOf(withBody(
+                  R"("materials": {"w": {"type": "diffuse", "reflectance": 1.2}}, )" + kLight)),
               "scene.json: materials.w.reflectance: must be <= 1");
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"glass": {"type": "dielectric", "ior": 0.9}}, )" + kLight)),
+    EXPECT_EQ(messageOf(withBody(R"("materials": {"glass": {"type": "dielectric", "ior": 0.9}}, )" +
+                                 kLight)),
               "scene.json: materials.glass.ior: must be > 1");
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"c": {"type": "coated", "reflectance": 0.5, "transmittance": 0.6}}, )" + kLight)),
-              "scene.json: materials.c: reflectance + transmittance must not exceed 1");
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"w": {"type": "diffuse", "reflectance": "white"}}, )" + kLight)),
+    EXPECT_EQ(
+        messageOf(withBody(
+            R"("materials": {"c": {"type": "coated", "reflectance": 0.5, "transmittance": 0.6}}, )" +
+            kLight)),
+        "scene.json: materials.c: reflectance + transmittance must not exceed 1");
+    EXPECT_EQ(messageOf(withBody(
+                  R"("materials": {"w": {"type": "diffuse", "reflectance": "white"}}, )" + kLight)),
               "scene.json: materials.w.reflectance: must be a number or an array [r, g, b]");
-    EXPECT_EQ(messageOf(withBody(R"("lights": [{"type": "point", "position": [0, 0, 3], "intensity": -5}])")),
+    EXPECT_EQ(messageOf(withBody(
+                  R"("lights": [{"type": "point", "position": [0, 0, 3], "intensity": -5}])")),
               "scene.json: lights[0].intensity: must not be negative");
 }
 
 TEST(SceneFile, ZeroSizeImages) {
-    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "width": 0}, )" + kLight + "}"),
+    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "width": 0}, )" +
+                        kLight + "}"),
               "scene.json: camera.width: must be a positive integer");
-    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "height": -4}, )" + kLight + "}"),
+    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "height": -4}, )" +
+                        kLight + "}"),
               "scene.json: camera.height: must be a positive integer");
-    EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,-3,1]}, )" + kLight + "}"),
-              "scene.json: camera.look_at: must differ from position");
+    EXPECT_EQ(
+        messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,-3,1]}, )" + kLight + "}"),
+        "scene.json: camera.look_at: must differ from position");
 }
 
 TEST(SceneFile, EmptySceneAndMissingCamera) {
-    EXPECT_EQ(messageOf("{" + kCamera + "}"), "scene.json: scene is empty: no objects and no lights");
+    EXPECT_EQ(messageOf("{" + kCamera + "}"),
+              "scene.json: scene is empty: no objects and no lights");
     EXPECT_EQ(messageOf(R"({"objects": []})"), "scene.json: missing required key 'camera'");
     EXPECT_EQ(messageOf("[]"), "scene.json: must be an object, got array");
 }
 
 TEST(SceneFile, MissingFiles) {
-    const io::MeshLoader loader = [](const std::string&) -> MeshD { throw InputError("unreachable"); };
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"mesh": "room.obj", "material": "w"}])"),
-                        loader),
-              "scene.json: objects[0].mesh: file not found: /scenes/room.obj");
-    EXPECT_EQ(messageOf(withBody(R"("materials": {"s": {"type": "emitter", "luminance": 100, "texture": "symbols.png"}}, )" + kLight)),
-              "scene.json: materials.s.texture: /scenes/symbols.png: file not found");
+    const io::MeshLoader loader = [](const std::string&) -> MeshD {
+        throw InputError("unreachable");
+    };
+    EXPECT_EQ(
+        messageOf(
+            withBody(
+                R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, "objects": [{"mesh": "room.obj", "material": "w"}])"),
+            loader),
+        "scene.json: objects[0].mesh: file not found: /scenes/room.obj");
+    EXPECT_EQ(
+        messageOf(withBody(
+            R"("materials": {"s": {"type": "emitter", "luminance": 100, "texture": "symbols.png"}}, )" +
+            kLight)),
+        "scene.json: materials.s.texture: /scenes/symbols.png: file not found");
     EXPECT_EQ(messageOf(withBody(R"("lights": [{"type": "envmap", "file": "sky.exr"}])")),
               "scene.json: lights[0].file: /scenes/sky.exr: file not found");
 }
@@ -130,19 +159,27 @@ TEST(SceneFile, MissingFiles) {
 TEST(SceneFile, ShapeAndObjectErrors) {
     const std::string w = R"("materials": {"w": {"type": "diffuse", "reflectance": 0.5}}, )";
     EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"shape": "torus", "material": "w"}])")),
-              "scene.json: objects[0].shape: unknown shape 'torus' (expected sphere, rectangle, quad, box or disk)");
-    EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"shape": "sphere", "center": [0,0,0], "radius": 0, "material": "w"}])")),
-              "scene.json: objects[0].radius: must be > 0");
+              "scene.json: objects[0].shape: unknown shape 'torus' (expected sphere, rectangle, "
+              "quad, box or disk)");
+    EXPECT_EQ(
+        messageOf(withBody(
+            w +
+            R"("objects": [{"shape": "sphere", "center": [0,0,0], "radius": 0, "material": "w"}])")),
+        "scene.json: objects[0].radius: must be > 0");
     EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"material": "w"}])")),
               "scene.json: objects[0]: needs exactly one of 'mesh' (a file) or 'shape'");
-    EXPECT_EQ(messageOf(withBody(w + R"("objects": [{"shape": "sphere", "center": [0,0], "radius": 1, "material": "w"}])")),
-              "scene.json: objects[0].center: must be an array of 3 numbers");
+    EXPECT_EQ(
+        messageOf(withBody(
+            w +
+            R"("objects": [{"shape": "sphere", "center": [0,0], "radius": 1, "material": "w"}])")),
+        "scene.json: objects[0].center: must be an array of 3 numbers");
 }
 
 TEST(SceneFile, RenderBlockAndEnvironment) {
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"method": "magic"})")),
               "scene.json: render.method: unknown method 'magic' (expected auto or pt)");
-    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"time": -1})")), "scene.json: render.time: must be >= 0 seconds");
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"time": -1})")),
+              "scene.json: render.time: must be >= 0 seconds");
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"spp": 1.5})")),
               "scene.json: render.spp: must be an integer, got number");
 }

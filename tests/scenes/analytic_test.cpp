@@ -14,7 +14,8 @@ using namespace imphoton::test;
 
 namespace {
 
-void expectAgreement(const RegionEstimate& r, double exact, const std::string& what, double quadErr = 0) {
+void expectAgreement(const RegionEstimate& r, double exact, const std::string& what,
+                     double quadErr = 0) {
     ASSERT_GT(r.pixels, 0u) << what;
     const double diff = std::fabs(r.mean - exact);
     EXPECT_LE(diff, 3 * r.stdErr + quadErr + 1e-6 * exact)
@@ -59,7 +60,8 @@ TEST(AnalyticScene, PointSourceOverDiffusePlane) {
                 for (int b = 0; b < 8; ++b) {
                     const Ray ray = *cam.generateRay(x + (a + 0.5f) / 8, y + (b + 0.5f) / 8);
                     const double t = -(origin.z + ray.o.z) / ray.d.z;
-                    const double px = origin.x + ray.o.x + t * ray.d.x, py = origin.y + ray.o.y + t * ray.d.y;
+                    const double px = origin.x + ray.o.x + t * ray.d.x,
+                                 py = origin.y + ray.o.y + t * ray.d.y;
                     const double r2 = px * px + py * py + h * h;
                     s += rho * I * (h / std::sqrt(r2)) / (std::numbers::pi * r2);
                 }
@@ -143,10 +145,13 @@ TEST(AnalyticScene, TenKilometreGroundAndMillimetrePlate) {
         return std::fabs(px) < 0.0005 && std::fabs(py) < 0.0005;
     };
     auto corners = [&](int x, int y) {
-        return int(onPlate(x, y)) + int(onPlate(x + 1, y)) + int(onPlate(x, y + 1)) + int(onPlate(x + 1, y + 1));
+        return int(onPlate(x, y)) + int(onPlate(x + 1, y)) + int(onPlate(x, y + 1)) +
+               int(onPlate(x + 1, y + 1));
     };
-    const RegionEstimate plate = regionMean(r.film, [&](int x, int y) { return corners(x, y) == 4; });
-    const RegionEstimate ground = regionMean(r.film, [&](int x, int y) { return corners(x, y) == 0; });
+    const RegionEstimate plate =
+        regionMean(r.film, [&](int x, int y) { return corners(x, y) == 4; });
+    const RegionEstimate ground =
+        regionMean(r.film, [&](int x, int y) { return corners(x, y) == 0; });
     EXPECT_GT(plate.pixels, 50u);
     EXPECT_GT(ground.pixels, 50u);
     expectAgreement(plate, 800.0, "plate");

@@ -79,9 +79,10 @@ TEST(Renderer, InterruptStopsAfterThePhase) {
     s.method = "pt";
     s.phases = 100;
     InterruptFlags flags;
-    const RenderResult r = render(*scene, s, &flags, [&](const RenderResult& rr, const RenderSettings&) {
-        if (rr.phases.size() == 2) flags.stop = true;
-    });
+    const RenderResult r =
+        render(*scene, s, &flags, [&](const RenderResult& rr, const RenderSettings&) {
+            if (rr.phases.size() == 2) flags.stop = true;
+        });
     EXPECT_EQ(r.phases.size(), 2u);
     EXPECT_EQ(r.film.phases(), 2);
     EXPECT_EQ(r.stopReason, "interrupted");
@@ -110,7 +111,8 @@ TEST(SceneBuild, DegenerateTrianglesAreDroppedWithACount) {
     auto scene = Scene::build(d, &rep);
     EXPECT_EQ(rep.degenerateTrianglesDropped, 2u);
     ASSERT_EQ(rep.warnings.size(), 1u);
-    EXPECT_EQ(rep.warnings[0], "scene.json: objects[4] (bad.obj): dropped 2 degenerate triangle(s) (zero area)");
+    EXPECT_EQ(rep.warnings[0],
+              "scene.json: objects[4] (bad.obj): dropped 2 degenerate triangle(s) (zero area)");
 }
 
 TEST(SceneBuild, NonFiniteVertexIsAnErrorNamingTheObject) {

@@ -4,7 +4,8 @@
 
 namespace imphoton::test {
 
-inline ObjectDesc rectangle(Vec3d corner, Vec3d u, Vec3d v, uint32_t material, const char* name = "rect") {
+inline ObjectDesc rectangle(Vec3d corner, Vec3d u, Vec3d v, uint32_t material,
+                            const char* name = "rect") {
     ObjectDesc o;
     o.name = name;
     o.mesh = makeRectangle(corner, u, v);

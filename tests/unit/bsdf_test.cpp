@@ -15,8 +15,8 @@ namespace {
 
 Vec3 dirFromAngles(double thetaDeg, double phiDeg = 0) {
     const double t = thetaDeg * std::numbers::pi / 180, p = phiDeg * std::numbers::pi / 180;
-    return {static_cast<float>(std::sin(t) * std::cos(p)), static_cast<float>(std::sin(t) * std::sin(p)),
-            static_cast<float>(std::cos(t))};
+    return {static_cast<float>(std::sin(t) * std::cos(p)),
+            static_cast<float>(std::sin(t) * std::sin(p)), static_cast<float>(std::cos(t))};
 }
 
 // Born & Wolf, written out independently of the implementation.
@@ -100,7 +100,8 @@ TEST(Dielectric, RefractionObeysSnellAndConservesEnergyInImportanceMode) {
                 sumImportance += double{si->f.luminance()} * std::fabs(si->wi.z) / si->pdf;
                 sumRadiance += double{sr->f.luminance()} * std::fabs(sr->wi.z) / sr->pdf;
                 if (si->transmission) {
-                    const float sinO = std::sqrt(1 - wo.z * wo.z), sinI = std::sqrt(1 - si->wi.z * si->wi.z);
+                    const float sinO = std::sqrt(1 - wo.z * wo.z),
+                                sinI = std::sqrt(1 - si->wi.z * si->wi.z);
                     const float nO = inside ? eta : 1.f, nI = inside ? 1.f : eta;
                     EXPECT_NEAR(nO * sinO, nI * sinI, 2e-5f);
                     EXPECT_LT(wo.z * si->wi.z, 0.f);
@@ -137,7 +138,8 @@ TEST(Ggx, ConservesEnergyAndIsReciprocal) {
             double mc = 0;
             const int n = 200000;
             for (int i = 0; i < n; ++i) {
-                auto s = g.sample(dirFromAngles(deg, 10), 0, {rs.uniform(), rs.uniform()}, TransportMode::Radiance);
+                auto s = g.sample(dirFromAngles(deg, 10), 0, {rs.uniform(), rs.uniform()},
+                                  TransportMode::Radiance);
                 if (s) mc += double{s->f.luminance()} * s->wi.z / s->pdf;
             }
             mc /= n;
@@ -191,11 +193,12 @@ TEST(Ggx, SamplesFitTheirPdf) {
                     const double phi = 2 * std::numbers::pi * (ip + (b + 0.5) / sub) / nphi;
                     const double rr = std::sqrt(1 - z * z);
                     p += g.pdf(wo,
-                               Vec3(static_cast<float>(rr * std::cos(phi)), static_cast<float>(rr * std::sin(phi)),
-                                    static_cast<float>(z)),
+                               Vec3(static_cast<float>(rr * std::cos(phi)),
+                                    static_cast<float>(rr * std::sin(phi)), static_cast<float>(z)),
                                TransportMode::Radiance);
                 }
-            expected[iz * nphi + ip] = n * p * (2 * std::numbers::pi / (double(nz) * nphi)) / (sub * sub);
+            expected[iz * nphi + ip] =
+                n * p * (2 * std::numbers::pi / (double(nz) * nphi)) / (sub * sub);
         }
     double chi2 = 0;
     int dof = -1;

@@ -28,7 +28,8 @@ TEST(Sun, NormalIlluminanceAndDiskLuminance) {
     const SunLight sun = SunLight::make(normalize(Vec3(0.3f, 0.2f, 0.9f)), Rgb(100000.f), 0.533);
     // E_n = L pi sin^2(a) for a uniform disk: 100 klx gives ~1.45e9 cd/m².
     const double a = 0.5 * 0.533 * std::numbers::pi / 180;
-    EXPECT_NEAR(sun.radiance.luminance(), 100000 / (std::numbers::pi * std::sin(a) * std::sin(a)), 1e3);
+    EXPECT_NEAR(sun.radiance.luminance(), 100000 / (std::numbers::pi * std::sin(a) * std::sin(a)),
+                1e3);
     EXPECT_NEAR(illuminance(sun, {}, sun.direction, 20000), 100000.0, 10.0);
     // On a horizontal plane: E_n cos(zenith).
     EXPECT_NEAR(illuminance(sun, {}, {0, 0, 1}, 20000), 100000.0 * sun.direction.z, 20.0);
@@ -58,7 +59,8 @@ TEST(EnvMap, PdfIntegratesToOneAndImportanceSamplingIsUnbiased) {
     for (int y = 0; y < img->height; ++y)
         for (int x = 0; x < img->width; ++x) {
             float v = 10.f + 5.f * static_cast<float>(x) / 64.f;
-            if (x == 10 && y == 8) v = 1e5f;  // a small bright spot: the case importance sampling is for
+            if (x == 10 && y == 8)
+                v = 1e5f;  // a small bright spot: the case importance sampling is for
             img->pixels.push_back(Rgb(v, 0.5f * v, 0.25f * v));
         }
     EnvMapLight env(img, 2.f);
@@ -69,7 +71,8 @@ TEST(EnvMap, PdfIntegratesToOneAndImportanceSamplingIsUnbiased) {
         for (int x = 0; x < img->width * sub; ++x) {
             const Vec2 uv{(x + 0.5f) / (img->width * sub), (y + 0.5f) / (img->height * sub)};
             const Vec3 w = EnvMapLight::directionOf(uv);
-            const double dOmega = 2 * std::numbers::pi * std::numbers::pi * std::sin(std::numbers::pi * uv.y) /
+            const double dOmega = 2 * std::numbers::pi * std::numbers::pi *
+                                  std::sin(std::numbers::pi * uv.y) /
                                   (double(img->width) * sub * img->height * sub);
             eRef += double{env.Le(w).luminance()} * std::max(0.f, w.z) * dOmega;
             pdfIntegral += double{env.pdfLi(w)} * dOmega;
@@ -86,10 +89,12 @@ TEST(EnvMap, PdfIntegratesToOneAndImportanceSamplingIsUnbiased) {
 
 TEST(AreaLight, RectangleIlluminanceMatchesConfigurationFactor) {
     // A Lambertian rectangle a x b at height h, receiver below one corner, facing up:
-    // E = pi L F with F = 1/(2 pi) [A/sqrt(1+A²) atan(B/sqrt(1+A²)) + B/sqrt(1+B²) atan(A/sqrt(1+B²))].
+    // E = pi L F with F = 1/(2 pi) [A/sqrt(1+A²) atan(B/sqrt(1+A²)) + B/sqrt(1+B²)
+    // atan(A/sqrt(1+B²))].
     const double a = 0.6, b = 0.4, h = 0.5, L = 1000;
     TriangleMesh mesh;
-    mesh.positions = {{0, 0, 0.5f}, {0, 0.4f, 0.5f}, {0.6f, 0.4f, 0.5f}, {0.6f, 0, 0.5f}};  // normal -z
+    mesh.positions = {
+        {0, 0, 0.5f}, {0, 0.4f, 0.5f}, {0.6f, 0.4f, 0.5f}, {0.6f, 0, 0.5f}};  // normal -z
     mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
     Material m = Material::emitter(Rgb(static_cast<float>(L)));
     AreaLight light(&mesh, &m);
@@ -114,7 +119,8 @@ TEST(PointLight, InverseSquareLaw) {
 }
 
 TEST(SpotLight, FullInsideInnerConeAndDarkOutside) {
-    SpotLight s{{0, 0, 1}, {0, 0, -1}, Rgb(50.f), std::cos(degToRad(20.f)), std::cos(degToRad(30.f))};
+    SpotLight s{
+        {0, 0, 1}, {0, 0, -1}, Rgb(50.f), std::cos(degToRad(20.f)), std::cos(degToRad(30.f))};
     EXPECT_FLOAT_EQ(s.sampleLi({0, 0, 0}, {})->L.luminance(), 50.f);
     EXPECT_FALSE(s.sampleLi({5, 0, 0}, {}).has_value());
     const float mid = s.sampleLi({std::tan(degToRad(25.f)), 0, 0}, {})->L.luminance();

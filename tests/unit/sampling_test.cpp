@@ -95,16 +95,18 @@ double integrateOverSphere(Pdf pdf, int n = 400) {
         for (int j = 0; j < n; ++j) {
             const double z = -1 + 2 * (i + 0.5) / n, phi = 2 * std::numbers::pi * (j + 0.5) / n;
             const double r = std::sqrt(std::max(0.0, 1 - z * z));
-            s += pdf(Vec3(static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)),
-                          static_cast<float>(z)));
+            s += pdf(Vec3(static_cast<float>(r * std::cos(phi)),
+                          static_cast<float>(r * std::sin(phi)), static_cast<float>(z)));
         }
     return s * 4 * std::numbers::pi / (double(n) * n);
 }
 
 TEST(Warps, PdfsIntegrateToOne) {
-    EXPECT_NEAR(integrateOverSphere([](Vec3 w) { return double{cosineHemispherePdf(w.z)}; }), 1.0, 1e-3);
-    EXPECT_NEAR(integrateOverSphere([](Vec3 w) { return w.z > 0 ? double{uniformHemispherePdf()} : 0.0; }), 1.0,
+    EXPECT_NEAR(integrateOverSphere([](Vec3 w) { return double{cosineHemispherePdf(w.z)}; }), 1.0,
                 1e-3);
+    EXPECT_NEAR(
+        integrateOverSphere([](Vec3 w) { return w.z > 0 ? double{uniformHemispherePdf()} : 0.0; }),
+        1.0, 1e-3);
 }
 
 TEST(Warps, UniformConeCoversItsSolidAngleUniformly) {

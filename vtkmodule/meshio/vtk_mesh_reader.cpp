@@ -34,7 +34,8 @@ vtkSmartPointer<vtkPolyData> readWith(const std::string& path) {
 MeshD readMesh(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(path + ": file not found");
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     vtkSmartPointer<vtkPolyData> pd;
     if (ext == ".obj")
         pd = readWith<vtkOBJReader>(path);
@@ -45,7 +46,8 @@ MeshD readMesh(const std::string& path) {
     else if (ext == ".vtp")
         pd = readWith<vtkXMLPolyDataReader>(path);
     else
-        throw InputError(path + ": unsupported mesh format '" + ext + "' (expected .obj, .stl, .ply or .vtp)");
+        throw InputError(path + ": unsupported mesh format '" + ext +
+                         "' (expected .obj, .stl, .ply or .vtp)");
     if (!pd || pd->GetNumberOfPoints() == 0) throw InputError(path + ": no geometry could be read");
 
     // Polygons and strips become triangles; lines and vertices are not surfaces.
@@ -73,7 +75,8 @@ MeshD readMesh(const std::string& path) {
                                                  static_cast<float>(v[2])};
         }
     }
-    if (vtkDataArray* tc = t->GetPointData()->GetTCoords(); tc && tc->GetNumberOfComponents() >= 2) {
+    if (vtkDataArray* tc = t->GetPointData()->GetTCoords();
+        tc && tc->GetNumberOfComponents() >= 2) {
         m.uvs.resize(static_cast<size_t>(np));
         for (vtkIdType i = 0; i < np; ++i) {
             double v[3] = {0, 0, 0};
@@ -86,8 +89,8 @@ MeshD readMesh(const std::string& path) {
     const vtkIdType* ids;
     for (polys->InitTraversal(); polys->GetNextCell(npts, ids);) {
         if (npts != 3) continue;
-        m.triangles.push_back(
-            {static_cast<uint32_t>(ids[0]), static_cast<uint32_t>(ids[1]), static_cast<uint32_t>(ids[2])});
+        m.triangles.push_back({static_cast<uint32_t>(ids[0]), static_cast<uint32_t>(ids[1]),
+                               static_cast<uint32_t>(ids[2])});
     }
     if (m.triangles.empty()) throw InputError(path + ": contains no surface triangles");
     return m;

@@ -60,7 +60,8 @@ Vec2 Distribution2D::sample(Vec2 u, float* pdf) const {
 
 float Distribution2D::pdf(Vec2 uv) const {
     const int x = std::clamp(static_cast<int>(uv.x * static_cast<float>(m_width)), 0, m_width - 1);
-    const int y = std::clamp(static_cast<int>(uv.y * static_cast<float>(m_height)), 0, m_height - 1);
+    const int y =
+        std::clamp(static_cast<int>(uv.y * static_cast<float>(m_height)), 0, m_height - 1);
     return m_marginal.pmf(y) * m_rows[y].pmf(x) * static_cast<float>(m_width * m_height);
 }
 

@@ -7,7 +7,7 @@
 namespace imphoton {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

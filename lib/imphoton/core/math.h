@@ -14,16 +14,26 @@ inline constexpr float kPi = std::numbers::pi_v<float>;
 inline constexpr float kInvPi = 1.0f / kPi;
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
 
-inline constexpr float degToRad(float d) { return d * (kPi / 180.0f); }
-inline constexpr double degToRad(double d) { return d * (std::numbers::pi / 180.0); }
+inline constexpr float degToRad(float d) {
+    return d * (kPi / 180.0f);
+}
+inline constexpr double degToRad(double d) {
+    return d * (std::numbers::pi / 180.0);
+}
 
 template <class T>
 constexpr T clamp(T v, T lo, T hi) {
     return v < lo ? lo : (v > hi ? hi : v);
 }
-inline float safeSqrt(float x) { return std::sqrt(std::max(0.0f, x)); }
-inline float safeAcos(float x) { return std::acos(clamp(x, -1.0f, 1.0f)); }
-inline float sqr(float x) { return x * x; }
+inline float safeSqrt(float x) {
+    return std::sqrt(std::max(0.0f, x));
+}
+inline float safeAcos(float x) {
+    return std::acos(clamp(x, -1.0f, 1.0f));
+}
+inline float sqr(float x) {
+    return x * x;
+}
 
 /// gamma(n) = n eps / (1 - n eps), the floating-point error bound factor of pbrt (Higham).
 inline constexpr float gammaBound(int n) {

@@ -34,12 +34,24 @@ struct Rgb {
     }
 };
 
-constexpr Rgb operator+(Rgb a, Rgb b) { return {a.r + b.r, a.g + b.g, a.b + b.b}; }
-constexpr Rgb operator-(Rgb a, Rgb b) { return {a.r - b.r, a.g - b.g, a.b - b.b}; }
-constexpr Rgb operator*(Rgb a, Rgb b) { return {a.r * b.r, a.g * b.g, a.b * b.b}; }
-constexpr Rgb operator*(Rgb a, float s) { return {a.r * s, a.g * s, a.b * s}; }
-constexpr Rgb operator*(float s, Rgb a) { return {a.r * s, a.g * s, a.b * s}; }
-constexpr Rgb operator/(Rgb a, float s) { return a * (1.0f / s); }
+constexpr Rgb operator+(Rgb a, Rgb b) {
+    return {a.r + b.r, a.g + b.g, a.b + b.b};
+}
+constexpr Rgb operator-(Rgb a, Rgb b) {
+    return {a.r - b.r, a.g - b.g, a.b - b.b};
+}
+constexpr Rgb operator*(Rgb a, Rgb b) {
+    return {a.r * b.r, a.g * b.g, a.b * b.b};
+}
+constexpr Rgb operator*(Rgb a, float s) {
+    return {a.r * s, a.g * s, a.b * s};
+}
+constexpr Rgb operator*(float s, Rgb a) {
+    return {a.r * s, a.g * s, a.b * s};
+}
+constexpr Rgb operator/(Rgb a, float s) {
+    return a * (1.0f / s);
+}
 
 /// sRGB transfer function (IEC 61966-2-1), for 8-bit textures and previews.
 inline float srgbToLinear(float c) {

@@ -15,7 +15,7 @@ inline constexpr uint64_t mix64(uint64_t z) {
 }
 
 class Pcg32 {
-public:
+  public:
     Pcg32() { seed(0, 0); }
     Pcg32(uint64_t initState, uint64_t stream) { seed(initState, stream); }
 
@@ -42,7 +42,7 @@ public:
     /// Uniform in [0, 1): 24 random bits, so the result is never rounded up to 1.
     float uniform() { return static_cast<float>(nextU32() >> 8) * 0x1p-24f; }
 
-private:
+  private:
     uint64_t m_state = 0, m_inc = 1;
 };
 

@@ -25,7 +25,9 @@ inline Vec3 sampleCosineHemisphere(Vec2 u) {
     const Vec2 d = sampleConcentricDisk(u);
     return {d.x, d.y, safeSqrt(1.f - d.x * d.x - d.y * d.y)};
 }
-inline float cosineHemispherePdf(float cosTheta) { return cosTheta > 0.f ? cosTheta * kInvPi : 0.f; }
+inline float cosineHemispherePdf(float cosTheta) {
+    return cosTheta > 0.f ? cosTheta * kInvPi : 0.f;
+}
 
 inline Vec3 sampleUniformSphere(Vec2 u) {
     const float z = 1.f - 2.f * u.x;
@@ -33,7 +35,9 @@ inline Vec3 sampleUniformSphere(Vec2 u) {
     const float phi = 2.f * kPi * u.y;
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
-inline constexpr float uniformSpherePdf() { return 1.f / (4.f * kPi); }
+inline constexpr float uniformSpherePdf() {
+    return 1.f / (4.f * kPi);
+}
 
 inline Vec3 sampleUniformHemisphere(Vec2 u) {
     const float z = u.x;
@@ -41,7 +45,9 @@ inline Vec3 sampleUniformHemisphere(Vec2 u) {
     const float phi = 2.f * kPi * u.y;
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
-inline constexpr float uniformHemispherePdf() { return 1.f / (2.f * kPi); }
+inline constexpr float uniformHemispherePdf() {
+    return 1.f / (2.f * kPi);
+}
 
 /// Uniform over the cone of directions within theta_max of +z. cosThetaMax is passed in
 /// double-derived form by callers with tiny cones (the sun), where 1 - cos loses digits.
@@ -52,7 +58,9 @@ inline Vec3 sampleUniformCone(Vec2 u, float oneMinusCosMax) {
     const float phi = 2.f * kPi * u.y;
     return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
 }
-inline float uniformConePdf(float oneMinusCosMax) { return 1.f / (2.f * kPi * oneMinusCosMax); }
+inline float uniformConePdf(float oneMinusCosMax) {
+    return 1.f / (2.f * kPi * oneMinusCosMax);
+}
 
 /// Uniform barycentrics on a triangle (Heitz 2019 low-distortion map is not needed here).
 inline Vec2 sampleUniformTriangle(Vec2 u) {

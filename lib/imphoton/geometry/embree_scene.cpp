@@ -23,7 +23,8 @@ namespace {
 void errorCallback(void* user, RTCError code, const char* str) {
     auto* message = static_cast<std::string*>(user);
     if (message->empty())
-        *message = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
+        *message =
+            "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
 }
 
 // Ray–sphere intersection in double precision with the numerically stable form of
@@ -31,7 +32,8 @@ void errorCallback(void* user, RTCError code, const char* str) {
 // the centre to the ray line, not from b^2 - 4ac.
 bool intersectSphere(const Sphere& s, const double o[3], const double d[3], double tMin,
                      double tMax, double* tHit) {
-    const double f[3] = {o[0] - double{s.center.x}, o[1] - double{s.center.y}, o[2] - double{s.center.z}};
+    const double f[3] = {o[0] - double{s.center.x}, o[1] - double{s.center.y},
+                         o[2] - double{s.center.z}};
     const double a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     const double bp = -(f[0] * d[0] + f[1] * d[1] + f[2] * d[2]);
     const double l[3] = {f[0] + bp / a * d[0], f[1] + bp / a * d[1], f[2] + bp / a * d[2]};
@@ -103,8 +105,8 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
         const double d[3] = {RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i),
                              RTCRayN_dir_z(ray, args->N, i)};
         double t;
-        if (intersectSphere(*s, o, d, RTCRayN_tnear(ray, args->N, i),
-                            RTCRayN_tfar(ray, args->N, i), &t))
+        if (intersectSphere(*s, o, d, RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i),
+                            &t))
             RTCRayN_tfar(ray, args->N, i) = -kInf;
     }
 }
@@ -135,17 +137,16 @@ EmbreeScene::~EmbreeScene() {
 
 uint32_t EmbreeScene::addMesh(const TriangleMesh& mesh) {
     RTCGeometry g = rtcNewGeometry(m_impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                          mesh.positions.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
         v[3 * i] = mesh.positions[i].x;
         v[3 * i + 1] = mesh.positions[i].y;
         v[3 * i + 2] = mesh.positions[i].z;
     }
-    auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0,
-                                                               RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-                                                               mesh.triangles.size()));
+    auto* idx = static_cast<uint32_t*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
+                                mesh.triangles.size()));
     for (size_t i = 0; i < mesh.triangles.size(); ++i)
         for (int k = 0; k < 3; ++k) idx[3 * i + k] = mesh.triangles[i][k];
     rtcCommitGeometry(g);

@@ -24,7 +24,7 @@ struct RayHit {
 void enableFlushToZero();
 
 class EmbreeScene {
-public:
+  public:
     EmbreeScene();
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
@@ -39,7 +39,7 @@ public:
     bool intersect(const Ray& ray, RayHit* hit) const;
     bool occluded(const Ray& ray) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };

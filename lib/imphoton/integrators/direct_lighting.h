@@ -16,6 +16,8 @@ Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf&
 
 /// MIS weight for radiance found by BSDF sampling on an emitter or at infinity, given the
 /// BSDF pdf of the sampled direction and the light-sampling pdf of the same direction.
-inline float bsdfMisWeight(float bsdfPdf, float lightPdf) { return powerHeuristic(bsdfPdf, lightPdf); }
+inline float bsdfMisWeight(float bsdfPdf, float lightPdf) {
+    return powerHeuristic(bsdfPdf, lightPdf);
+}
 
 }  // namespace imphoton

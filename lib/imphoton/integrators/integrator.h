@@ -37,7 +37,7 @@ struct PhaseImage {
 };
 
 class Integrator {
-public:
+  public:
     virtual ~Integrator() = default;
     virtual std::string name() const = 0;
     virtual PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) = 0;

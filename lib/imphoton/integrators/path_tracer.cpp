@@ -26,8 +26,10 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
             for (uint32_t li : scene.infiniteLights()) {
                 const Rgb Le = infiniteLe(lights[li], ray.d);
                 if (Le.isBlack()) continue;
-                const float w =
-                    specularBounce ? 1.f : bsdfMisWeight(prevBsdfPdf, sel.pmf(li) * infinitePdfLi(lights[li], ray.d));
+                const float w = specularBounce
+                                    ? 1.f
+                                    : bsdfMisWeight(prevBsdfPdf,
+                                                    sel.pmf(li) * infinitePdfLi(lights[li], ray.d));
                 L += beta * Le * w;
             }
             break;
@@ -42,7 +44,8 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
                 float w = 1.f;
                 if (!specularBounce) {
                     const auto& area = std::get<AreaLight>(lights[hit.lightId]);
-                    w = bsdfMisWeight(prevBsdfPdf, sel.pmf(hit.lightId) * area.pdfLi(prevP, hit.p, hit.ng));
+                    w = bsdfMisWeight(prevBsdfPdf,
+                                      sel.pmf(hit.lightId) * area.pdfLi(prevP, hit.p, hit.ng));
                 }
                 L += beta * Le * w;
             }
@@ -56,7 +59,8 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
         if (isAbsorber(bsdf.bsdf)) break;
         const bool delta = bsdf.isDelta();
         if (!delta)
-            L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true, rays);
+            L += beta *
+                 estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true, rays);
 
         const float uc = rng.uniform();
         const Vec2 u{rng.uniform(), rng.uniform()};
@@ -106,10 +110,11 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
                 const size_t pix = static_cast<size_t>(y) * w + x;
                 Rgb sum;
                 for (int s = 0; s < ctx.samplesPerPixel; ++s) {
-                    Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase,
-                                               pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
+                    Pcg32 rng = Pcg32::forPath(
+                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
                     const float jx = rng.uniform(), jy = rng.uniform();
-                    const auto ray = cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+                    const auto ray =
+                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
                     ++rs.paths;
                     if (!ray) continue;
                     bool truncated;

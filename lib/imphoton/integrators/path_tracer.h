@@ -6,16 +6,16 @@
 //
 // Russian roulette (pbrt-v4 rule) from the third vertex: survive with probability
 // min(1, max(beta) * etaScale), divide by it; etaScale undoes the (n_o/n_i)^2 radiance
-// scaling of refraction so that paths inside glass are not cut. A closed enclosure of reflectance 0.99 then keeps beta
-// near 1 and paths average ~100 vertices with no truncation bias; maxDepth is only a
-// safety net, and paths that reach it are counted.
+// scaling of refraction so that paths inside glass are not cut. A closed enclosure of reflectance
+// 0.99 then keeps beta near 1 and paths average ~100 vertices with no truncation bias; maxDepth is
+// only a safety net, and paths that reach it are counted.
 #include "imphoton/core/rng.h"
 #include "imphoton/integrators/integrator.h"
 
 namespace imphoton {
 
 class PathTracer final : public Integrator {
-public:
+  public:
     std::string name() const override { return "pt"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 

@@ -7,10 +7,13 @@
 namespace imphoton::io {
 
 namespace {
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json finiteOrNull(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 }  // namespace
 
-std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s, const LogContext& ctx) {
+std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
+                               const LogContext& ctx) {
     using nlohmann::json;
     json j;
     j["method"] = r.method;
@@ -20,10 +23,12 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s, c
     j["height"] = ctx.height;
     j["triangles"] = ctx.triangles;
     j["lights"] = ctx.lights;
-    j["settings"] = {{"method", s.method},       {"time_s", s.timeS},     {"target_error", s.targetError},
-                     {"spp", s.spp},             {"phases", s.phases},    {"samples_per_phase", s.samplesPerPhase},
-                     {"seed", s.seed},           {"threads", s.threads},  {"max_depth", s.maxDepth}};
-    j["passes"] = json::array({json{{"name", "path_tracing"}, {"ran", true}, {"reason", r.methodReason}}});
+    j["settings"] = {
+        {"method", s.method}, {"time_s", s.timeS},    {"target_error", s.targetError},
+        {"spp", s.spp},       {"phases", s.phases},   {"samples_per_phase", s.samplesPerPhase},
+        {"seed", s.seed},     {"threads", s.threads}, {"max_depth", s.maxDepth}};
+    j["passes"] =
+        json::array({json{{"name", "path_tracing"}, {"ran", true}, {"reason", r.methodReason}}});
     j["stop_reason"] = r.stopReason;
     j["total_time_s"] = r.totalTimeS;
     j["dropped_samples"] = r.droppedSamples;

@@ -15,7 +15,8 @@ struct LogContext {
     size_t lights = 0;
 };
 
-std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s, const LogContext& ctx);
+std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
+                               const LogContext& ctx);
 /// Writes atomically (temporary file + rename).
 void writeConvergenceLog(const std::string& path, const RenderResult& r, const RenderSettings& s,
                          const LogContext& ctx);

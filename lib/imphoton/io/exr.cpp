@@ -27,7 +27,8 @@ void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes
     }
     Imf::Header header(w, h);
     header.compression() = Imf::ZIP_COMPRESSION;
-    for (const char* c : {"R", "G", "B", "Y", "Y.stderr"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+    for (const char* c : {"R", "G", "B", "Y", "Y.stderr"})
+        header.channels().insert(c, Imf::Channel(Imf::FLOAT));
     for (const auto& [k, v] : attrs.strings) header.insert(k, Imf::StringAttribute(v));
     for (const auto& [k, v] : attrs.numbers) header.insert(k, Imf::DoubleAttribute(v));
     Imf::FrameBuffer fb;
@@ -64,13 +65,16 @@ RawExr readRaw(const std::string& path) {
         out.height = dw.max.y - dw.min.y + 1;
         const size_t n = static_cast<size_t>(out.width) * out.height;
         Imf::FrameBuffer fb;
-        for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+        for (auto it = file.header().channels().begin(); it != file.header().channels().end();
+             ++it) {
             auto& v = out.channels[it.name()];
             v.assign(n, 0.f);
-            char* base = reinterpret_cast<char*>(v.data()) -
-                         (static_cast<ptrdiff_t>(dw.min.x) + static_cast<ptrdiff_t>(dw.min.y) * out.width) *
-                             static_cast<ptrdiff_t>(sizeof(float));
-            fb.insert(it.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * out.width));
+            char* base =
+                reinterpret_cast<char*>(v.data()) -
+                (static_cast<ptrdiff_t>(dw.min.x) + static_cast<ptrdiff_t>(dw.min.y) * out.width) *
+                    static_cast<ptrdiff_t>(sizeof(float));
+            fb.insert(it.name(),
+                      Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * out.width));
         }
         file.setFrameBuffer(fb);
         file.readPixels(dw.min.y, dw.max.y);
@@ -98,7 +102,8 @@ ImageRgb readExrRgb(const std::string& path) {
     const size_t n = static_cast<size_t>(raw.width) * raw.height;
     img.pixels.resize(n);
     const bool rgb = raw.channels.count("R") && raw.channels.count("G") && raw.channels.count("B");
-    if (!rgb && !raw.channels.count("Y")) throw InputError(path + ": has neither R, G, B nor Y channels");
+    if (!rgb && !raw.channels.count("Y"))
+        throw InputError(path + ": has neither R, G, B nor Y channels");
     for (size_t i = 0; i < n; ++i) {
         img.pixels[i] = rgb ? Rgb(raw.channels["R"][i], raw.channels["G"][i], raw.channels["B"][i])
                             : Rgb(raw.channels["Y"][i]);
@@ -119,7 +124,8 @@ ExrLuminance readExrLuminance(const std::string& path) {
     } else if (rgb) {
         out.Y.resize(n);
         for (size_t i = 0; i < n; ++i)
-            out.Y[i] = Rgb(raw.channels["R"][i], raw.channels["G"][i], raw.channels["B"][i]).luminance();
+            out.Y[i] =
+                Rgb(raw.channels["R"][i], raw.channels["G"][i], raw.channels["B"][i]).luminance();
     } else {
         throw InputError(path + ": has no Y channel (nor R, G, B to compute it from)");
     }

@@ -12,7 +12,8 @@ ImageRgb readImage(const std::string& path) {
     cv::Mat m = cv::imread(path, cv::IMREAD_COLOR | cv::IMREAD_ANYDEPTH);
     if (m.empty()) throw InputError(path + ": not a readable image (PNG, JPEG or TIFF expected)");
     cv::Mat f;
-    const double scale = m.depth() == CV_16U ? 1.0 / 65535.0 : (m.depth() == CV_8U ? 1.0 / 255.0 : 1.0);
+    const double scale =
+        m.depth() == CV_16U ? 1.0 / 65535.0 : (m.depth() == CV_8U ? 1.0 / 255.0 : 1.0);
     m.convertTo(f, CV_32FC3, scale);
     ImageRgb img;
     img.width = f.cols;

@@ -25,7 +25,7 @@ std::string typeName(const json& j) {
 /// A JSON object being read: remembers the keys asked for, so that finish() can reject the
 /// rest (Mitsuba's unqueried-key rule), and prefixes every message with the key path.
 class Node {
-public:
+  public:
     Node(const json& j, std::string path, const std::string* label)
         : m_j(j), m_path(std::move(path)), m_label(label) {
         if (!m_j.is_object()) fail("must be an object, got " + typeName(m_j));
@@ -35,7 +35,9 @@ public:
     [[noreturn]] void failAt(const std::string& path, const std::string& msg) const {
         throw InputError(*m_label + ": " + (path.empty() ? std::string() : path + ": ") + msg);
     }
-    std::string keyPath(const std::string& key) const { return m_path.empty() ? key : m_path + "." + key; }
+    std::string keyPath(const std::string& key) const {
+        return m_path.empty() ? key : m_path + "." + key;
+    }
 
     bool has(const std::string& key) {
         m_used.insert(key);
@@ -74,7 +76,9 @@ public:
         if (!v.is_string()) failAt(keyPath(key), "must be a string, got " + typeName(v));
         return v.get<std::string>();
     }
-    std::string string(const std::string& key, const std::string& def) { return has(key) ? string(key) : def; }
+    std::string string(const std::string& key, const std::string& def) {
+        return has(key) ? string(key) : def;
+    }
     Vec3d vec3(const std::string& key) {
         const json& v = get(key);
         if (!v.is_array() || v.size() != 3) failAt(keyPath(key), "must be an array of 3 numbers");
@@ -93,19 +97,23 @@ public:
         double c[3];
         if (v.is_number()) {
             c[0] = c[1] = c[2] = v.get<double>();
-        } else if (v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() && v[2].is_number()) {
+        } else if (v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() &&
+                   v[2].is_number()) {
             for (int i = 0; i < 3; ++i) c[i] = v[i].get<double>();
         } else {
             failAt(keyPath(key), "must be a number or an array [r, g, b]");
         }
         for (double x : c) {
             if (!std::isfinite(x)) failAt(keyPath(key), "must be finite");
-            if (x < lo) failAt(keyPath(key), lo == 0 ? "must not be negative" : "must be >= " + num(lo));
+            if (x < lo)
+                failAt(keyPath(key), lo == 0 ? "must not be negative" : "must be >= " + num(lo));
             if (x > hi) failAt(keyPath(key), "must be <= " + num(hi));
         }
         return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
     }
-    Rgb rgb(const std::string& key, double lo, double hi, Rgb def) { return has(key) ? rgb(key, lo, hi) : def; }
+    Rgb rgb(const std::string& key, double lo, double hi, Rgb def) {
+        return has(key) ? rgb(key, lo, hi) : def;
+    }
 
     void finish() const {
         for (auto it = m_j.begin(); it != m_j.end(); ++it)
@@ -119,7 +127,7 @@ public:
     const std::string& path() const { return m_path; }
     const std::string& label() const { return *m_label; }
 
-private:
+  private:
     const json& m_j;
     std::string m_path;
     const std::string* m_label;
@@ -149,7 +157,8 @@ CameraDesc parseCamera(Node n) {
     else if (type == "fisheye")
         c.type = CameraType::Fisheye;
     else
-        n.failAt(n.keyPath("type"), "unknown camera type '" + type + "' (expected perspective or fisheye)");
+        n.failAt(n.keyPath("type"),
+                 "unknown camera type '" + type + "' (expected perspective or fisheye)");
     c.position = n.vec3("position");
     c.lookAt = n.vec3("look_at");
     c.up = n.vec3("up", {0, 0, 1});
@@ -162,7 +171,8 @@ CameraDesc parseCamera(Node n) {
     if (c.width <= 0) n.failAt(n.keyPath("width"), "must be a positive integer");
     if (c.height <= 0) n.failAt(n.keyPath("height"), "must be a positive integer");
     if (static_cast<int64_t>(c.width) * c.height > (int64_t{1} << 28))
-        n.fail("image of " + std::to_string(c.width) + " x " + std::to_string(c.height) + " pixels is too large");
+        n.fail("image of " + std::to_string(c.width) + " x " + std::to_string(c.height) +
+               " pixels is too large");
     if (c.type == CameraType::Fisheye) {
         const std::string proj = n.string("projection", "equidistant");
         if (proj == "equidistant")
@@ -170,7 +180,8 @@ CameraDesc parseCamera(Node n) {
         else if (proj == "equisolid")
             c.projection = FisheyeProjection::Equisolid;
         else
-            n.failAt(n.keyPath("projection"), "unknown projection '" + proj + "' (expected equidistant or equisolid)");
+            n.failAt(n.keyPath("projection"),
+                     "unknown projection '" + proj + "' (expected equidistant or equisolid)");
     }
     const Vec3d fwd = c.lookAt - c.position;
     if (length(fwd) == 0) n.failAt(n.keyPath("look_at"), "must differ from position");
@@ -204,7 +215,8 @@ Material parseMaterial(Node n, const std::string& name, const Ctx& ctx) {
         m = Material::emitter(n.rgb("luminance", 0, kInf), n.rgb("reflectance", 0, 1, Rgb(0.f)));
         m.twoSided = n.boolean("two_sided", false);
         m.blackLevel = static_cast<float>(n.number("black_level", 0.0));
-        if (m.blackLevel < 0 || m.blackLevel > 1) n.failAt(n.keyPath("black_level"), "must be in [0, 1]");
+        if (m.blackLevel < 0 || m.blackLevel > 1)
+            n.failAt(n.keyPath("black_level"), "must be in [0, 1]");
         if (n.has("texture")) {
             const std::string file = ctx.resolve(n.string("texture"));
             try {
@@ -215,8 +227,10 @@ Material parseMaterial(Node n, const std::string& name, const Ctx& ctx) {
         }
     } else if (type == "absorber") {
     } else {
-        n.failAt(n.keyPath("type"), "unknown material type '" + type +
-                                        "' (expected diffuse, mirror, dielectric, coated, glossy, emitter or absorber)");
+        n.failAt(
+            n.keyPath("type"),
+            "unknown material type '" + type +
+                "' (expected diffuse, mirror, dielectric, coated, glossy, emitter or absorber)");
     }
     m.name = name;
     n.finish();
@@ -228,14 +242,16 @@ ObjectDesc parseObject(Node n, const std::map<std::string, uint32_t>& materials,
     o.name = n.label() + ": " + n.path();
     const std::string matName = n.string("material");
     const auto it = materials.find(matName);
-    if (it == materials.end()) n.failAt(n.keyPath("material"), "unknown material '" + matName + "'");
+    if (it == materials.end())
+        n.failAt(n.keyPath("material"), "unknown material '" + matName + "'");
     o.material = it->second;
     if (n.has("name")) o.name += " (" + n.string("name") + ")";
     const bool hasMesh = n.has("mesh"), hasShape = n.has("shape");
     if (hasMesh == hasShape) n.fail("needs exactly one of 'mesh' (a file) or 'shape'");
     if (hasMesh) {
         const std::string file = ctx.resolve(n.string("mesh"));
-        if (!*ctx.meshLoader) n.failAt(n.keyPath("mesh"), "mesh files need the VTK readers, which this build lacks");
+        if (!*ctx.meshLoader)
+            n.failAt(n.keyPath("mesh"), "mesh files need the VTK readers, which this build lacks");
         if (!fs::exists(file)) n.failAt(n.keyPath("mesh"), "file not found: " + file);
         try {
             o.mesh = (*ctx.meshLoader)(file);
@@ -259,18 +275,21 @@ ObjectDesc parseObject(Node n, const std::map<std::string, uint32_t>& materials,
             o.mesh = makeRectangle(n.vec3("corner"), n.vec3("u"), n.vec3("v"));
         } else if (shape == "quad") {
             const json& v = n.get("vertices");
-            if (!v.is_array() || v.size() != 4) n.failAt(n.keyPath("vertices"), "must be an array of 4 points");
+            if (!v.is_array() || v.size() != 4)
+                n.failAt(n.keyPath("vertices"), "must be an array of 4 points");
             std::array<Vec3d, 4> q;
             for (int i = 0; i < 4; ++i) {
-                if (!v[i].is_array() || v[i].size() != 3 || !v[i][0].is_number() || !v[i][1].is_number() ||
-                    !v[i][2].is_number())
-                    n.failAt(n.keyPath("vertices") + "[" + std::to_string(i) + "]", "must be an array of 3 numbers");
+                if (!v[i].is_array() || v[i].size() != 3 || !v[i][0].is_number() ||
+                    !v[i][1].is_number() || !v[i][2].is_number())
+                    n.failAt(n.keyPath("vertices") + "[" + std::to_string(i) + "]",
+                             "must be an array of 3 numbers");
                 q[i] = {v[i][0].get<double>(), v[i][1].get<double>(), v[i][2].get<double>()};
             }
             o.mesh = makeQuad(q);
         } else if (shape == "box") {
             const Vec3d size = n.vec3("size");
-            if (!(size.x > 0 && size.y > 0 && size.z > 0)) n.failAt(n.keyPath("size"), "must be > 0 in x, y and z");
+            if (!(size.x > 0 && size.y > 0 && size.z > 0))
+                n.failAt(n.keyPath("size"), "must be > 0 in x, y and z");
             o.mesh = makeBox(n.vec3("center"), size, n.number("rotation_z_deg", 0.0));
         } else if (shape == "disk") {
             const double r = n.number("radius");
@@ -281,7 +300,8 @@ ObjectDesc parseObject(Node n, const std::map<std::string, uint32_t>& materials,
             if (seg < 3) n.failAt(n.keyPath("segments"), "must be >= 3");
             o.mesh = makeDisk(n.vec3("center"), nrm, r, seg);
         } else {
-            n.failAt(n.keyPath("shape"), "unknown shape '" + shape + "' (expected sphere, rectangle, quad, box or disk)");
+            n.failAt(n.keyPath("shape"), "unknown shape '" + shape +
+                                             "' (expected sphere, rectangle, quad, box or disk)");
         }
     }
     n.finish();
@@ -327,11 +347,13 @@ LightDesc parseLight(Node n, const Ctx& ctx) {
         }
         for (const Rgb& p : l.envmap->pixels)
             if (!p.isFinite() || p.r < 0 || p.g < 0 || p.b < 0)
-                n.failAt(n.keyPath("file"), "environment map has negative or non-finite pixels: " + file);
+                n.failAt(n.keyPath("file"),
+                         "environment map has negative or non-finite pixels: " + file);
         l.scale = n.number("scale", 1.0);
         if (l.scale < 0) n.failAt(n.keyPath("scale"), "must not be negative");
     } else {
-        n.failAt(n.keyPath("type"), "unknown light type '" + type + "' (expected point, spot, sun, sky or envmap)");
+        n.failAt(n.keyPath("type"),
+                 "unknown light type '" + type + "' (expected point, spot, sun, sky or envmap)");
     }
     n.finish();
     return l;
@@ -372,7 +394,8 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
         // Drop nlohmann's "[json.exception.parse_error.101] " prefix; keep line and column.
         std::string what = e.what();
         const auto p = what.find("] ");
-        throw InputError(label + ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
+        throw InputError(label +
+                         ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
     }
     SceneFile out;
     Ctx ctx{label, baseDir, &meshLoader, &out.warnings};
@@ -386,26 +409,28 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
         if (!mats.is_object()) root.failAt("materials", "must be an object of named materials");
         for (auto it = mats.begin(); it != mats.end(); ++it) {
             matIndex[it.key()] = static_cast<uint32_t>(out.scene.materials.size());
-            out.scene.materials.push_back(parseMaterial(Node(it.value(), "materials." + it.key(), &ctx.label),
-                                                        it.key(), ctx));
+            out.scene.materials.push_back(parseMaterial(
+                Node(it.value(), "materials." + it.key(), &ctx.label), it.key(), ctx));
         }
     }
     if (root.has("objects")) {
         const json& objs = root.get("objects");
         if (!objs.is_array()) root.failAt("objects", "must be an array");
         for (size_t i = 0; i < objs.size(); ++i)
-            out.scene.objects.push_back(
-                parseObject(Node(objs[i], "objects[" + std::to_string(i) + "]", &ctx.label), matIndex, ctx));
+            out.scene.objects.push_back(parseObject(
+                Node(objs[i], "objects[" + std::to_string(i) + "]", &ctx.label), matIndex, ctx));
     }
     if (root.has("lights")) {
         const json& ls = root.get("lights");
         if (!ls.is_array()) root.failAt("lights", "must be an array");
         for (size_t i = 0; i < ls.size(); ++i)
-            out.scene.lights.push_back(parseLight(Node(ls[i], "lights[" + std::to_string(i) + "]", &ctx.label), ctx));
+            out.scene.lights.push_back(
+                parseLight(Node(ls[i], "lights[" + std::to_string(i) + "]", &ctx.label), ctx));
     }
     if (root.has("environment"))
-        root.failAt("environment",
-                    "site-based sun and sky are not available yet; use explicit 'sun' and 'sky' lights");
+        root.failAt(
+            "environment",
+            "site-based sun and sky are not available yet; use explicit 'sun' and 'sky' lights");
     if (root.has("render")) out.render = parseRender(root.child("render"));
     root.finish();
 
@@ -415,7 +440,8 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
         if (o.kind == ObjectDesc::Kind::Mesh)
             for (const Vec3d& p : o.mesh.positions)
                 if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-                    throw InputError(o.name + ": vertex coordinates must be finite (found NaN or Inf)");
+                    throw InputError(o.name +
+                                     ": vertex coordinates must be finite (found NaN or Inf)");
     return out;
 }
 

@@ -11,7 +11,7 @@
 namespace imphoton {
 
 class AreaLight {
-public:
+  public:
     AreaLight(const TriangleMesh* mesh, const Material* material);
     AreaLight(const Sphere* sphere, const Material* material);
 
@@ -22,7 +22,7 @@ public:
     float area() const { return m_area; }
     const Material& material() const { return *m_material; }
 
-private:
+  private:
     const TriangleMesh* m_mesh = nullptr;
     const Sphere* m_sphere = nullptr;
     const Material* m_material;

@@ -39,8 +39,10 @@ Vec2 EnvMapLight::uvOf(Vec3 w) {
 
 Rgb EnvMapLight::Le(Vec3 w) const {
     const Vec2 uv = uvOf(w);
-    const int x = std::min(m_image->width - 1, static_cast<int>(uv.x * static_cast<float>(m_image->width)));
-    const int y = std::min(m_image->height - 1, static_cast<int>(uv.y * static_cast<float>(m_image->height)));
+    const int x =
+        std::min(m_image->width - 1, static_cast<int>(uv.x * static_cast<float>(m_image->width)));
+    const int y =
+        std::min(m_image->height - 1, static_cast<int>(uv.y * static_cast<float>(m_image->height)));
     return m_image->at(x, y) * m_scale;
 }
 

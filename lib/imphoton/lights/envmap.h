@@ -13,7 +13,7 @@
 namespace imphoton {
 
 class EnvMapLight {
-public:
+  public:
     EnvMapLight(std::shared_ptr<const ImageRgb> image, float scale);
 
     Rgb Le(Vec3 w) const;
@@ -24,7 +24,7 @@ public:
     static Vec3 directionOf(Vec2 uv);
     static Vec2 uvOf(Vec3 w);
 
-private:
+  private:
     std::shared_ptr<const ImageRgb> m_image;
     float m_scale;
     Distribution2D m_dist;

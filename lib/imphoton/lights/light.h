@@ -11,7 +11,8 @@
 
 namespace imphoton {
 
-using Light = std::variant<PointLight, SpotLight, AreaLight, SunLight, UniformSkyLight, EnvMapLight>;
+using Light =
+    std::variant<PointLight, SpotLight, AreaLight, SunLight, UniformSkyLight, EnvMapLight>;
 
 /// Lights at infinity: they are seen by rays that leave the scene.
 inline bool isInfinite(const Light& l) {

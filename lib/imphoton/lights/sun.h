@@ -24,7 +24,8 @@ struct SunLight {
         const double sinA = std::sin(a);
         // 1 - cos a = 2 sin²(a/2), exact in float for tiny disks.
         s.oneMinusCosMax = static_cast<float>(2.0 * std::sin(0.5 * a) * std::sin(0.5 * a));
-        s.radiance = normalIlluminance * static_cast<float>(1.0 / (3.14159265358979323846 * sinA * sinA));
+        s.radiance =
+            normalIlluminance * static_cast<float>(1.0 / (3.14159265358979323846 * sinA * sinA));
         s.frame = Frame::fromNormal(s.direction);
         return s;
     }
@@ -42,7 +43,8 @@ struct SunLight {
         return s;
     }
     float power(float sceneRadius) const {
-        return radiance.luminance() * kPi * oneMinusCosMax * (2.f - oneMinusCosMax) * kPi * sceneRadius * sceneRadius;
+        return radiance.luminance() * kPi * oneMinusCosMax * (2.f - oneMinusCosMax) * kPi *
+               sceneRadius * sceneRadius;
     }
 };
 

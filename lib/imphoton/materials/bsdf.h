@@ -34,10 +34,18 @@ struct BsdfSample {
 };
 
 namespace local {
-inline float cosTheta(Vec3 w) { return w.z; }
-inline float absCosTheta(Vec3 w) { return std::fabs(w.z); }
-inline bool sameHemisphere(Vec3 a, Vec3 b) { return a.z * b.z > 0.f; }
-inline Vec3 reflectZ(Vec3 w) { return {-w.x, -w.y, w.z}; }
+inline float cosTheta(Vec3 w) {
+    return w.z;
+}
+inline float absCosTheta(Vec3 w) {
+    return std::fabs(w.z);
+}
+inline bool sameHemisphere(Vec3 a, Vec3 b) {
+    return a.z * b.z > 0.f;
+}
+inline Vec3 reflectZ(Vec3 w) {
+    return {-w.x, -w.y, w.z};
+}
 }  // namespace local
 
 }  // namespace imphoton

@@ -30,7 +30,9 @@ struct DiffuseBsdf {
 struct AbsorberBsdf {
     Rgb f(Vec3, Vec3, TransportMode) const { return {}; }
     float pdf(Vec3, Vec3, TransportMode) const { return 0.f; }
-    std::optional<BsdfSample> sample(Vec3, float, Vec2, TransportMode) const { return std::nullopt; }
+    std::optional<BsdfSample> sample(Vec3, float, Vec2, TransportMode) const {
+        return std::nullopt;
+    }
     bool isDelta() const { return false; }
     Rgb albedo() const { return {}; }
 };

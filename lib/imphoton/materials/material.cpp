@@ -28,7 +28,8 @@ Rgb lookupNearest(const ImageRgb& img, Vec2 uv) {
     // Texture v = 0 is the bottom of the image (OBJ/VTK convention); rows are stored top first.
     const float fu = uv.x - std::floor(uv.x), fv = uv.y - std::floor(uv.y);
     const int x = std::min(img.width - 1, static_cast<int>(fu * static_cast<float>(img.width)));
-    const int y = std::min(img.height - 1, static_cast<int>((1.f - fv) * static_cast<float>(img.height)));
+    const int y =
+        std::min(img.height - 1, static_cast<int>((1.f - fv) * static_cast<float>(img.height)));
     return img.at(std::max(0, x), std::max(0, y));
 }
 }  // namespace

@@ -17,7 +17,8 @@
 
 namespace imphoton {
 
-using Bsdf = std::variant<DiffuseBsdf, MirrorBsdf, DielectricBsdf, CoatedBsdf, GgxBsdf, AbsorberBsdf>;
+using Bsdf =
+    std::variant<DiffuseBsdf, MirrorBsdf, DielectricBsdf, CoatedBsdf, GgxBsdf, AbsorberBsdf>;
 
 enum class MaterialType { Diffuse, Mirror, Dielectric, Coated, Glossy, Emitter, Absorber };
 
@@ -52,7 +53,7 @@ struct Material {
     Rgb meanEmission() const;
     Bsdf bsdfAt(Vec2 uv) const;
 
-private:
+  private:
     static Material make(MaterialType t, Rgb r) {
         Material m;
         m.type = t;
@@ -65,7 +66,9 @@ private:
 inline bool isDeltaBsdf(const Bsdf& b) {
     return std::visit([](const auto& m) { return m.isDelta(); }, b);
 }
-inline bool isAbsorber(const Bsdf& b) { return std::holds_alternative<AbsorberBsdf>(b); }
+inline bool isAbsorber(const Bsdf& b) {
+    return std::holds_alternative<AbsorberBsdf>(b);
+}
 
 /// A BSDF placed on a surface: world <-> local conversion around the shading frame.
 struct SurfaceBsdf {

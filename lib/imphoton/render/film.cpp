@@ -32,7 +32,8 @@ void Film::addPhase(const PhaseImage& img) {
 Rgb Film::mean(size_t i) const {
     if (m_phases == 0) return {};
     const double inv = 1.0 / m_phases;
-    return {static_cast<float>(m_sumRgb[3 * i] * inv), static_cast<float>(m_sumRgb[3 * i + 1] * inv),
+    return {static_cast<float>(m_sumRgb[3 * i] * inv),
+            static_cast<float>(m_sumRgb[3 * i + 1] * inv),
             static_cast<float>(m_sumRgb[3 * i + 2] * inv)};
 }
 

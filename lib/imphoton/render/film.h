@@ -11,7 +11,7 @@
 namespace imphoton {
 
 class Film {
-public:
+  public:
     Film() = default;
     /// `view` marks the pixels that see the scene (false outside a fisheye circle).
     Film(int width, int height, std::vector<uint8_t> view);
@@ -36,7 +36,7 @@ public:
     double fractionAbove(double target) const;
     double meanImageLuminance() const;
 
-private:
+  private:
     int m_width = 0, m_height = 0, m_phases = 0;
     std::vector<uint8_t> m_view;
     std::vector<double> m_sumRgb;  // 3 per pixel

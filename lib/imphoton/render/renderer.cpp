@@ -14,7 +14,8 @@ namespace imphoton {
 namespace {
 
 void validate(const RenderSettings& s) {
-    if (s.timeS < 0 || !std::isfinite(s.timeS)) throw InputError("render.time: must be >= 0 seconds");
+    if (s.timeS < 0 || !std::isfinite(s.timeS))
+        throw InputError("render.time: must be >= 0 seconds");
     if (s.targetError < 0 || !std::isfinite(s.targetError))
         throw InputError("render.target_error: must be >= 0");
     if (s.spp < 0) throw InputError("render.spp: must be >= 0");
@@ -40,7 +41,8 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
     if (s.targetError > 0 && std::isfinite(last.estimatedError) && last.estimatedError > 0) {
         // Unbiased estimators: error ~ P^(-1/2), so P_needed = P (e / target)^2.
         const double pNeeded = last.phase * std::pow(last.estimatedError / s.targetError, 2.0);
-        best = std::min(best, perPhase * std::max(0.0, std::max<double>(s.minPhases, pNeeded) - last.phase));
+        best = std::min(
+            best, perPhase * std::max(0.0, std::max<double>(s.minPhases, pNeeded) - last.phase));
     }
     return std::isfinite(best) ? best : -1;
 }
@@ -50,11 +52,13 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     validate(settings);
     auto integrator = makeIntegrator(settings.method);
     if (!integrator)
-        throw InputError("render.method: unknown method '" + settings.method + "' (expected auto or pt)");
+        throw InputError("render.method: unknown method '" + settings.method +
+                         "' (expected auto or pt)");
 
     std::optional<tbb::global_control> threads;
     if (settings.threads > 0)
-        threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(settings.threads));
+        threads.emplace(tbb::global_control::max_allowed_parallelism,
+                        static_cast<size_t>(settings.threads));
 
     const Camera& cam = scene.camera();
     std::vector<uint8_t> view(static_cast<size_t>(cam.width()) * cam.height());
@@ -74,7 +78,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     if (s.timeS <= 0 && s.targetError <= 0 && s.spp <= 0 && s.phases <= 0) s.phases = 16;
 
     const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
 
     PhaseImage img;
     for (uint32_t phase = 0;; ++phase) {

@@ -14,20 +14,20 @@ namespace imphoton {
 
 struct RenderSettings {
     std::string method = "auto";
-    double timeS = 0;          ///< wall-time budget; 0 = none
-    double targetError = 0;    ///< stop when Film::relativeError() <= this; 0 = none
-    int spp = 0;               ///< total samples per pixel; 0 = none
-    int phases = 0;            ///< phase count; 0 = none
-    int samplesPerPhase = 4;   ///< samples per pixel in one phase
-    int minPhases = 4;         ///< before trusting the error estimate for stopping
+    double timeS = 0;         ///< wall-time budget; 0 = none
+    double targetError = 0;   ///< stop when Film::relativeError() <= this; 0 = none
+    int spp = 0;              ///< total samples per pixel; 0 = none
+    int phases = 0;           ///< phase count; 0 = none
+    int samplesPerPhase = 4;  ///< samples per pixel in one phase
+    int minPhases = 4;        ///< before trusting the error estimate for stopping
     uint64_t seed = 1;
-    int threads = 0;           ///< 0 = all cores
+    int threads = 0;       ///< 0 = all cores
     int maxDepth = 16384;  ///< a safety net only: Russian roulette ends paths
 };
 
 struct PhaseRecord {
-    int phase = 0;            ///< 1-based
-    double timeS = 0;         ///< wall time since the render started
+    int phase = 0;     ///< 1-based
+    double timeS = 0;  ///< wall time since the render started
     double phaseTimeS = 0;
     double estimatedError = 0;
     double fractionAboveTarget = 0;

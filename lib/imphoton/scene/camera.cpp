@@ -4,8 +4,12 @@ namespace imphoton {
 
 Camera::Camera(CameraType type, Vec3 position, Vec3 lookAt, Vec3 up, float fovDeg, int width,
                int height, FisheyeProjection projection)
-    : m_type(type), m_projection(projection), m_position(position), m_fovDeg(fovDeg),
-      m_width(width), m_height(height) {
+    : m_type(type),
+      m_projection(projection),
+      m_position(position),
+      m_fovDeg(fovDeg),
+      m_width(width),
+      m_height(height) {
     const Vec3 fwd = normalize(lookAt - position);
     const Vec3 right = normalize(cross(fwd, up));
     const Vec3 trueUp = cross(right, fwd);

@@ -18,11 +18,11 @@ enum class CameraType { Perspective, Fisheye };
 enum class FisheyeProjection { Equidistant, Equisolid };
 
 class Camera {
-public:
+  public:
     Camera() = default;
     /// position/lookAt/up in render coordinates; fovDeg as documented above.
-    Camera(CameraType type, Vec3 position, Vec3 lookAt, Vec3 up, float fovDeg, int width, int height,
-           FisheyeProjection projection = FisheyeProjection::Equidistant);
+    Camera(CameraType type, Vec3 position, Vec3 lookAt, Vec3 up, float fovDeg, int width,
+           int height, FisheyeProjection projection = FisheyeProjection::Equidistant);
 
     /// Ray through image position (x, y) in pixels, (0,0) the top-left corner of the image.
     std::optional<Ray> generateRay(float x, float y) const;
@@ -38,7 +38,7 @@ public:
     /// Solid angle of one pixel at the image centre (sr), used for radius footprints.
     float pixelSolidAngle() const;
 
-private:
+  private:
     CameraType m_type = CameraType::Perspective;
     FisheyeProjection m_projection = FisheyeProjection::Equidistant;
     Vec3 m_position;

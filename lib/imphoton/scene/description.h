@@ -38,11 +38,11 @@ struct LightDesc {
     Type type = Type::Point;
     Vec3d position;
     Vec3d direction{0, 0, 1};
-    Rgb intensity;    ///< point/spot, cd
+    Rgb intensity;  ///< point/spot, cd
     double innerDeg = 30, outerDeg = 35;
     Rgb illuminance;  ///< sun, lx normal to the beam
     double angularDiameterDeg = 0.533;
-    Rgb luminance;    ///< sky, cd/m²
+    Rgb luminance;  ///< sky, cd/m²
     std::shared_ptr<const ImageRgb> envmap;
     double scale = 1;
 };

@@ -9,12 +9,14 @@ namespace imphoton {
 
 namespace {
 
-bool finite(Vec3d v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3d v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 Camera buildCamera(const CameraDesc& c, Vec3d origin) {
     if (c.width <= 0 || c.height <= 0)
-        throw InputError("camera: image size must be positive, got " + std::to_string(c.width) + " x " +
-                         std::to_string(c.height));
+        throw InputError("camera: image size must be positive, got " + std::to_string(c.width) +
+                         " x " + std::to_string(c.height));
     if (!finite(c.position) || !finite(c.lookAt) || !finite(c.up))
         throw InputError("camera: position, look_at and up must be finite");
     const Vec3d fwd = c.lookAt - c.position;
@@ -23,8 +25,9 @@ Camera buildCamera(const CameraDesc& c, Vec3d origin) {
         throw InputError("camera: up is parallel to the view direction");
     const double maxFov = c.type == CameraType::Perspective ? 179.0 : 360.0;
     if (!(c.fovDeg > 0 && c.fovDeg <= maxFov))
-        throw InputError("camera.fov_deg: must be in (0, " + std::to_string(static_cast<int>(maxFov)) +
-                         "], got " + std::to_string(c.fovDeg));
+        throw InputError("camera.fov_deg: must be in (0, " +
+                         std::to_string(static_cast<int>(maxFov)) + "], got " +
+                         std::to_string(c.fovDeg));
     return Camera(c.type, toFloat(c.position - origin), toFloat(c.lookAt - origin), toFloat(c.up),
                   static_cast<float>(c.fovDeg), c.width, c.height, c.projection);
 }
@@ -76,7 +79,8 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         for (size_t i = 0; i < o.mesh.positions.size(); ++i) {
             const Vec3d& p = o.mesh.positions[i];
             if (!finite(p))
-                throw InputError(o.name + ": vertex " + std::to_string(i) + " is not finite (NaN or Inf)");
+                throw InputError(o.name + ": vertex " + std::to_string(i) +
+                                 " is not finite (NaN or Inf)");
             m.positions.push_back(toFloat(p - s->m_origin));
         }
         const bool hasN = o.mesh.normals.size() == o.mesh.positions.size();
@@ -88,7 +92,8 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
             for (uint32_t k : t)
                 if (k >= m.positions.size())
                     throw InputError(o.name + ": triangle index " + std::to_string(k) +
-                                     " out of range (" + std::to_string(m.positions.size()) + " vertices)");
+                                     " out of range (" + std::to_string(m.positions.size()) +
+                                     " vertices)");
             const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
             const Vec3 n = cross(b - a, c - a);
             if (!(lengthSquared(n) > 0.f) || !isFinite(n)) {
@@ -131,10 +136,12 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         const std::string where = "lights[" + std::to_string(i) + "]";
         switch (l.type) {
             case LightDesc::Type::Point:
-                s->m_lights.emplace_back(PointLight{toFloat(l.position - s->m_origin), l.intensity});
+                s->m_lights.emplace_back(
+                    PointLight{toFloat(l.position - s->m_origin), l.intensity});
                 break;
             case LightDesc::Type::Spot: {
-                if (length(l.direction) == 0) throw InputError(where + ".direction: must not be zero");
+                if (length(l.direction) == 0)
+                    throw InputError(where + ".direction: must not be zero");
                 if (!(l.innerDeg >= 0 && l.innerDeg <= l.outerDeg && l.outerDeg <= 180))
                     throw InputError(where + ": need 0 <= inner_deg <= outer_deg <= 180");
                 SpotLight sp{toFloat(l.position - s->m_origin), toFloat(normalize(l.direction)),
@@ -144,9 +151,10 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
                 break;
             }
             case LightDesc::Type::Sun:
-                if (length(l.direction) == 0) throw InputError(where + ".direction: must not be zero");
-                s->m_lights.emplace_back(
-                    SunLight::make(toFloat(normalize(l.direction)), l.illuminance, l.angularDiameterDeg));
+                if (length(l.direction) == 0)
+                    throw InputError(where + ".direction: must not be zero");
+                s->m_lights.emplace_back(SunLight::make(toFloat(normalize(l.direction)),
+                                                        l.illuminance, l.angularDiameterDeg));
                 break;
             case LightDesc::Type::UniformSky:
                 s->m_lights.emplace_back(UniformSkyLight{l.luminance});
@@ -156,7 +164,8 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
                 break;
         }
     }
-    if (s->m_lights.empty()) rep.warnings.push_back("the scene has no light: the image will be black");
+    if (s->m_lights.empty())
+        rep.warnings.push_back("the scene has no light: the image will be black");
 
     std::vector<double> power;
     for (size_t i = 0; i < s->m_lights.size(); ++i) {

@@ -23,9 +23,10 @@ struct SceneBuildReport {
 };
 
 class Scene {
-public:
+  public:
     /// Validates and builds; throws InputError naming the object or light at fault.
-    static std::unique_ptr<Scene> build(const SceneDescription& desc, SceneBuildReport* report = nullptr);
+    static std::unique_ptr<Scene> build(const SceneDescription& desc,
+                                        SceneBuildReport* report = nullptr);
 
     bool intersect(const Ray& ray, SurfaceHit* hit) const;
     /// True when nothing blocks the segment from the surface point to the light sample.
@@ -41,10 +42,12 @@ public:
     /// World position of the render-coordinate origin.
     Vec3d origin() const { return m_origin; }
     size_t triangleCount() const { return m_triangleCount; }
+    /// The bare intersection backend (benchmarks compare against it).
+    const EmbreeScene& embree() const { return m_embree; }
     /// Spawn a ray leaving the hit in direction w, offset off the surface.
     Ray spawnRay(const SurfaceHit& h, Vec3 w) const;
 
-private:
+  private:
     Scene() = default;
     struct GeomInfo {
         const TriangleMesh* mesh = nullptr;
@@ -56,7 +59,7 @@ private:
     EmbreeScene m_embree;
     std::deque<TriangleMesh> m_meshes;  // deque: stable addresses for Embree and lights
     std::deque<Sphere> m_spheres;
-    std::vector<GeomInfo> m_geoms;      // by Embree geometry id
+    std::vector<GeomInfo> m_geoms;  // by Embree geometry id
     std::vector<Material> m_materials;
     std::vector<Light> m_lights;
     std::vector<uint32_t> m_infinite;

@@ -49,3 +49,14 @@ TEST(MeshFile, UnsupportedFormatAndGarbage) {
     EXPECT_THROW(vtkio::readMesh((dir / "bad.stl").string()), InputError);
     fs::remove_all(dir);
 }
+
+TEST(MeshFile, AsciiStl) {
+    const fs::path dir = fs::temp_directory_path() / "imphoton_mesh_test3";
+    fs::create_directories(dir);
+    std::ofstream(dir / "tri.stl")
+        << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+           "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    const MeshD m = vtkio::readMesh((dir / "tri.stl").string());
+    EXPECT_EQ(m.triangles.size(), 1u);
+    fs::remove_all(dir);
+}

@@ -37,7 +37,8 @@ std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
                    p2 = m_mesh->positions[t[2]];
         pl = p0 * b0 + p1 * b.x + p2 * b.y;
         err = (abs(p0 * b0) + abs(p1 * b.x) + abs(p2 * b.y)) * gammaBound(6);
-        nl = normalize(cross(p1 - p0, p2 - p0));
+        nl = m_mesh->faceNormals.empty() ? normalize(cross(p1 - p0, p2 - p0))
+                                         : m_mesh->faceNormals[ti];
         if (!m_mesh->uvs.empty()) {
             const Vec2 t0 = m_mesh->uvs[t[0]], t1 = m_mesh->uvs[t[1]], t2 = m_mesh->uvs[t[2]];
             uv = {t0.x * b0 + t1.x * b.x + t2.x * b.y, t0.y * b0 + t1.y * b.x + t2.y * b.y};

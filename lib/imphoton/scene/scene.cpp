@@ -111,8 +111,12 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
             rep.warnings.push_back(o.name + ": no triangles left, object ignored");
             continue;
         }
-        for (const auto& t : m.triangles)
+        m.faceNormals.reserve(m.triangles.size());
+        for (const auto& t : m.triangles) {
             for (uint32_t k : t) grow(m.positions[k]);
+            const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+            m.faceNormals.push_back(normalize(cross(b - a, c - a)));
+        }
         rep.triangles += m.triangles.size();
         s->m_triangleCount += m.triangles.size();
         s->m_meshes.push_back(std::move(m));
@@ -194,7 +198,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit* h) const {
         // pbrt-v4's bound for barycentric interpolation, doubled to cover Embree's own
         // float arithmetic when the next ray is tested against this triangle.
         h->pError = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * (2.f * gammaBound(7));
-        h->ng = normalize(cross(p1 - p0, p2 - p0));
+        h->ng = g.mesh->faceNormals[rh.primId];
         if (!g.mesh->normals.empty()) {
             const Vec3 n = g.mesh->normals[tri[0]] * b0 + g.mesh->normals[tri[1]] * b1 +
                            g.mesh->normals[tri[2]] * b2;

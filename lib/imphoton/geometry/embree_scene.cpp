@@ -56,6 +56,16 @@ bool intersectSphere(const Sphere& s, const double o[3], const double d[3], doub
     return false;
 }
 
+// Ray i of an Embree ray packet against the sphere, in double; o and d receive the ray.
+bool intersectSphereN(const Sphere& s, RTCRayN* ray, unsigned N, unsigned i, double o[3],
+                      double d[3], double* t) {
+    o[0] = RTCRayN_org_x(ray, N, i), o[1] = RTCRayN_org_y(ray, N, i),
+    o[2] = RTCRayN_org_z(ray, N, i);
+    d[0] = RTCRayN_dir_x(ray, N, i), d[1] = RTCRayN_dir_y(ray, N, i),
+    d[2] = RTCRayN_dir_z(ray, N, i);
+    return intersectSphere(s, o, d, RTCRayN_tnear(ray, N, i), RTCRayN_tfar(ray, N, i), t);
+}
+
 void sphereBounds(const RTCBoundsFunctionArguments* args) {
     const auto* s = static_cast<const Sphere*>(args->geometryUserPtr);
     // Pad by a relative ulp so float rounding of the box never clips the sphere.
@@ -75,14 +85,8 @@ void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     RTCHitN* hit = RTCRayHitN_HitN(rh, args->N);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
-        const double o[3] = {RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i),
-                             RTCRayN_org_z(ray, args->N, i)};
-        const double d[3] = {RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i),
-                             RTCRayN_dir_z(ray, args->N, i)};
-        double t;
-        if (!intersectSphere(*s, o, d, RTCRayN_tnear(ray, args->N, i),
-                             RTCRayN_tfar(ray, args->N, i), &t))
-            continue;
+        double o[3], d[3], t;
+        if (!intersectSphereN(*s, ray, args->N, i, o, d, &t)) continue;
         RTCRayN_tfar(ray, args->N, i) = static_cast<float>(t);
         RTCHitN_Ng_x(hit, args->N, i) = static_cast<float>(o[0] + t * d[0] - double{s->center.x});
         RTCHitN_Ng_y(hit, args->N, i) = static_cast<float>(o[1] + t * d[1] - double{s->center.y});
@@ -100,14 +104,8 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     RTCRayN* ray = args->ray;
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
-        const double o[3] = {RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i),
-                             RTCRayN_org_z(ray, args->N, i)};
-        const double d[3] = {RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i),
-                             RTCRayN_dir_z(ray, args->N, i)};
-        double t;
-        if (intersectSphere(*s, o, d, RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i),
-                            &t))
-            RTCRayN_tfar(ray, args->N, i) = -kInf;
+        double o[3], d[3], t;
+        if (intersectSphereN(*s, ray, args->N, i, o, d, &t)) RTCRayN_tfar(ray, args->N, i) = -kInf;
     }
 }
 

@@ -91,11 +91,15 @@ BENCHMARK(BM_RawEmbreeIntersect)
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(3);
+    ->MinTime(2)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_PathTracerPhase)
     ->Arg(1)
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(3);
+    ->MinTime(2)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();

@@ -23,6 +23,10 @@ Distribution1D::Distribution1D(std::vector<double> weights) {
 }
 
 size_t Distribution1D::sample(float u, float* remapped) const {
+    if (m_pmf.size() == 1) {  // one light, one triangle: the common case needs no search
+        if (remapped) *remapped = u;
+        return 0;
+    }
     // First bin whose upper CDF bound exceeds u; empty bins are never chosen.
     const auto it = std::upper_bound(m_cdf.begin() + 1, m_cdf.end(), static_cast<double>(u));
     size_t i = static_cast<size_t>(it - m_cdf.begin()) - 1;

@@ -13,14 +13,14 @@ Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf&
     if (pmf <= 0.f) return {};
     const auto ls = sampleLight(scene.lights()[li], hit.p, u);
     if (!ls || ls->pdf <= 0.f || ls->L.isBlack()) return {};
-    const Rgb f = bsdf.f(wo, ls->wi, mode);
+    const auto [f, bsdfPdf] = bsdf.evaluate(wo, ls->wi, mode);
     if (f.isBlack()) return {};
     const float cosI = std::fabs(dot(ls->wi, hit.ns));
     ++*rays;
     if (!scene.visible(hit, *ls)) return {};
     if (ls->delta) return f * ls->L * (cosI / pmf);
     const float lightPdf = pmf * ls->pdf;
-    const float w = misWithBsdf ? powerHeuristic(lightPdf, bsdf.pdf(wo, ls->wi, mode)) : 1.f;
+    const float w = misWithBsdf ? powerHeuristic(lightPdf, bsdfPdf) : 1.f;
     return f * ls->L * (cosI * w / lightPdf);
 }
 

@@ -39,7 +39,7 @@ std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
         err = (abs(p0 * b0) + abs(p1 * b.x) + abs(p2 * b.y)) * gammaBound(6);
         nl = m_mesh->faceNormals.empty() ? normalize(cross(p1 - p0, p2 - p0))
                                          : m_mesh->faceNormals[ti];
-        if (!m_mesh->uvs.empty()) {
+        if (m_material->texture && !m_mesh->uvs.empty()) {
             const Vec2 t0 = m_mesh->uvs[t[0]], t1 = m_mesh->uvs[t[1]], t2 = m_mesh->uvs[t[2]];
             uv = {t0.x * b0 + t1.x * b.x + t2.x * b.y, t0.y * b0 + t1.y * b.x + t2.y * b.y};
         }
@@ -47,7 +47,8 @@ std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
         nl = sampleUniformSphere(u);
         pl = m_sphere->center + nl * m_sphere->radius;
         err = abs(pl) * gammaBound(5);
-        uv = {std::atan2(nl.y, nl.x) / (2.f * kPi) + 0.5f, safeAcos(nl.z) / kPi};
+        if (m_material->texture)
+            uv = {std::atan2(nl.y, nl.x) / (2.f * kPi) + 0.5f, safeAcos(nl.z) / kPi};
     }
     const Vec3 d = pl - p;
     const float d2 = lengthSquared(d);

@@ -5,6 +5,7 @@
 // samples it lives in lights/area.h.
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 
 #include "imphoton/core/frame.h"
@@ -82,6 +83,15 @@ struct SurfaceBsdf {
     float pdf(Vec3 woW, Vec3 wiW, TransportMode mode) const {
         const Vec3 wo = frame.toLocal(woW), wi = frame.toLocal(wiW);
         return std::visit([&](const auto& m) { return m.pdf(wo, wi, mode); }, bsdf);
+    }
+    /// f and pdf of one direction pair in one dispatch (what next-event estimation needs).
+    std::pair<Rgb, float> evaluate(Vec3 woW, Vec3 wiW, TransportMode mode) const {
+        const Vec3 wo = frame.toLocal(woW), wi = frame.toLocal(wiW);
+        return std::visit(
+            [&](const auto& m) {
+                return std::pair{m.f(wo, wi, mode), m.pdf(wo, wi, mode)};
+            },
+            bsdf);
     }
     std::optional<BsdfSample> sample(Vec3 woW, float uc, Vec2 u, TransportMode mode) const {
         const Vec3 wo = frame.toLocal(woW);

@@ -56,6 +56,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         const Material& mat = s->m_materials[o.material];
         GeomInfo gi;
         gi.material = o.material;
+        gi.textured = mat.texture != nullptr;
         if (o.kind == ObjectDesc::Kind::Sphere) {
             if (!finite(o.center) || !std::isfinite(o.radius))
                 throw InputError(o.name + ": sphere centre and radius must be finite");
@@ -206,7 +207,7 @@ bool Scene::intersect(const Ray& ray, SurfaceHit* h) const {
         } else {
             h->ns = h->ng;
         }
-        if (!g.mesh->uvs.empty()) {
+        if (g.textured && !g.mesh->uvs.empty()) {
             const Vec2 t0 = g.mesh->uvs[tri[0]], t1 = g.mesh->uvs[tri[1]], t2 = g.mesh->uvs[tri[2]];
             h->uv = {t0.x * b0 + t1.x * b1 + t2.x * b2, t0.y * b0 + t1.y * b1 + t2.y * b2};
         } else {
@@ -220,7 +221,9 @@ bool Scene::intersect(const Ray& ray, SurfaceHit* h) const {
         h->p = toFloat(toDouble(sp.center) + n * static_cast<double>(sp.radius));
         h->pError = (abs(h->p) + abs(sp.center)) * (2.f * gammaBound(5));
         h->ng = h->ns = toFloat(n);
-        h->uv = {std::atan2(h->ng.y, h->ng.x) / (2.f * kPi) + 0.5f, safeAcos(h->ng.z) / kPi};
+        h->uv = g.textured ? Vec2{std::atan2(h->ng.y, h->ng.x) / (2.f * kPi) + 0.5f,
+                                  safeAcos(h->ng.z) / kPi}
+                           : Vec2{};
     }
     return true;
 }

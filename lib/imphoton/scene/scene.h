@@ -54,6 +54,7 @@ class Scene {
         const Sphere* sphere = nullptr;
         uint32_t material = 0;
         int32_t light = -1;
+        bool textured = false;  // texture coordinates are needed only for textured materials
     };
 
     EmbreeScene m_embree;

@@ -50,3 +50,11 @@ add_test(NAME cli.bad_scene_message
 set_tests_properties(cli.bad_scene_message PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_material.json: objects\\[0\\].material: unknown material 'steel'"
   LABELS cli)
+
+# The analytic scenes through the command line: the EXR against the closed forms.
+add_executable(imphoton_cli_tests cli/analytic_cli_test.cpp)
+target_link_libraries(imphoton_cli_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_compile_definitions(imphoton_cli_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  IMPHOTON_CLI="$<TARGET_FILE:imphoton>")
+add_dependencies(imphoton_cli_tests imphoton)
+gtest_discover_tests(imphoton_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

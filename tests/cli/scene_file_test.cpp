@@ -185,7 +185,8 @@ TEST(SceneFile, RenderBlockAndEnvironment) {
 }
 
 TEST(SceneFile, TheCommittedScenesParse) {
-    for (const char* name : {"cornell.json"}) {
+    for (const char* name : {"cornell.json", "analytic/point_plane.json", "analytic/sky_plane.json",
+                             "analytic/furnace_099.json", "analytic/tiny_optic.json"}) {
         const std::string path = std::string(IMPHOTON_DATA_DIR) + "/scenes/" + name;
         EXPECT_NO_THROW(io::loadSceneFile(path, {})) << path;
     }

@@ -18,6 +18,9 @@ option(IMPHOTON_WERROR "Treat warnings as errors" OFF)
 # Warnings live in one INTERFACE target that every project target links (pbrt's habit).
 add_library(imphoton_warnings INTERFACE)
 target_compile_options(imphoton_warnings INTERFACE -Wall -Wextra -Wdouble-promotion)
+# sqrt and friends need not set errno: lets GCC inline them. Not -ffast-math: the NaN/Inf
+# guards rely on IEEE semantics.
+add_compile_options(-fno-math-errno)
 if (IMPHOTON_WERROR)
   target_compile_options(imphoton_warnings INTERFACE -Werror)
 endif ()

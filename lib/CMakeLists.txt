@@ -6,10 +6,17 @@ add_library(imphoton_core STATIC
   imphoton/materials/material.cpp
   imphoton/lights/area.cpp
   imphoton/lights/envmap.cpp
+  imphoton/lights/emission.cpp
   imphoton/scene/camera.cpp
   imphoton/scene/scene.cpp
   imphoton/integrators/direct_lighting.cpp
+  imphoton/integrators/integrator.cpp
   imphoton/integrators/path_tracer.cpp
+  imphoton/integrators/photon_common.cpp
+  imphoton/integrators/photon_mapper.cpp
+  imphoton/integrators/cpim.cpp
+  imphoton/maps/hash_grid.cpp
+  imphoton/maps/imphoton_map.cpp
   imphoton/render/film.cpp
   imphoton/render/renderer.cpp)
 add_library(imphoton::core ALIAS imphoton_core)

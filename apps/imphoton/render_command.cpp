@@ -25,6 +25,7 @@ struct RenderOptions {
     double timeS = -1, targetError = -1;
     int spp = -1, phases = -1, samplesPerPhase = -1, threads = 0, width = 0, height = 0;
     int64_t seed = -1;
+    int64_t lightPaths = -1;
     bool quiet = false;
 };
 
@@ -70,6 +71,7 @@ int run(const RenderOptions& o) {
     if (o.samplesPerPhase > 0) s.samplesPerPhase = o.samplesPerPhase;
     if (o.seed >= 0) s.seed = static_cast<uint64_t>(o.seed);
     if (o.threads > 0) s.threads = o.threads;
+    if (o.lightPaths >= 0) s.photon.lightPathsPerPhase = static_cast<uint64_t>(o.lightPaths);
 
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
@@ -153,8 +155,14 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option("-o,--output", o->output,
                   "Output EXR (default: SCENE-STEM.exr in the current folder)");
     c->add_option("--log", o->log, "Convergence log JSON (default: OUT.log.json)");
-    c->add_option("--method", o->method, "Integrator: auto (default) or pt (path tracer)")
-        ->check(CLI::IsMember({"auto", "pt"}));
+    c->add_option(
+         "--method", o->method,
+         "Integrator: auto (default), pt (path tracer), pm (single photon map, the baseline) or "
+         "cpim (caustic photon map + imphoton map, the paper's method)")
+        ->check(CLI::IsMember({"auto", "pt", "pm", "cpim"}));
+    c->add_option("--light-paths", o->lightPaths,
+                  "pm/cpim: light paths per phase (default: as many as camera samples per phase)")
+        ->check(CLI::NonNegativeNumber);
     c->add_option("--time", o->timeS, "Wall-time budget in seconds (no new phase starts past it)")
         ->check(CLI::NonNegativeNumber);
     c->add_option(

@@ -177,7 +177,7 @@ TEST(SceneFile, ShapeAndObjectErrors) {
 
 TEST(SceneFile, RenderBlockAndEnvironment) {
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"method": "magic"})")),
-              "scene.json: render.method: unknown method 'magic' (expected auto or pt)");
+              "scene.json: render.method: unknown method 'magic' (expected auto, pt, pm or cpim)");
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"time": -1})")),
               "scene.json: render.time: must be >= 0 seconds");
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"spp": 1.5})")),

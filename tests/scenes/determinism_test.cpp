@@ -96,7 +96,7 @@ TEST(Renderer, UnknownMethodIsAnError) {
         render(*scene, s);
         FAIL() << "no error";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "render.method: unknown method 'magic' (expected auto or pt)");
+        EXPECT_STREQ(e.what(), "render.method: unknown method 'magic' (expected auto, pt, pm or cpim)");
     }
 }
 

@@ -13,6 +13,17 @@
 
 namespace imphoton {
 
+/// Settings of the photon methods (pm, cpim). Radii are footprint based: a pixel's angular
+/// size times the unfolded path length from the camera times a factor, shrunk from phase to
+/// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
+struct PhotonSettings {
+    uint64_t lightPathsPerPhase = 0;  ///< 0: as many as camera samples in the phase
+    float radiusFactor = 2.f;         ///< imphoton / PM gather radius in pixel footprints
+    float causticRadiusFactor = 2.f;  ///< caustic gather radius in pixel footprints
+    float alpha = 2.f / 3.f;          ///< progressive radius reduction (Knaus & Zwicker 2011)
+    int mergeDepth = 2;               ///< cpim: store the imphoton at this diffuse vertex (>= 2)
+};
+
 struct PhaseContext {
     uint64_t seed = 1;
     uint32_t phase = 0;
@@ -20,6 +31,7 @@ struct PhaseContext {
     int maxDepth = 16384;  ///< safety limit; Russian roulette ends paths long before it
     /// Polled between rows; when set the phase is abandoned and its result discarded.
     const std::atomic<bool>* abort = nullptr;
+    PhotonSettings photon;
 };
 
 struct PhaseStats {
@@ -27,6 +39,12 @@ struct PhaseStats {
     uint64_t rays = 0;            ///< intersection + occlusion queries
     uint64_t droppedSamples = 0;  ///< NaN, Inf or negative samples set to zero
     uint64_t truncatedPaths = 0;  ///< paths that reached maxDepth
+    uint64_t lightPaths = 0;      ///< emitted light paths (N_L)
+    uint64_t photons = 0;         ///< photons stored (pm: the single map; cpim: 0)
+    uint64_t causticPhotons = 0;  ///< cpim: caustic photons
+    uint64_t imphotons = 0;       ///< cpim: imphotons
+    uint64_t mapBytes = 0;        ///< memory of all maps of the phase
+    double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, continuationS = 0;
     bool aborted = false;
 };
 
@@ -43,7 +61,7 @@ class Integrator {
     virtual PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) = 0;
 };
 
-/// The only factory: "pt" for now; the photon methods join in later.
+/// The only factory: "pt", "pm" or "cpim"; nullptr for an unknown name.
 std::unique_ptr<Integrator> makeIntegrator(const std::string& method);
 
 }  // namespace imphoton

@@ -143,9 +143,4 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
     return st;
 }
 
-std::unique_ptr<Integrator> makeIntegrator(const std::string& method) {
-    if (method == "pt" || method == "auto") return std::make_unique<PathTracer>();
-    return nullptr;
-}
-
 }  // namespace imphoton

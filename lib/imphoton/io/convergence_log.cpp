@@ -27,8 +27,11 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
         {"method", s.method}, {"time_s", s.timeS},    {"target_error", s.targetError},
         {"spp", s.spp},       {"phases", s.phases},   {"samples_per_phase", s.samplesPerPhase},
         {"seed", s.seed},     {"threads", s.threads}, {"max_depth", s.maxDepth}};
-    j["passes"] =
-        json::array({json{{"name", "path_tracing"}, {"ran", true}, {"reason", r.methodReason}}});
+    json passes = json::array();
+    for (const PassInfo& p : r.passes)
+        passes.push_back({{"name", p.name}, {"ran", p.ran}, {"reason", p.reason}});
+    j["passes"] = passes;
+    j["method_reason"] = r.methodReason;
     j["stop_reason"] = r.stopReason;
     j["total_time_s"] = r.totalTimeS;
     j["dropped_samples"] = r.droppedSamples;
@@ -44,13 +47,19 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                           {"samples_per_pixel", p.samplesPerPixel},
                           {"paths", p.stats.paths},
                           {"rays", p.stats.rays},
-                          {"photons", 0},
-                          {"caustic_photons", 0},
-                          {"imphotons", 0},
-                          {"map_bytes", 0},
+                          {"light_paths", p.stats.lightPaths},
+                          {"photons", p.stats.photons},
+                          {"caustic_photons", p.stats.causticPhotons},
+                          {"imphotons", p.stats.imphotons},
+                          {"map_bytes", p.stats.mapBytes},
                           {"dropped_samples", p.stats.droppedSamples},
                           {"truncated_paths", p.stats.truncatedPaths},
-                          {"steps", {{"backward_s", p.phaseTimeS}}}});
+                          {"steps",
+                           {{"forward_s", p.stats.forwardS},
+                            {"map_build_s", p.stats.mapBuildS},
+                            {"backward_s", r.method == "pt" ? p.phaseTimeS : p.stats.backwardS},
+                            {"imphoton_build_s", p.stats.imphotonBuildS},
+                            {"continuation_s", p.stats.continuationS}}}});
     }
     j["phases"] = phases;
     return j.dump(2);

@@ -362,8 +362,9 @@ LightDesc parseLight(Node n, const Ctx& ctx) {
 RenderSettings parseRender(Node n) {
     RenderSettings r;
     r.method = n.string("method", "auto");
-    if (r.method != "auto" && r.method != "pt")
-        n.failAt(n.keyPath("method"), "unknown method '" + r.method + "' (expected auto or pt)");
+    if (r.method != "auto" && r.method != "pt" && r.method != "pm" && r.method != "cpim")
+        n.failAt(n.keyPath("method"),
+                 "unknown method '" + r.method + "' (expected auto, pt, pm or cpim)");
     r.timeS = n.number("time", 0);
     if (r.timeS < 0) n.failAt(n.keyPath("time"), "must be >= 0 seconds");
     r.targetError = n.number("target_error", 0);
@@ -379,6 +380,20 @@ RenderSettings parseRender(Node n) {
     if (r.samplesPerPhase < 1) n.failAt(n.keyPath("samples_per_phase"), "must be >= 1");
     r.maxDepth = n.integer("max_depth", r.maxDepth);
     if (r.maxDepth < 1) n.failAt(n.keyPath("max_depth"), "must be >= 1");
+    const int lightPaths = n.integer("light_paths_per_phase", 0);
+    if (lightPaths < 0) n.failAt(n.keyPath("light_paths_per_phase"), "must be >= 0");
+    r.photon.lightPathsPerPhase = static_cast<uint64_t>(lightPaths);
+    r.photon.radiusFactor = static_cast<float>(n.number("radius_factor", r.photon.radiusFactor));
+    if (!(r.photon.radiusFactor > 0)) n.failAt(n.keyPath("radius_factor"), "must be > 0");
+    r.photon.causticRadiusFactor =
+        static_cast<float>(n.number("caustic_radius_factor", r.photon.causticRadiusFactor));
+    if (!(r.photon.causticRadiusFactor > 0))
+        n.failAt(n.keyPath("caustic_radius_factor"), "must be > 0");
+    r.photon.alpha = static_cast<float>(n.number("alpha", r.photon.alpha));
+    if (!(r.photon.alpha > 0 && r.photon.alpha <= 1))
+        n.failAt(n.keyPath("alpha"), "must be in (0, 1]");
+    r.photon.mergeDepth = n.integer("merge_depth", r.photon.mergeDepth);
+    if (r.photon.mergeDepth < 2) n.failAt(n.keyPath("merge_depth"), "must be >= 2");
     n.finish();
     return r;
 }

@@ -24,9 +24,8 @@ AreaLight::AreaLight(const Sphere* sphere, const Material* material)
     m_area = 4.f * kPi * sphere->radius * sphere->radius;
 }
 
-std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
-    Vec3 pl, nl, err;
-    Vec2 uv;
+std::optional<AreaLight::SurfacePoint> AreaLight::samplePoint(Vec2 u) const {
+    SurfacePoint sp;
     if (m_mesh) {
         float ur;
         const size_t ti = m_triangles.sample(u.x, &ur);
@@ -35,21 +34,29 @@ std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
         const float b0 = 1.f - b.x - b.y;
         const Vec3 p0 = m_mesh->positions[t[0]], p1 = m_mesh->positions[t[1]],
                    p2 = m_mesh->positions[t[2]];
-        pl = p0 * b0 + p1 * b.x + p2 * b.y;
-        err = (abs(p0 * b0) + abs(p1 * b.x) + abs(p2 * b.y)) * gammaBound(6);
-        nl = m_mesh->faceNormals.empty() ? normalize(cross(p1 - p0, p2 - p0))
-                                         : m_mesh->faceNormals[ti];
+        sp.p = p0 * b0 + p1 * b.x + p2 * b.y;
+        sp.err = (abs(p0 * b0) + abs(p1 * b.x) + abs(p2 * b.y)) * gammaBound(6);
+        sp.n = m_mesh->faceNormals.empty() ? normalize(cross(p1 - p0, p2 - p0))
+                                           : m_mesh->faceNormals[ti];
         if (m_material->texture && !m_mesh->uvs.empty()) {
             const Vec2 t0 = m_mesh->uvs[t[0]], t1 = m_mesh->uvs[t[1]], t2 = m_mesh->uvs[t[2]];
-            uv = {t0.x * b0 + t1.x * b.x + t2.x * b.y, t0.y * b0 + t1.y * b.x + t2.y * b.y};
+            sp.uv = {t0.x * b0 + t1.x * b.x + t2.x * b.y, t0.y * b0 + t1.y * b.x + t2.y * b.y};
         }
     } else {
-        nl = sampleUniformSphere(u);
-        pl = m_sphere->center + nl * m_sphere->radius;
-        err = abs(pl) * gammaBound(5);
+        sp.n = sampleUniformSphere(u);
+        sp.p = m_sphere->center + sp.n * m_sphere->radius;
+        sp.err = abs(sp.p) * gammaBound(5);
         if (m_material->texture)
-            uv = {std::atan2(nl.y, nl.x) / (2.f * kPi) + 0.5f, safeAcos(nl.z) / kPi};
+            sp.uv = {std::atan2(sp.n.y, sp.n.x) / (2.f * kPi) + 0.5f, safeAcos(sp.n.z) / kPi};
     }
+    return sp;
+}
+
+std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
+    const auto sp = samplePoint(u);
+    if (!sp) return std::nullopt;
+    const Vec3 pl = sp->p, nl = sp->n, err = sp->err;
+    const Vec2 uv = sp->uv;
     const Vec3 d = pl - p;
     const float d2 = lengthSquared(d);
     if (d2 == 0.f) return std::nullopt;

@@ -15,6 +15,12 @@ class AreaLight {
     AreaLight(const TriangleMesh* mesh, const Material* material);
     AreaLight(const Sphere* sphere, const Material* material);
 
+    struct SurfacePoint {
+        Vec3 p, n, err;  ///< position, unit normal (outside), error bound of p
+        Vec2 uv;
+    };
+    /// A point uniformly distributed over the light's area (pdf 1 / area()).
+    std::optional<SurfacePoint> samplePoint(Vec2 u) const;
     std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const;
     /// Solid-angle pdf at p of having sampled the point pl (normal nl) on this light.
     float pdfLi(Vec3 p, Vec3 pl, Vec3 nl) const;

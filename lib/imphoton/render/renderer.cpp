@@ -23,6 +23,29 @@ void validate(const RenderSettings& s) {
     if (s.samplesPerPhase < 1) throw InputError("render.samples_per_phase: must be >= 1");
     if (s.threads < 0) throw InputError("render.threads: must be >= 0");
     if (s.maxDepth < 1) throw InputError("render.max_depth: must be >= 1");
+    if (!(s.photon.radiusFactor > 0)) throw InputError("render.radius_factor: must be > 0");
+    if (!(s.photon.causticRadiusFactor > 0))
+        throw InputError("render.caustic_radius_factor: must be > 0");
+    if (!(s.photon.alpha > 0 && s.photon.alpha <= 1))
+        throw InputError("render.alpha: must be in (0, 1]");
+    if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
+}
+
+std::vector<PassInfo> describePasses(const std::string& method) {
+    if (method == "pm")
+        return {
+            {"forward_photons", true, "photons at every non-delta light-path hit after the first"},
+            {"photon_map", true, "one map for caustic and indirect light"},
+            {"backward", true,
+             "direct light by MIS and the photon estimate at the first non-delta vertex"}};
+    if (method == "cpim")
+        return {{"forward", true, "light paths to their first non-delta hit"},
+                {"caustic_map", true, "hits after at least one delta event"},
+                {"backward", true,
+                 "direct light by MIS, caustic gathering, imphotons at a later non-delta vertex"},
+                {"imphoton_map", true, "spheres at the camera vertices, per radius octave"},
+                {"continuation", true, "the forward rays continue and hit the imphoton spheres"}};
+    return {{"path_tracing", true, "next-event estimation and BSDF sampling with MIS"}};
 }
 
 }  // namespace
@@ -50,10 +73,11 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
 RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
                     const PhaseCallback& onPhase) {
     validate(settings);
-    auto integrator = makeIntegrator(settings.method);
+    const std::string method = settings.method == "auto" ? std::string("pt") : settings.method;
+    auto integrator = makeIntegrator(method);
     if (!integrator)
         throw InputError("render.method: unknown method '" + settings.method +
-                         "' (expected auto or pt)");
+                         "' (expected auto, pt, pm or cpim)");
 
     std::optional<tbb::global_control> threads;
     if (settings.threads > 0)
@@ -69,9 +93,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     RenderResult res;
     res.film = Film(cam.width(), cam.height(), std::move(view));
     res.method = integrator->name();
-    res.methodReason = settings.method == "auto"
-                           ? "auto: the path tracer is the only method built so far"
-                           : "requested";
+    res.methodReason =
+        settings.method == "auto"
+            ? "auto: scene analysis is not built yet; the path tracer is the safe default"
+            : "requested";
+    res.passes = describePasses(res.method);
 
     // Without any limit a render would never end: fall back to a modest fixed budget.
     RenderSettings s = settings;
@@ -90,6 +116,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         ctx.samplesPerPixel = s.samplesPerPhase;
         ctx.maxDepth = s.maxDepth;
         ctx.abort = interrupt ? &interrupt->abort : nullptr;
+        ctx.photon = s.photon;
         const double start = elapsed();
         PhaseStats st = integrator->runPhase(scene, ctx, img);
         if (st.aborted) {

@@ -21,8 +21,9 @@ struct RenderSettings {
     int samplesPerPhase = 4;  ///< samples per pixel in one phase
     int minPhases = 4;        ///< before trusting the error estimate for stopping
     uint64_t seed = 1;
-    int threads = 0;       ///< 0 = all cores
-    int maxDepth = 16384;  ///< a safety net only: Russian roulette ends paths
+    int threads = 0;        ///< 0 = all cores
+    int maxDepth = 16384;   ///< a safety net only: Russian roulette ends paths
+    PhotonSettings photon;  ///< pm and cpim
 };
 
 struct PhaseRecord {
@@ -35,12 +36,20 @@ struct PhaseRecord {
     PhaseStats stats;
 };
 
+/// One pass of a method and whether it ran, for the log ("which passes ran and why").
+struct PassInfo {
+    std::string name;
+    bool ran = true;
+    std::string reason;
+};
+
 struct RenderResult {
     Film film;
     std::string method;
     std::string methodReason;
     std::string stopReason;
     std::vector<PhaseRecord> phases;
+    std::vector<PassInfo> passes;
     uint64_t droppedSamples = 0;
     uint64_t truncatedPaths = 0;
     double totalTimeS = 0;

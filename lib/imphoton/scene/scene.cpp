@@ -134,6 +134,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
 
     if (lo.x <= hi.x) {
         s->m_radius = std::max(1e-6f, 0.5f * length(hi - lo));
+        s->m_center = (lo + hi) * 0.5f;
     }
 
     for (size_t i = 0; i < desc.lights.size(); ++i) {

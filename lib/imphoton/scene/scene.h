@@ -39,6 +39,8 @@ class Scene {
     const std::vector<uint32_t>& infiniteLights() const { return m_infinite; }
     /// Radius of the bounding sphere of the geometry (m), for the power of infinite lights.
     float radius() const { return m_radius; }
+    /// Centre of that bounding sphere (render coordinates).
+    Vec3 center() const { return m_center; }
     /// World position of the render-coordinate origin.
     Vec3d origin() const { return m_origin; }
     size_t triangleCount() const { return m_triangleCount; }
@@ -68,6 +70,7 @@ class Scene {
     Camera m_camera;
     Vec3d m_origin;
     float m_radius = 1;
+    Vec3 m_center;
     size_t m_triangleCount = 0;
 };
 

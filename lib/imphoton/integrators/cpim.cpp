@@ -1,0 +1,367 @@
+#include "imphoton/integrators/cpim.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <array>
+#include <chrono>
+
+#include "imphoton/geometry/embree_scene.h"
+#include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/photon_common.h"
+
+namespace imphoton {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// A forward ray stopped at its first non-delta hit (step 1), continued in step 5. The
+// random stream travels with it, so the continuation is the same path whatever the thread
+// that runs it. About 120 bytes.
+struct ForwardState {
+    SurfaceHit hit;
+    Vec3 d;
+    Rgb beta;
+    Pcg32 rng;
+};
+
+struct ForwardChunk {
+    PhotonMap caustics;
+    std::vector<ForwardState> states;
+    uint64_t rays = 0;
+};
+
+void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, ForwardChunk& out) {
+    auto path = emitLightPath(scene, rng);
+    if (!path) return;
+    Ray ray = path->ray;
+    Rgb beta = path->beta;
+    int deltaEvents = 0;
+    for (int depth = 0; depth < maxDepth; ++depth) {
+        SurfaceHit hit;
+        ++out.rays;
+        if (!scene.intersect(ray, &hit)) return;
+        const Material& mat = scene.material(hit.materialId);
+        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+        if (isAbsorber(bsdf.bsdf)) return;
+        if (!bsdf.isDelta()) {
+            if (deltaEvents > 0) out.caustics.add(hit.p, makePhoton(hit, ray.d, beta));
+            out.states.push_back({hit, ray.d, beta, rng});
+            return;
+        }
+        const float uc = rng.uniform();
+        const Vec2 u{rng.uniform(), rng.uniform()};
+        const auto bs = bsdf.sample(-ray.d, uc, u, TransportMode::Importance);
+        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return;
+        const Rgb before = beta;
+        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+        if (!photonRoulette(beta, before, rng)) return;
+        ++deltaEvents;
+        ray = scene.spawnRay(hit, bs->wi);
+    }
+}
+
+// Keeps the imphoton for one more bounce on near-specular glossy vertices, where a density
+// estimate would be noisy (the paper's choice "from local illumination conditions").
+bool storeHere(const Material& m, int diffuseIndex, int mergeDepth) {
+    if (diffuseIndex < mergeDepth) return false;
+    if (m.type == MaterialType::Glossy && m.roughness < 0.1f && diffuseIndex < mergeDepth + 2)
+        return false;
+    return true;
+}
+
+uint32_t packUv(Vec2 uv) {
+    auto q = [](float f) {
+        return static_cast<uint32_t>(std::lround((f - std::floor(f)) * 65535.f));
+    };
+    return q(uv.x) | (q(uv.y) << 16);
+}
+Vec2 unpackUv(uint32_t p) {
+    return {static_cast<float>(p & 0xffffu) / 65535.f, static_cast<float>(p >> 16) / 65535.f};
+}
+
+}  // namespace
+
+PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) {
+    const Camera& cam = scene.camera();
+    const int w = cam.width(), h = cam.height();
+    const uint64_t cameraSamples = static_cast<uint64_t>(w) * h * ctx.samplesPerPixel;
+    const uint64_t nL =
+        ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase : cameraSamples;
+    const double invNL = 1.0 / static_cast<double>(nL);
+    const int mergeDepth = std::max(2, ctx.photon.mergeDepth);
+    PhaseStats st;
+    st.lightPaths = nL;
+    st.paths = cameraSamples;
+
+    // ---- 1. forward rays to the first non-delta event ----------------------------------
+    auto t0 = Clock::now();
+    constexpr uint64_t kChunk = 4096;
+    const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
+    std::vector<ForwardChunk> chunks(nChunks);
+    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
+        enableFlushToZero();
+        for (uint64_t c = r.begin(); c != r.end(); ++c)
+            for (uint64_t i = c * kChunk; i < std::min(nL, (c + 1) * kChunk); ++i)
+                traceToFirstDiffuse(scene,
+                                    Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i),
+                                    ctx.maxDepth, chunks[c]);
+    });
+    st.forwardS = secondsSince(t0);
+
+    // ---- 2. caustic photon map -----------------------------------------------------------
+    t0 = Clock::now();
+    m_caustics.clear();
+    for (const ForwardChunk& c : chunks) {
+        m_caustics.append(c.caustics);
+        st.rays += c.rays;
+    }
+    const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
+    const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
+    const float rMax = 0.1f * scene.radius();
+    const float rMin = 1e-6f * scene.radius();
+    auto radiusAt = [&](float factor, float pathLength) {
+        return std::clamp(factor * pixelAngle * pathLength * scale, rMin, rMax);
+    };
+    m_caustics.build(radiusAt(ctx.photon.causticRadiusFactor, scene.radius()));
+    st.causticPhotons = m_caustics.size();
+    st.mapBuildS = secondsSince(t0);
+
+    // ---- 3. backward paths: direct light, caustics, imphotons ----------------------------
+    t0 = Clock::now();
+    out.width = w;
+    out.height = h;
+    out.pixels.assign(static_cast<size_t>(w) * h, Rgb());
+    struct RowOut {
+        std::vector<std::pair<Vec3, float>> spheres;
+        std::vector<Imphoton> records;
+        uint64_t rays = 0, dropped = 0;
+    };
+    std::vector<RowOut> rows(h);
+    std::atomic<bool> aborted{false};
+    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
+    tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& rr) {
+        enableFlushToZero();
+        for (int y = rr.begin(); y != rr.end(); ++y) {
+            if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
+                aborted = true;
+                return;
+            }
+            RowOut& ro = rows[y];
+            for (int x = 0; x < w; ++x) {
+                const size_t pix = static_cast<size_t>(y) * w + x;
+                Rgb sum;
+                for (int s = 0; s < ctx.samplesPerPixel; ++s) {
+                    Pcg32 rng = Pcg32::forPath(
+                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
+                    const float jx = rng.uniform(), jy = rng.uniform();
+                    auto ray =
+                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+                    if (!ray) continue;
+                    Rgb L, beta(1.f);
+                    float pathLength = 0, prevPdf = 0;
+                    Vec3 prevP;
+                    int diffuse = 0;
+                    bool lastNonDelta = false;
+                    const auto& sel = scene.lightSelection();
+                    const size_t recordsBefore = ro.records.size();
+                    for (int depth = 0; depth < ctx.maxDepth; ++depth) {
+                        SurfaceHit hit;
+                        ++ro.rays;
+                        const bool found = scene.intersect(*ray, &hit);
+                        // Emission seen by this ray: full weight through the camera's delta
+                        // chain, MIS weight right after a non-delta vertex, and nothing after
+                        // delta events that follow a non-delta vertex (caustic map's share).
+                        const bool countEmission = diffuse == 0 || lastNonDelta;
+                        if (!found) {
+                            if (countEmission)
+                                for (uint32_t li : scene.infiniteLights()) {
+                                    const Rgb Le = infiniteLe(scene.lights()[li], ray->d);
+                                    if (Le.isBlack()) continue;
+                                    const float wgt =
+                                        diffuse == 0
+                                            ? 1.f
+                                            : bsdfMisWeight(
+                                                  prevPdf,
+                                                  sel.pmf(li) *
+                                                      infinitePdfLi(scene.lights()[li], ray->d));
+                                    L += beta * Le * wgt;
+                                }
+                            break;
+                        }
+                        pathLength += hit.t;
+                        const Material& mat = scene.material(hit.materialId);
+                        const Vec3 wo = -ray->d;
+                        if (hit.lightId >= 0 && countEmission) {
+                            const Rgb Le = mat.emission(hit.uv, dot(hit.ng, wo));
+                            if (!Le.isBlack()) {
+                                float wgt = 1.f;
+                                if (diffuse > 0) {
+                                    const auto& area =
+                                        std::get<AreaLight>(scene.lights()[hit.lightId]);
+                                    wgt = bsdfMisWeight(
+                                        prevPdf,
+                                        sel.pmf(hit.lightId) * area.pdfLi(prevP, hit.p, hit.ng));
+                                }
+                                L += beta * Le * wgt;
+                            }
+                        }
+                        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+                        if (isAbsorber(bsdf.bsdf)) break;
+                        const bool delta = bsdf.isDelta();
+                        if (!delta) {
+                            ++diffuse;
+                            if (m_caustics.size())
+                                L += beta * gatherPhotons(m_caustics, hit, bsdf, wo,
+                                                          radiusAt(ctx.photon.causticRadiusFactor,
+                                                                   pathLength),
+                                                          static_cast<double>(nL));
+                            if (storeHere(mat, diffuse, mergeDepth)) {
+                                L +=
+                                    beta * estimateDirect(scene, hit, bsdf, wo, rng,
+                                                          TransportMode::Radiance, false, &ro.rays);
+                                const float r = radiusAt(ctx.photon.radiusFactor, pathLength);
+                                Imphoton rec;
+                                rec.pixel = static_cast<uint32_t>(pix);
+                                rec.weight = beta * (invSpp / (kPi * r * r));
+                                rec.ngOct = encodeOct(normalToward(hit, wo));
+                                rec.nsOct = encodeOct(hit.ns);
+                                rec.woOct = encodeOct(wo);
+                                rec.material = hit.materialId;
+                                rec.uv16 = packUv(hit.uv);
+                                if (rec.weight.isFinite()) {
+                                    ro.spheres.push_back({hit.p, r});
+                                    ro.records.push_back(rec);
+                                }
+                                break;
+                            }
+                            L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
+                                                       TransportMode::Radiance, true, &ro.rays);
+                        }
+                        const float uc = rng.uniform();
+                        const Vec2 u{rng.uniform(), rng.uniform()};
+                        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+                        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
+                        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                        lastNonDelta = !bs->delta;
+                        prevPdf = bs->pdf;
+                        prevP = hit.p;
+                        ray = scene.spawnRay(hit, bs->wi);
+                        if (depth >= 2) {
+                            const float m = beta.maxComponent();
+                            if (m < 1.f) {
+                                if (rng.uniform() >= m) break;
+                                beta *= 1.f / m;
+                            }
+                        }
+                    }
+                    if (!L.isFinite() || L.r < 0.f || L.g < 0.f || L.b < 0.f) {
+                        ++ro.dropped;
+                        // A bad sample must not leave an imphoton behind either.
+                        ro.records.resize(recordsBefore);
+                        ro.spheres.resize(recordsBefore);
+                        continue;
+                    }
+                    sum += L;
+                }
+                out.pixels[pix] = sum * invSpp;
+            }
+        }
+    });
+    st.backwardS = secondsSince(t0);
+
+    // ---- 4. imphoton map -------------------------------------------------------------------
+    t0 = Clock::now();
+    m_imphotons.clear();
+    for (RowOut& ro : rows) {
+        st.rays += ro.rays;
+        st.droppedSamples += ro.dropped;
+        for (size_t i = 0; i < ro.records.size(); ++i)
+            m_imphotons.add(ro.spheres[i].first, ro.spheres[i].second, ro.records[i]);
+    }
+    rows.clear();
+    m_imphotons.build();
+    st.imphotons = m_imphotons.size();
+    st.mapBytes = m_caustics.bytes() + m_imphotons.bytes();
+    st.imphotonBuildS = secondsSince(t0);
+
+    // ---- 5. continue the forward rays into the imphoton spheres ----------------------------
+    // Splats are recorded per chunk and summed in chunk order, so the result is the same
+    // for any number of threads.
+    t0 = Clock::now();
+    std::vector<std::array<double, 3>> phi(m_imphotons.size(), {0, 0, 0});
+    if (m_imphotons.size() > 0 && !aborted) {
+        constexpr size_t kWave = 64;
+        for (size_t wave = 0; wave < nChunks; wave += kWave) {
+            const size_t end = std::min<size_t>(nChunks, wave + kWave);
+            std::vector<std::vector<std::pair<uint32_t, Rgb>>> splats(end - wave);
+            std::vector<uint64_t> waveRays(end - wave, 0);
+            tbb::parallel_for(tbb::blocked_range<size_t>(wave, end, 1), [&](const auto& r) {
+                enableFlushToZero();
+                for (size_t c = r.begin(); c != r.end(); ++c) {
+                    auto& out = splats[c - wave];
+                    for (const ForwardState& fs : chunks[c].states) {
+                        Pcg32 rng = fs.rng;
+                        SurfaceHit hit = fs.hit;
+                        Vec3 d = fs.d;
+                        Rgb beta = fs.beta;
+                        for (int depth = 0; depth < ctx.maxDepth; ++depth) {
+                            const Material& mat = scene.material(hit.materialId);
+                            const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+                            if (isAbsorber(bsdf.bsdf)) break;
+                            if (depth > 0 && !bsdf.isDelta()) {
+                                const Vec3 win = -d;
+                                const Vec3 ny = normalToward(hit, win);
+                                m_imphotons.forEachContaining(hit.p, [&](uint32_t i) {
+                                    const Imphoton& rec = m_imphotons.record(i);
+                                    const Vec3 ni = decodeOct(rec.ngOct);
+                                    if (dot(ni, ny) < 0.9f || dot(win, ni) <= 0.f) return;
+                                    const Material& mi = scene.material(rec.material);
+                                    const SurfaceBsdf bi{mi.bsdfAt(unpackUv(rec.uv16)),
+                                                         Frame::fromNormal(decodeOct(rec.nsOct))};
+                                    const Rgb f =
+                                        bi.f(decodeOct(rec.woOct), win, TransportMode::Radiance);
+                                    if (f.isBlack()) return;
+                                    out.push_back({i, rec.weight * f * beta});
+                                });
+                            }
+                            const float uc = rng.uniform();
+                            const Vec2 u{rng.uniform(), rng.uniform()};
+                            const auto bs = bsdf.sample(-d, uc, u, TransportMode::Importance);
+                            if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
+                            const Rgb before = beta;
+                            beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                            if (!photonRoulette(beta, before, rng)) break;
+                            const Ray ray = scene.spawnRay(hit, bs->wi);
+                            ++waveRays[c - wave];
+                            if (!scene.intersect(ray, &hit)) break;
+                            d = ray.d;
+                        }
+                    }
+                }
+            });
+            for (size_t k = 0; k < splats.size(); ++k) {
+                st.rays += waveRays[k];
+                for (const auto& [i, v] : splats[k]) {
+                    phi[i][0] += double{v.r};
+                    phi[i][1] += double{v.g};
+                    phi[i][2] += double{v.b};
+                }
+            }
+        }
+    }
+    for (uint32_t i = 0; i < phi.size(); ++i) {
+        const Rgb c(static_cast<float>(phi[i][0] * invNL), static_cast<float>(phi[i][1] * invNL),
+                    static_cast<float>(phi[i][2] * invNL));
+        if (c.isFinite()) out.pixels[m_imphotons.record(i).pixel] += c;
+    }
+    st.continuationS = secondsSince(t0);
+    st.aborted = aborted;
+    return st;
+}
+
+}  // namespace imphoton

@@ -1,0 +1,44 @@
+#pragma once
+// The paper's method: bidirectional ray tracing with a caustic photon map and an imphoton
+// map (Cpim), in phases of six steps (DESIGN.md "The method"):
+//   1. forward rays from the lights, traced through delta events to the first non-delta
+//      hit y_f; their states there are kept;
+//   2. caustic photons = those hits y_f reached after at least one delta event; grid built;
+//   3. backward paths with direct light by MIS and caustic gathering at every non-delta
+//      vertex, storing an imphoton at the k-th non-delta vertex x_k (k >= 2);
+//   4. the imphoton map's grids;
+//   5. the kept forward rays continue; every non-delta hit after y_f that falls inside an
+//      imphoton sphere adds to that imphoton's pixel;
+//   6. the phase image (the render loop accumulates it and estimates the error).
+//
+// Path-space partition (Heckbert notation, light on the left; x_1..x_k are the non-delta
+// camera vertices, S* the delta vertices between them):
+//   E S* L                          the camera's delta chain hits an emitter: weight 1
+//   L D_xi S* ... E, i <= k         direct light at x_i: NEE + BSDF sampling with MIS for
+//                                   i < k; NEE alone (weight 1) at x_k, where the camera
+//                                   path stops
+//   L S+ D_xi S* ... E, i <= k      the caustic map at x_i (so emitters reached from a
+//                                   non-delta camera vertex through delta vertices count 0)
+//   L S* D (S|D)* D_xk S* ... E     imphotons at x_k, hit by the continued forward rays
+//                                   (light vertices after y_f only; y_f itself is direct
+//                                   light or a caustic photon)
+// Every path with at least one non-delta vertex falls in exactly one row: nothing is
+// counted twice, nothing is missed. Paths whose camera sub-path ends before x_k (roulette,
+// escape) are unbiasedly accounted by the rows they reached.
+#include "imphoton/integrators/integrator.h"
+#include "imphoton/maps/imphoton_map.h"
+#include "imphoton/maps/photon_map.h"
+
+namespace imphoton {
+
+class Cpim final : public Integrator {
+  public:
+    std::string name() const override { return "cpim"; }
+    PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
+
+  private:
+    PhotonMap m_caustics;
+    ImphotonMap m_imphotons;
+};
+
+}  // namespace imphoton

@@ -1,0 +1,43 @@
+#include "imphoton/integrators/photon_common.h"
+
+#include "imphoton/geometry/offset.h"
+#include "imphoton/lights/emission.h"
+
+namespace imphoton {
+
+float progressiveRadiusScale(uint32_t phase, float alpha) {
+    double s2 = 1;
+    for (uint32_t i = 1; i <= phase; ++i) s2 *= (i + double{alpha}) / (i + 1.0);
+    return static_cast<float>(std::sqrt(s2));
+}
+
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng) {
+    const Distribution1D& sel = scene.lightSelection();
+    if (sel.empty()) return std::nullopt;
+    const size_t li = sel.sample(rng.uniform());
+    const float pmf = sel.pmf(li);
+    if (pmf <= 0.f) return std::nullopt;
+    const auto es = sampleEmission(scene.lights()[li], scene.center(), scene.radius(), rng);
+    if (!es || es->weight.isBlack()) return std::nullopt;
+    EmittedPath p;
+    p.ray = es->ray;
+    if (es->onSurface) p.ray.o = offsetRayOrigin(es->ray.o, es->errLight, es->nLight, es->ray.d);
+    p.beta = es->weight / pmf;
+    return p;
+}
+
+Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
+                  float r, double lightPaths) {
+    const Vec3 n = normalToward(hit, wo);
+    Rgb sum;
+    map.forEachWithin(hit.p, r, [&](Vec3, const Photon& ph) {
+        const Vec3 np = decodeOct(ph.nOct);
+        if (dot(np, n) < 0.9f) return;  // the other side of a thin wall, or another face
+        const Vec3 wi = decodeOct(ph.wiOct);
+        if (dot(wi, n) <= 0.f) return;
+        sum += bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
+    });
+    return sum * static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
+}
+
+}  // namespace imphoton

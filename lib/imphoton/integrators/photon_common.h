@@ -1,0 +1,55 @@
+#pragma once
+// Pieces shared by the photon methods (pm and cpim): emitting light paths, the progressive
+// radius schedule, and the density estimate at a camera vertex.
+#include <optional>
+
+#include "imphoton/core/rng.h"
+#include "imphoton/integrators/integrator.h"
+#include "imphoton/maps/photon_map.h"
+#include "imphoton/materials/material.h"
+
+namespace imphoton {
+
+/// Random streams of light paths are kept apart from camera paths' by this index offset.
+inline constexpr uint64_t kLightStreamOffset = uint64_t{1} << 62;
+
+/// s_k with s_k² = prod_{i=1..k} (i + alpha) / (i + 1): the radius scale of phase k (0-based).
+float progressiveRadiusScale(uint32_t phase, float alpha);
+
+/// A light path leaving a light: the ray (origin already offset off an emitting surface)
+/// and its flux weight beta (lm, light selection divided out).
+struct EmittedPath {
+    Ray ray;
+    Rgb beta;
+};
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng);
+
+/// Geometric normal of a hit turned toward direction w.
+inline Vec3 normalToward(const SurfaceHit& h, Vec3 w) {
+    return faceForward(h.ng, w);
+}
+
+/// A photon record for a light-path hit: flux beta arriving from direction -d.
+inline Photon makePhoton(const SurfaceHit& h, Vec3 d, Rgb beta) {
+    return Photon{beta, encodeOct(-d), encodeOct(normalToward(h, -d))};
+}
+
+/// Jensen's radiance estimate at camera vertex `hit` (toward wo) from `map` within radius r:
+/// sum of f(wo, w_p) Phi_p / (pi r² N_L) over photons that pass the surface tests (same side
+/// of the surface as wo, normals within ~25°). Not multiplied by the camera throughput.
+Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
+                  float r, double lightPaths);
+
+/// Russian roulette for light paths (pbrt-v4 SPPM): survive with the ratio of the new to the
+/// old throughput, capped at 1; returns false when the path ends.
+inline bool photonRoulette(Rgb& beta, const Rgb& betaBefore, Pcg32& rng) {
+    const float before = betaBefore.maxComponent();
+    if (before <= 0.f) return false;
+    const float q = std::min(1.f, beta.maxComponent() / before);
+    if (q >= 1.f) return true;
+    if (rng.uniform() >= q) return false;
+    beta *= 1.f / q;
+    return true;
+}
+
+}  // namespace imphoton

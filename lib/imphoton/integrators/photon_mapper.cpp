@@ -1,0 +1,198 @@
+#include "imphoton/integrators/photon_mapper.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "imphoton/geometry/embree_scene.h"
+#include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/photon_common.h"
+
+namespace imphoton {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Traces one light path and stores a photon at every non-delta hit after the first.
+void tracePhotons(const Scene& scene, Pcg32& rng, int maxDepth, PhotonMap& out, uint64_t* rays) {
+    auto path = emitLightPath(scene, rng);
+    if (!path) return;
+    Ray ray = path->ray;
+    Rgb beta = path->beta;
+    for (int depth = 0; depth < maxDepth; ++depth) {
+        SurfaceHit hit;
+        ++*rays;
+        if (!scene.intersect(ray, &hit)) return;
+        const Material& mat = scene.material(hit.materialId);
+        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+        if (isAbsorber(bsdf.bsdf)) return;
+        if (!bsdf.isDelta() && depth > 0) out.add(hit.p, makePhoton(hit, ray.d, beta));
+        const float uc = rng.uniform();
+        const Vec2 u{rng.uniform(), rng.uniform()};
+        const auto bs = bsdf.sample(-ray.d, uc, u, TransportMode::Importance);
+        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return;
+        const Rgb before = beta;
+        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+        if (!photonRoulette(beta, before, rng)) return;
+        ray = scene.spawnRay(hit, bs->wi);
+    }
+}
+
+}  // namespace
+
+PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) {
+    const Camera& cam = scene.camera();
+    const int w = cam.width(), h = cam.height();
+    const uint64_t cameraSamples = static_cast<uint64_t>(w) * h * ctx.samplesPerPixel;
+    const uint64_t nL =
+        ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase : cameraSamples;
+    PhaseStats st;
+    st.lightPaths = nL;
+
+    // 1. Forward pass: photons from chunks of light paths, appended in chunk order so the
+    //    map (and so the image) does not depend on the thread count.
+    auto t0 = Clock::now();
+    constexpr uint64_t kChunk = 4096;
+    const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
+    std::vector<PhotonMap> chunks(nChunks);
+    std::vector<uint64_t> chunkRays(nChunks, 0);
+    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
+        enableFlushToZero();
+        for (uint64_t c = r.begin(); c != r.end(); ++c)
+            for (uint64_t i = c * kChunk; i < std::min(nL, (c + 1) * kChunk); ++i) {
+                Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i);
+                tracePhotons(scene, rng, ctx.maxDepth, chunks[c], &chunkRays[c]);
+            }
+    });
+    m_map.clear();
+    for (uint64_t c = 0; c < nChunks; ++c) {
+        m_map.append(chunks[c]);
+        st.rays += chunkRays[c];
+    }
+    chunks.clear();
+    st.forwardS = secondsSince(t0);
+
+    // 2. The map's grid, sized for the typical gather radius of this phase.
+    t0 = Clock::now();
+    const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
+    const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
+    const float rMax = 0.1f * scene.radius();
+    m_map.build(std::min(rMax, ctx.photon.radiusFactor * pixelAngle * scene.radius() * scale));
+    st.photons = m_map.size();
+    st.mapBytes = m_map.bytes();
+    st.mapBuildS = secondsSince(t0);
+
+    // 3. Backward pass: E S* to the first non-delta vertex, direct light there by MIS, the
+    //    rest from the photon map.
+    t0 = Clock::now();
+    out.width = w;
+    out.height = h;
+    out.pixels.assign(static_cast<size_t>(w) * h, Rgb());
+    std::vector<uint64_t> rowRays(h, 0), rowDropped(h, 0);
+    std::atomic<bool> aborted{false};
+    tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& rr) {
+        enableFlushToZero();
+        for (int y = rr.begin(); y != rr.end(); ++y) {
+            if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
+                aborted = true;
+                return;
+            }
+            for (int x = 0; x < w; ++x) {
+                const size_t pix = static_cast<size_t>(y) * w + x;
+                Rgb sum;
+                for (int s = 0; s < ctx.samplesPerPixel; ++s) {
+                    Pcg32 rng = Pcg32::forPath(
+                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
+                    const float jx = rng.uniform(), jy = rng.uniform();
+                    auto ray =
+                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+                    if (!ray) continue;
+                    Rgb L, beta(1.f);
+                    float pathLength = 0;
+                    for (int depth = 0; depth < ctx.maxDepth; ++depth) {
+                        SurfaceHit hit;
+                        ++rowRays[y];
+                        if (!scene.intersect(*ray, &hit)) {
+                            for (uint32_t li : scene.infiniteLights())
+                                L += beta * infiniteLe(scene.lights()[li], ray->d);
+                            break;
+                        }
+                        pathLength += hit.t;
+                        const Material& mat = scene.material(hit.materialId);
+                        const Vec3 wo = -ray->d;
+                        if (hit.lightId >= 0) L += beta * mat.emission(hit.uv, dot(hit.ng, wo));
+                        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+                        if (isAbsorber(bsdf.bsdf)) break;
+                        if (!bsdf.isDelta()) {
+                            // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
+                            L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
+                                                       TransportMode::Radiance, true, &rowRays[y]);
+                            const float uc = rng.uniform();
+                            const Vec2 u{rng.uniform(), rng.uniform()};
+                            if (const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+                                bs && bs->pdf > 0.f && !bs->f.isBlack()) {
+                                const Rgb fb =
+                                    beta * bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                                const Ray r2 = scene.spawnRay(hit, bs->wi);
+                                SurfaceHit h2;
+                                ++rowRays[y];
+                                const auto& sel = scene.lightSelection();
+                                if (!scene.intersect(r2, &h2)) {
+                                    for (uint32_t li : scene.infiniteLights()) {
+                                        const Rgb Le = infiniteLe(scene.lights()[li], r2.d);
+                                        if (Le.isBlack()) continue;
+                                        L += fb * Le *
+                                             bsdfMisWeight(
+                                                 bs->pdf,
+                                                 sel.pmf(li) *
+                                                     infinitePdfLi(scene.lights()[li], r2.d));
+                                    }
+                                } else if (h2.lightId >= 0) {
+                                    const Rgb Le = scene.material(h2.materialId)
+                                                       .emission(h2.uv, dot(h2.ng, -r2.d));
+                                    if (!Le.isBlack()) {
+                                        const auto& area =
+                                            std::get<AreaLight>(scene.lights()[h2.lightId]);
+                                        L += fb * Le *
+                                             bsdfMisWeight(bs->pdf,
+                                                           sel.pmf(h2.lightId) *
+                                                               area.pdfLi(hit.p, h2.p, h2.ng));
+                                    }
+                                }
+                            }
+                            const float r = std::min(
+                                rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
+                            L += beta *
+                                 gatherPhotons(m_map, hit, bsdf, wo, r, static_cast<double>(nL));
+                            break;
+                        }
+                        const float uc = rng.uniform();
+                        const Vec2 u{rng.uniform(), rng.uniform()};
+                        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+                        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
+                        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                        ray = scene.spawnRay(hit, bs->wi);
+                    }
+                    if (!L.isFinite() || L.r < 0.f || L.g < 0.f || L.b < 0.f) {
+                        ++rowDropped[y];
+                        continue;
+                    }
+                    sum += L;
+                }
+                out.pixels[pix] = sum / static_cast<float>(ctx.samplesPerPixel);
+            }
+        }
+    });
+    for (int y = 0; y < h; ++y) st.rays += rowRays[y], st.droppedSamples += rowDropped[y];
+    st.paths = cameraSamples;
+    st.aborted = aborted;
+    st.backwardS = secondsSince(t0);
+    return st;
+}
+
+}  // namespace imphoton

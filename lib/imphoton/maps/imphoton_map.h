@@ -1,0 +1,65 @@
+#pragma once
+// The imphoton map: spheres stored at camera-path vertices, found by the light hits that
+// fall inside them (the paper's "visibility map"). Radii vary by decades (they grow with
+// the camera path length), so spheres go into one hash grid per octave of radius, each with
+// cells of twice the largest radius of its octave; a query visits 2x2x2 cells per non-empty
+// level (ALGORITHMS.md §1.9).
+//
+// Record: 16 bytes hot (centre, radius) + 36 bytes cold (pixel 4, weight RGB 12, geometric
+// normal 4, shading normal 4, outgoing direction 4, material 4, texture coordinates 4 as
+// two 16-bit fractions) = 52 bytes.
+#include <cstdint>
+#include <vector>
+
+#include "imphoton/core/rgb.h"
+#include "imphoton/maps/hash_grid.h"
+#include "imphoton/maps/oct.h"
+
+namespace imphoton {
+
+struct Imphoton {
+    uint32_t pixel;
+    Rgb weight;  ///< camera throughput to the vertex, over pi r² (BSDF at the vertex not included)
+    uint32_t ngOct, nsOct, woOct;
+    uint32_t material;
+    uint32_t uv16;  ///< texture coordinates, 16 bits each, fractional part
+};
+static_assert(sizeof(Imphoton) == 36, "imphoton cold record is 36 bytes");
+
+class ImphotonMap {
+  public:
+    void clear();
+    void add(Vec3 p, float r, const Imphoton& rec);
+    /// Groups spheres into octave levels and builds each level's grid.
+    void build();
+
+    size_t size() const { return m_records.size(); }
+    size_t bytes() const;
+    const Imphoton& record(uint32_t i) const { return m_records[i]; }
+    float radius(uint32_t i) const { return m_radii[i]; }
+
+    /// Calls f(index) for every sphere that contains q.
+    template <class F>
+    void forEachContaining(Vec3 q, F&& f) const {
+        for (const Level& l : m_levels) {
+            l.grid.forEachNear(q, [&](uint32_t j) {
+                const uint32_t i = l.members[j];
+                const float r = m_radii[i];
+                if (lengthSquared(m_centers[i] - q) < r * r) f(i);
+            });
+        }
+    }
+
+  private:
+    struct Level {
+        std::vector<uint32_t> members;  // indices into the records
+        std::vector<Vec3> centers;      // copies, for the grid
+        HashGrid grid;
+    };
+    std::vector<Vec3> m_centers;
+    std::vector<float> m_radii;
+    std::vector<Imphoton> m_records;
+    std::vector<Level> m_levels;
+};
+
+}  // namespace imphoton

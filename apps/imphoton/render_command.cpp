@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "imphoton/core/error.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
@@ -26,6 +27,7 @@ struct RenderOptions {
     int spp = -1, phases = -1, samplesPerPhase = -1, threads = 0, width = 0, height = 0;
     int64_t seed = -1;
     int64_t lightPaths = -1;
+    std::string reference;
     bool quiet = false;
 };
 
@@ -72,6 +74,15 @@ int run(const RenderOptions& o) {
     if (o.seed >= 0) s.seed = static_cast<uint64_t>(o.seed);
     if (o.threads > 0) s.threads = o.threads;
     if (o.lightPaths >= 0) s.photon.lightPathsPerPhase = static_cast<uint64_t>(o.lightPaths);
+    if (!o.reference.empty()) {
+        const io::ExrLuminance ref = io::readExrLuminance(o.reference);
+        if (ref.width != sf.scene.camera.width || ref.height != sf.scene.camera.height)
+            throw InputError(o.reference + ": reference is " + std::to_string(ref.width) + " x " +
+                             std::to_string(ref.height) + " pixels, the render " +
+                             std::to_string(sf.scene.camera.width) + " x " +
+                             std::to_string(sf.scene.camera.height));
+        s.referenceY = std::make_shared<const std::vector<float>>(ref.Y);
+    }
 
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
@@ -186,6 +197,11 @@ Runner addRenderCommand(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     c->add_option("--height", o->height, "Image height in pixels (overrides the scene)")
         ->check(CLI::PositiveNumber);
+    c->add_option(
+         "--reference", o->reference,
+         "Reference EXR of the same size: the log then records the true error of every phase "
+         "(reference_error, reference_relmse)")
+        ->check(CLI::ExistingFile);
     c->add_flag("-q,--quiet", o->quiet, "No progress line");
     return [o] { return run(*o); };
 }

@@ -10,6 +10,7 @@ inline ObjectDesc rectangle(Vec3d corner, Vec3d u, Vec3d v, uint32_t material,
     o.name = name;
     o.mesh = makeRectangle(corner, u, v);
     o.material = material;
+    o.convex = true;
     return o;
 }
 
@@ -20,6 +21,7 @@ inline ObjectDesc sphere(Vec3d c, double r, uint32_t material, const char* name 
     o.center = c;
     o.radius = r;
     o.material = material;
+    o.convex = true;
     return o;
 }
 

@@ -266,6 +266,7 @@ ObjectDesc parseObject(Node n, const std::map<std::string, uint32_t>& materials,
         o.name += " (" + file + ")";
     } else {
         const std::string shape = n.string("shape");
+        o.convex = true;
         if (shape == "sphere") {
             o.kind = ObjectDesc::Kind::Sphere;
             o.center = n.vec3("center");

@@ -31,7 +31,13 @@ void validate(const RenderSettings& s) {
     if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
 }
 
-std::vector<PassInfo> describePasses(const std::string& method) {
+std::vector<PassInfo> describePasses(const std::string& method, const TransportAnalysis& t) {
+    if (method == "pt")
+        return {
+            {"path_tracing", true, "next-event estimation and BSDF sampling with MIS"},
+            {"caustic_map", false, "not part of path tracing (caustics: " + t.causticsReason + ")"},
+            {"imphoton_map", false,
+             "not part of path tracing (indirect light: " + t.indirectReason + ")"}};
     if (method == "pm")
         return {
             {"forward_photons", true, "photons at every non-delta light-path hit after the first"},
@@ -46,6 +52,25 @@ std::vector<PassInfo> describePasses(const std::string& method) {
                 {"imphoton_map", true, "spheres at the camera vertices, per radius octave"},
                 {"continuation", true, "the forward rays continue and hit the imphoton spheres"}};
     return {{"path_tracing", true, "next-event estimation and BSDF sampling with MIS"}};
+}
+
+void compareWithReference(const Film& film, const std::vector<float>& ref, PhaseRecord* rec) {
+    double meanRef = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < ref.size(); ++i)
+        if (film.hasView(i) && ref[i] > 0) meanRef += double{ref[i]}, ++n;
+    if (n == 0) return;
+    meanRef /= static_cast<double>(n);
+    const double eps2 = 1e-4 * meanRef * meanRef;
+    double rel = 0, relMse = 0;
+    for (size_t i = 0; i < ref.size(); ++i) {
+        if (!film.hasView(i) || !(ref[i] > 0)) continue;
+        const double d = film.meanY(i) - double{ref[i]};
+        rel += std::fabs(d) / double{ref[i]};
+        relMse += d * d / (double{ref[i]} * double{ref[i]} + eps2);
+    }
+    rec->referenceError = rel / static_cast<double>(n);
+    rec->referenceRelMse = relMse / static_cast<double>(n);
 }
 
 }  // namespace
@@ -73,7 +98,26 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
 RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
                     const PhaseCallback& onPhase) {
     validate(settings);
-    const std::string method = settings.method == "auto" ? std::string("pt") : settings.method;
+    if (settings.referenceY &&
+        settings.referenceY->size() !=
+            static_cast<size_t>(scene.camera().width()) * scene.camera().height())
+        throw InputError("reference image: its size differs from the image being rendered");
+    std::string method = settings.method, autoReason;
+    if (method == "auto") {
+        const TransportAnalysis& t = scene.transport();
+        if (t.caustics) {
+            method = "cpim";
+            autoReason = "auto: caustics are possible (" + t.causticsReason + "): cpim";
+        } else if (!t.indirect) {
+            method = "pt";
+            autoReason = "auto: no caustic (" + t.causticsReason + ") and no indirect light (" +
+                         t.indirectReason + "): the maps would be empty, path tracing only";
+        } else {
+            method = "pt";
+            autoReason = "auto: indirect light only (" + t.indirectReason + "), no caustics (" +
+                         t.causticsReason + "): the path tracer";
+        }
+    }
     auto integrator = makeIntegrator(method);
     if (!integrator)
         throw InputError("render.method: unknown method '" + settings.method +
@@ -93,11 +137,8 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     RenderResult res;
     res.film = Film(cam.width(), cam.height(), std::move(view));
     res.method = integrator->name();
-    res.methodReason =
-        settings.method == "auto"
-            ? "auto: scene analysis is not built yet; the path tracer is the safe default"
-            : "requested";
-    res.passes = describePasses(res.method);
+    res.methodReason = settings.method == "auto" ? autoReason : "requested";
+    res.passes = describePasses(res.method, scene.transport());
 
     // Without any limit a render would never end: fall back to a modest fixed budget.
     RenderSettings s = settings;
@@ -132,6 +173,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
         rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
         rec.stats = st;
+        if (s.referenceY) compareWithReference(res.film, *s.referenceY, &rec);
         res.droppedSamples += st.droppedSamples;
         res.truncatedPaths += st.truncatedPaths;
         res.phases.push_back(rec);

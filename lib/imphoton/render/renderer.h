@@ -4,6 +4,8 @@
 // time budget, total samples per pixel, or phase count — or on an interrupt request.
 #include <atomic>
 #include <functional>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,9 +23,12 @@ struct RenderSettings {
     int samplesPerPhase = 4;  ///< samples per pixel in one phase
     int minPhases = 4;        ///< before trusting the error estimate for stopping
     uint64_t seed = 1;
-    int threads = 0;        ///< 0 = all cores
+    int threads = 0;       ///< 0 = all cores
     int maxDepth = 16384;   ///< a safety net only: Russian roulette ends paths
     PhotonSettings photon;  ///< pm and cpim
+    /// Optional reference luminance (cd/m², row-major, same size as the image): each phase
+    /// record then carries the true error against it.
+    std::shared_ptr<const std::vector<float>> referenceY;
 };
 
 struct PhaseRecord {
@@ -33,6 +38,11 @@ struct PhaseRecord {
     double estimatedError = 0;
     double fractionAboveTarget = 0;
     int samplesPerPixel = 0;  ///< cumulative
+    /// Against RenderSettings::referenceY (NaN without one), over pixels whose reference is
+    /// > 0: mean of |I - R| / R, and relMSE = mean of (I - R)² / (R² + eps²), eps = 1% of
+    /// the mean reference luminance.
+    double referenceError = std::numeric_limits<double>::quiet_NaN();
+    double referenceRelMse = std::numeric_limits<double>::quiet_NaN();
     PhaseStats stats;
 };
 

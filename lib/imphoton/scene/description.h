@@ -31,6 +31,9 @@ struct ObjectDesc {
     Vec3d center;
     double radius = 0;
     uint32_t material = 0;  ///< index into SceneDescription::materials
+    /// True for shapes that cannot see themselves from outside (planar shapes, boxes,
+    /// spheres); mesh files are not assumed convex. Used to decide which passes a scene needs.
+    bool convex = false;
 };
 
 struct LightDesc {

@@ -32,6 +32,50 @@ Camera buildCamera(const CameraDesc& c, Vec3d origin) {
                   static_cast<float>(c.fovDeg), c.width, c.height, c.projection);
 }
 
+bool isDeltaMaterial(const Material& m) {
+    return m.type == MaterialType::Mirror || m.type == MaterialType::Dielectric ||
+           m.type == MaterialType::Coated;
+}
+bool scattersDiffusely(const Material& m) {
+    if (m.type == MaterialType::Diffuse || m.type == MaterialType::Glossy ||
+        m.type == MaterialType::Emitter)
+        return !m.reflectance.isBlack();
+    return false;
+}
+
+TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
+    TransportAnalysis t;
+    int delta = 0, diffuse = 0;
+    bool nonConvexDiffuse = false, cameraInsideDiffuseSphere = false;
+    for (const ObjectDesc& o : d.objects) {
+        const Material& m = d.materials[o.material];
+        if (isDeltaMaterial(m)) ++delta;
+        if (scattersDiffusely(m)) {
+            ++diffuse;
+            if (!o.convex) nonConvexDiffuse = true;
+            if (o.kind == ObjectDesc::Kind::Sphere &&
+                length(d.camera.position - o.center) < o.radius)
+                cameraInsideDiffuseSphere = true;
+        }
+    }
+    if (noLights) {
+        t.causticsReason = t.indirectReason = "the scene has no light";
+        return t;
+    }
+    t.caustics = delta > 0 && diffuse > 0;
+    t.causticsReason =
+        t.caustics ? "delta surfaces (mirror, glass, coating) and diffusely scattering surfaces"
+                   : (delta == 0 ? "no delta surface" : "no diffusely scattering surface");
+    t.indirect = diffuse >= 2 || (diffuse >= 1 && delta > 0) || nonConvexDiffuse ||
+                 cameraInsideDiffuseSphere;
+    t.indirectReason =
+        t.indirect ? (diffuse >= 2 ? "several diffusely scattering objects"
+                                   : "a diffusely scattering object can light itself or be relit")
+                   : (diffuse == 0 ? "no diffusely scattering surface"
+                                   : "a single convex diffuse object with nothing to relight it");
+    return t;
+}
+
 }  // namespace
 
 std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildReport* report) {
@@ -179,6 +223,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         if (isInfinite(s->m_lights[i])) s->m_infinite.push_back(static_cast<uint32_t>(i));
     }
     s->m_lightSelection = Distribution1D(std::move(power));
+    s->m_transport = analyseTransport(desc, s->m_lights.empty());
     return s;
 }
 

@@ -16,6 +16,14 @@
 
 namespace imphoton {
 
+/// Which kinds of light transport a scene can have, decided from its materials and shapes
+/// (conservatively: "true" means "possible").
+struct TransportAnalysis {
+    bool caustics = false;  ///< a delta surface can carry light to a non-delta one (L S+ D)
+    bool indirect = false;  ///< light can reach a non-delta surface after a non-delta bounce
+    std::string causticsReason, indirectReason;
+};
+
 struct SceneBuildReport {
     size_t triangles = 0;
     size_t degenerateTrianglesDropped = 0;
@@ -44,6 +52,7 @@ class Scene {
     /// World position of the render-coordinate origin.
     Vec3d origin() const { return m_origin; }
     size_t triangleCount() const { return m_triangleCount; }
+    const TransportAnalysis& transport() const { return m_transport; }
     /// The bare intersection backend (benchmarks compare against it).
     const EmbreeScene& embree() const { return m_embree; }
     /// Spawn a ray leaving the hit in direction w, offset off the surface.
@@ -72,6 +81,7 @@ class Scene {
     float m_radius = 1;
     Vec3 m_center;
     size_t m_triangleCount = 0;
+    TransportAnalysis m_transport;
 };
 
 }  // namespace imphoton

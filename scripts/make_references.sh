@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Long path-tracer runs that the method-agreement tests compare against. Run from the
+# repository root after building; writes data/references/<scene>_pt.exr (+ .log.json).
+# Usage: scripts/make_references.sh [SECONDS_PER_SCENE] [THREADS]
+set -euo pipefail
+T="${1:-480}"
+THREADS="${2:-1}"
+BIN="${IMPHOTON_BIN:-build/apps/imphoton}"
+mkdir -p data/references
+for s in single_plane cornell glass_sphere mirror_room; do
+  size=(--width 128 --height 96)
+  [ "$s" = cornell ] && size=(--width 128 --height 128)
+  t="$T"
+  [ "$s" = single_plane ] && t=$((T / 4))
+  [ "$s" = mirror_room ] && t=$((T * 2))
+  "$BIN" render "data/scenes/$s.json" --method pt --seed 12345 "${size[@]}" --time "$t" --target-error 0 \
+    --threads "$THREADS" -o "data/references/${s}_pt.exr" --log "data/references/${s}_pt.log.json" --quiet
+done
+rm -f data/references/*.png

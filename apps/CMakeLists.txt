@@ -1,6 +1,7 @@
 add_executable(imphoton
   imphoton/main.cpp
   imphoton/render_command.cpp
+  imphoton/convergence_command.cpp
   imphoton/progress.cpp
   imphoton/mesh_loader.cpp)
 target_link_libraries(imphoton PRIVATE imphoton_io CLI11::CLI11 imphoton_warnings)

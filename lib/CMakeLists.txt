@@ -29,7 +29,8 @@ add_library(imphoton_io STATIC
   imphoton/io/scene_json.cpp
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
-  imphoton/io/convergence_log.cpp)
+  imphoton/io/convergence_log.cpp
+  imphoton/io/svg_plot.cpp)
 add_library(imphoton::io ALIAS imphoton_io)
 target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_io PUBLIC imphoton_core

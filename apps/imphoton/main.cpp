@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", "imphoton 0.1.0");
     const auto runRender = imphoton::cli::addRenderCommand(app);
+    const auto runConvergence = imphoton::cli::addConvergenceCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (app.got_subcommand("render")) return runRender();
+        if (app.got_subcommand("convergence")) return runConvergence();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

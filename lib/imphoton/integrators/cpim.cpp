@@ -35,7 +35,8 @@ struct ForwardChunk {
     uint64_t rays = 0;
 };
 
-void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, ForwardChunk& out) {
+void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, bool caustics,
+                         bool keepStates, ForwardChunk& out) {
     auto path = emitLightPath(scene, rng);
     if (!path) return;
     Ray ray = path->ray;
@@ -49,8 +50,8 @@ void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, ForwardChu
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) return;
         if (!bsdf.isDelta()) {
-            if (deltaEvents > 0) out.caustics.add(hit.p, makePhoton(hit, ray.d, beta));
-            out.states.push_back({hit, ray.d, beta, rng});
+            if (caustics && deltaEvents > 0) out.caustics.add(hit.p, makePhoton(hit, ray.d, beta));
+            if (keepStates) out.states.push_back({hit, ray.d, beta, rng});
             return;
         }
         const float uc = rng.uniform();
@@ -90,9 +91,12 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const Camera& cam = scene.camera();
     const int w = cam.width(), h = cam.height();
     const uint64_t cameraSamples = static_cast<uint64_t>(w) * h * ctx.samplesPerPixel;
-    const uint64_t nL =
-        ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase : cameraSamples;
-    const double invNL = 1.0 / static_cast<double>(nL);
+    // A scene builds only the maps it needs (Scene::transport(): caustics and indirect light).
+    const bool doCaustics = scene.transport().caustics, doImphotons = scene.transport().indirect;
+    const uint64_t nL = !(doCaustics || doImphotons)    ? 0
+                        : ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase
+                                                        : cameraSamples;
+    const double invNL = nL ? 1.0 / static_cast<double>(nL) : 0.0;
     const int mergeDepth = std::max(2, ctx.photon.mergeDepth);
     PhaseStats st;
     st.lightPaths = nL;
@@ -109,7 +113,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             for (uint64_t i = c * kChunk; i < std::min(nL, (c + 1) * kChunk); ++i)
                 traceToFirstDiffuse(scene,
                                     Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i),
-                                    ctx.maxDepth, chunks[c]);
+                                    ctx.maxDepth, doCaustics, doImphotons, chunks[c]);
     });
     st.forwardS = secondsSince(t0);
 
@@ -233,7 +237,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                 rec.woOct = encodeOct(wo);
                                 rec.material = hit.materialId;
                                 rec.uv16 = packUv(hit.uv);
-                                if (rec.weight.isFinite()) {
+                                if (doImphotons && rec.weight.isFinite()) {
                                     ro.spheres.push_back({hit.p, r});
                                     ro.records.push_back(rec);
                                 }

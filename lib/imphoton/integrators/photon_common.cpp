@@ -28,6 +28,7 @@ std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng) {
 
 Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                   float r, double lightPaths) {
+    if (!(lightPaths > 0) || map.size() == 0) return {};
     const Vec3 n = normalToward(hit, wo);
     Rgb sum;
     map.forEachWithin(hit.p, r, [&](Vec3, const Photon& ph) {

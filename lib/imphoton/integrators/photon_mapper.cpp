@@ -49,8 +49,11 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     const Camera& cam = scene.camera();
     const int w = cam.width(), h = cam.height();
     const uint64_t cameraSamples = static_cast<uint64_t>(w) * h * ctx.samplesPerPixel;
-    const uint64_t nL =
-        ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase : cameraSamples;
+    // No photon can matter when the scene has neither caustic nor indirect paths.
+    const bool needPhotons = scene.transport().caustics || scene.transport().indirect;
+    const uint64_t nL = !needPhotons                    ? 0
+                        : ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase
+                                                        : cameraSamples;
     PhaseStats st;
     st.lightPaths = nL;
 
@@ -167,8 +170,9 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                             }
                             const float r = std::min(
                                 rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
-                            L += beta *
-                                 gatherPhotons(m_map, hit, bsdf, wo, r, static_cast<double>(nL));
+                            if (nL > 0)
+                                L += beta * gatherPhotons(m_map, hit, bsdf, wo, r,
+                                                          static_cast<double>(nL));
                             break;
                         }
                         const float uc = rng.uniform();

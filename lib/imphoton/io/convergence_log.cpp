@@ -2,7 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
+
+#include "imphoton/core/error.h"
 
 namespace imphoton::io {
 
@@ -76,6 +79,32 @@ void writeConvergenceLog(const std::string& path, const RenderResult& r, const R
         f << convergenceLogJson(r, s, ctx) << "\n";
     }
     std::filesystem::rename(tmp, path);
+}
+
+LogSeries readConvergenceLog(const std::string& path) {
+    std::ifstream f(path);
+    if (!f) throw InputError(path + ": cannot open the convergence log");
+    nlohmann::json j;
+    try {
+        f >> j;
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path + ": not valid JSON");
+    }
+    if (!j.is_object() || !j.contains("phases") || !j["phases"].is_array() || !j.contains("method"))
+        throw InputError(path + ": not an imphoton convergence log (no 'method' and 'phases')");
+    LogSeries s;
+    s.method = j["method"].get<std::string>();
+    if (j.contains("scene") && j["scene"].is_string()) s.scene = j["scene"].get<std::string>();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    auto num = [&](const nlohmann::json& p, const char* k) {
+        return p.contains(k) && p[k].is_number() ? p[k].get<double>() : nan;
+    };
+    for (const auto& p : j["phases"]) {
+        s.timeS.push_back(num(p, "time_s"));
+        s.estimatedError.push_back(num(p, "estimated_error"));
+        s.referenceError.push_back(num(p, "reference_error"));
+    }
+    return s;
 }
 
 }  // namespace imphoton::io

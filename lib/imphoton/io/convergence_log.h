@@ -2,6 +2,7 @@
 // The convergence log: one JSON object per run with the method, the passes that ran and
 // why, and one record per phase (wall time, estimated error, paths, rays, dropped samples).
 #include <string>
+#include <vector>
 
 #include "imphoton/render/renderer.h"
 
@@ -17,6 +18,15 @@ struct LogContext {
 
 std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                                const LogContext& ctx);
+/// A log read back for plotting: per phase the wall time, the estimated error and (when the
+/// run had a reference) the true error against it.
+struct LogSeries {
+    std::string method, scene;
+    std::vector<double> timeS, estimatedError, referenceError;
+};
+/// Throws InputError naming the file when it is not a convergence log.
+LogSeries readConvergenceLog(const std::string& path);
+
 /// Writes atomically (temporary file + rename).
 void writeConvergenceLog(const std::string& path, const RenderResult& r, const RenderSettings& s,
                          const LogContext& ctx);

@@ -32,6 +32,7 @@ void validate(const RenderSettings& s) {
 }
 
 std::vector<PassInfo> describePasses(const std::string& method, const TransportAnalysis& t) {
+    const bool any = t.caustics || t.indirect;
     if (method == "pt")
         return {
             {"path_tracing", true, "next-event estimation and BSDF sampling with MIS"},
@@ -39,19 +40,29 @@ std::vector<PassInfo> describePasses(const std::string& method, const TransportA
             {"imphoton_map", false,
              "not part of path tracing (indirect light: " + t.indirectReason + ")"}};
     if (method == "pm")
-        return {
-            {"forward_photons", true, "photons at every non-delta light-path hit after the first"},
-            {"photon_map", true, "one map for caustic and indirect light"},
-            {"backward", true,
-             "direct light by MIS and the photon estimate at the first non-delta vertex"}};
-    if (method == "cpim")
-        return {{"forward", true, "light paths to their first non-delta hit"},
-                {"caustic_map", true, "hits after at least one delta event"},
+        return {{"forward_photons", any,
+                 any ? "photons at every non-delta light-path hit after the first"
+                     : "skipped: no caustic (" + t.causticsReason + ") and no indirect light (" +
+                           t.indirectReason + ")"},
+                {"photon_map", any,
+                 any ? "one map for caustic and indirect light" : "skipped: no photons"},
                 {"backward", true,
-                 "direct light by MIS, caustic gathering, imphotons at a later non-delta vertex"},
-                {"imphoton_map", true, "spheres at the camera vertices, per radius octave"},
-                {"continuation", true, "the forward rays continue and hit the imphoton spheres"}};
-    return {{"path_tracing", true, "next-event estimation and BSDF sampling with MIS"}};
+                 "direct light by MIS and the photon estimate at the first non-delta vertex"}};
+    return {
+        {"forward", any,
+         any ? "light paths to their first non-delta hit"
+             : "skipped: neither caustic nor indirect light"},
+        {"caustic_map", t.caustics,
+         t.caustics ? "hits after at least one delta event (" + t.causticsReason + ")"
+                    : "skipped: " + t.causticsReason},
+        {"backward", true,
+         "direct light by MIS, caustic gathering, imphotons at a later non-delta vertex"},
+        {"imphoton_map", t.indirect,
+         t.indirect ? "spheres at the camera vertices, per radius octave (" + t.indirectReason + ")"
+                    : "skipped: " + t.indirectReason},
+        {"continuation", t.indirect,
+         t.indirect ? "the forward rays continue and hit the imphoton spheres"
+                    : "skipped: no imphoton map"}};
 }
 
 void compareWithReference(const Film& film, const std::vector<float>& ref, PhaseRecord* rec) {

@@ -123,6 +123,35 @@ TEST_P(Furnace, ClosedEmittingEnclosure) {
 
 INSTANTIATE_TEST_SUITE_P(Reflectances, Furnace, ::testing::Values(0.5, 0.9, 0.99));
 
+class PhotonFurnace : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PhotonFurnace, ClosedEmittingEnclosureRho08) {
+    // Uniform radiance: the density estimates have no kernel bias here, so the photon
+    // methods must meet the closed form Le / (1 - rho) = 5 like the path tracer.
+    SceneDescription d;
+    d.camera.position = {0, 0, 0};
+    d.camera.lookAt = {1, 0, 0.2};
+    d.camera.up = {0, 0, 1};
+    d.camera.fovDeg = 90;
+    d.camera.width = d.camera.height = 8;
+    Material m = Material::emitter(Rgb(1.f), Rgb(0.8f));
+    m.twoSided = true;
+    d.materials = {m};
+    d.objects = {sphere({0.1, -0.2, 0.05}, 1.0, 0)};
+    auto scene = Scene::build(d);
+    RenderSettings s;
+    s.method = GetParam();
+    s.phases = 12;
+    s.samplesPerPhase = 64;
+    s.seed = 11;
+    const RenderResult r = render(*scene, s);
+    EXPECT_EQ(r.method, GetParam());
+    EXPECT_EQ(r.droppedSamples, 0u);
+    expectAgreement(regionMean(r.film, [](int, int) { return true; }), 5.0, std::string("furnace ") + GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, PhotonFurnace, ::testing::Values("pm", "cpim"));
+
 TEST(AnalyticScene, TenKilometreGroundAndMillimetrePlate) {
     // A 10 km x 10 km ground (rho 0.3) and a 1 mm plate (rho 0.8) 1 m above it, under a
     // uniform sky, seen from 3 mm above the plate. Both must show rho L_sky: any

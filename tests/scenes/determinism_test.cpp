@@ -23,9 +23,9 @@ SceneDescription box() {
                  sphere({0.5, 0.5, 0.25}, 0.2, 3, "ball")};
     return d;
 }
-RenderResult run(const Scene& s, int threads, uint64_t seed) {
+RenderResult run(const Scene& s, int threads, uint64_t seed, const char* method = "pt") {
     RenderSettings st;
-    st.method = "pt";
+    st.method = method;
     st.phases = 3;
     st.samplesPerPhase = 2;
     st.threads = threads;
@@ -52,6 +52,25 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalImages) {
     EXPECT_GE(differ, lit * 9 / 10);
     EXPECT_EQ(a.phases.back().stats.rays, b.phases.back().stats.rays);
 }
+
+class PhotonDeterminism : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PhotonDeterminism, PhotonMethodsAreBitIdenticalWithOneAndTwoThreads) {
+    // The maps are built and the imphoton splats summed in a fixed order of path blocks.
+    auto scene = Scene::build(box());
+    const RenderResult a = run(*scene, 1, 5, GetParam()), b = run(*scene, 2, 5, GetParam());
+    for (size_t i = 0; i < 20 * 16; ++i) {
+        EXPECT_EQ(a.film.meanY(i), b.film.meanY(i)) << "pixel " << i;
+        EXPECT_EQ(a.film.stdErrY(i), b.film.stdErrY(i)) << "pixel " << i;
+    }
+    EXPECT_EQ(a.phases.back().stats.photons + a.phases.back().stats.imphotons,
+              b.phases.back().stats.photons + b.phases.back().stats.imphotons);
+    EXPECT_GT(a.phases.back().stats.photons + a.phases.back().stats.imphotons +
+                  a.phases.back().stats.causticPhotons,
+              0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, PhotonDeterminism, ::testing::Values("pm", "cpim"));
 
 TEST(Renderer, StopsOnPhasesSppAndTargetError) {
     auto scene = Scene::build(box());
@@ -96,7 +115,8 @@ TEST(Renderer, UnknownMethodIsAnError) {
         render(*scene, s);
         FAIL() << "no error";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "render.method: unknown method 'magic' (expected auto, pt, pm or cpim)");
+        EXPECT_STREQ(e.what(),
+                     "render.method: unknown method 'magic' (expected auto, pt, pm or cpim)");
     }
 }
 

@@ -294,21 +294,28 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     st.imphotonBuildS = secondsSince(t0);
 
     // ---- 5. continue the forward rays into the imphoton spheres ----------------------------
-    // Splats are recorded per chunk and summed in chunk order, so the result is the same
-    // for any number of threads.
+    // Splats are recorded per block of paths and summed in block order, so the result is the
+    // same for any number of threads; blocks are processed in waves so that the splat lists
+    // stay a few megabytes whatever the phase size.
     t0 = Clock::now();
     std::vector<std::array<double, 3>> phi(m_imphotons.size(), {0, 0, 0});
+    std::vector<const ForwardState*> states;
+    for (const ForwardChunk& c : chunks)
+        for (const ForwardState& fs : c.states) states.push_back(&fs);
     if (m_imphotons.size() > 0 && !aborted) {
-        constexpr size_t kWave = 64;
-        for (size_t wave = 0; wave < nChunks; wave += kWave) {
-            const size_t end = std::min<size_t>(nChunks, wave + kWave);
+        constexpr size_t kBlock = 512, kWave = 16;
+        const size_t nBlocks = (states.size() + kBlock - 1) / kBlock;
+        for (size_t wave = 0; wave < nBlocks; wave += kWave) {
+            const size_t end = std::min<size_t>(nBlocks, wave + kWave);
             std::vector<std::vector<std::pair<uint32_t, Rgb>>> splats(end - wave);
             std::vector<uint64_t> waveRays(end - wave, 0);
             tbb::parallel_for(tbb::blocked_range<size_t>(wave, end, 1), [&](const auto& r) {
                 enableFlushToZero();
                 for (size_t c = r.begin(); c != r.end(); ++c) {
                     auto& out = splats[c - wave];
-                    for (const ForwardState& fs : chunks[c].states) {
+                    for (size_t si = c * kBlock; si < std::min(states.size(), (c + 1) * kBlock);
+                         ++si) {
+                        const ForwardState& fs = *states[si];
                         Pcg32 rng = fs.rng;
                         SurfaceHit hit = fs.hit;
                         Vec3 d = fs.d;

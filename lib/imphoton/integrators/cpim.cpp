@@ -228,7 +228,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                 L +=
                                     beta * estimateDirect(scene, hit, bsdf, wo, rng,
                                                           TransportMode::Radiance, false, &ro.rays);
-                                const float r = radiusAt(ctx.photon.radiusFactor, pathLength);
+                                const float r = radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
                                 Imphoton rec;
                                 rec.pixel = static_cast<uint32_t>(pix);
                                 rec.weight = beta * (invSpp / (kPi * r * r));

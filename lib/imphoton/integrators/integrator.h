@@ -17,11 +17,12 @@ namespace imphoton {
 /// size times the unfolded path length from the camera times a factor, shrunk from phase to
 /// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
 struct PhotonSettings {
-    uint64_t lightPathsPerPhase = 0;  ///< 0: as many as camera samples in the phase
-    float radiusFactor = 2.f;         ///< imphoton / PM gather radius in pixel footprints
-    float causticRadiusFactor = 2.f;  ///< caustic gather radius in pixel footprints
-    float alpha = 2.f / 3.f;          ///< progressive radius reduction (Knaus & Zwicker 2011)
-    int mergeDepth = 2;               ///< cpim: store the imphoton at this diffuse vertex (>= 2)
+    uint64_t lightPathsPerPhase = 0;   ///< 0: as many as camera samples in the phase
+    float radiusFactor = 2.f;          ///< pm: gather radius in pixel footprints
+    float imphotonRadiusFactor = 1.f;  ///< cpim: imphoton radius in pixel footprints
+    float causticRadiusFactor = 2.f;   ///< caustic gather radius in pixel footprints
+    float alpha = 2.f / 3.f;           ///< progressive radius reduction (Knaus & Zwicker 2011)
+    int mergeDepth = 2;                ///< cpim: store the imphoton at this diffuse vertex (>= 2)
 };
 
 struct PhaseContext {

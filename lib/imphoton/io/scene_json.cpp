@@ -386,6 +386,10 @@ RenderSettings parseRender(Node n) {
     r.photon.lightPathsPerPhase = static_cast<uint64_t>(lightPaths);
     r.photon.radiusFactor = static_cast<float>(n.number("radius_factor", r.photon.radiusFactor));
     if (!(r.photon.radiusFactor > 0)) n.failAt(n.keyPath("radius_factor"), "must be > 0");
+    r.photon.imphotonRadiusFactor =
+        static_cast<float>(n.number("imphoton_radius_factor", r.photon.imphotonRadiusFactor));
+    if (!(r.photon.imphotonRadiusFactor > 0))
+        n.failAt(n.keyPath("imphoton_radius_factor"), "must be > 0");
     r.photon.causticRadiusFactor =
         static_cast<float>(n.number("caustic_radius_factor", r.photon.causticRadiusFactor));
     if (!(r.photon.causticRadiusFactor > 0))

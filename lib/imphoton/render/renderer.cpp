@@ -24,6 +24,8 @@ void validate(const RenderSettings& s) {
     if (s.threads < 0) throw InputError("render.threads: must be >= 0");
     if (s.maxDepth < 1) throw InputError("render.max_depth: must be >= 1");
     if (!(s.photon.radiusFactor > 0)) throw InputError("render.radius_factor: must be > 0");
+    if (!(s.photon.imphotonRadiusFactor > 0))
+        throw InputError("render.imphoton_radius_factor: must be > 0");
     if (!(s.photon.causticRadiusFactor > 0))
         throw InputError("render.caustic_radius_factor: must be > 0");
     if (!(s.photon.alpha > 0 && s.photon.alpha <= 1))

@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Time to a given mean relative error against the committed references, per scene and
+method, median of several seeds; writes a Markdown table and one SVG plot per scene.
+
+Usage (from the repository root, after building):
+  scripts/time_to_error.py [--target 0.05] [--budget 60] [--seeds 1 2 3] [--out out/tte]
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+
+SCENES = {  # scene: (width, height)
+    "glass_sphere": (128, 96),
+    "mirror_room": (128, 96),
+    "cornell": (128, 128),
+    "single_plane": (128, 96),
+}
+METHODS = ["pt", "pm", "cpim", "auto"]
+
+
+def first_time_below(log, target):
+    for p in log["phases"]:
+        e = p.get("reference_error")
+        if e is not None and e <= target:
+            return p["time_s"], p.get("map_bytes", 0), p["phase"]
+    return None, None, None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--target", type=float, default=0.05)
+    ap.add_argument("--budget", type=float, default=60)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    ap.add_argument("--out", default="out/tte")
+    ap.add_argument("--bin", default="build/apps/imphoton")
+    ap.add_argument("--scenes", nargs="+", default=list(SCENES))
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    rows = []
+    for scene in a.scenes:
+        w, h = SCENES[scene]
+        logs = []
+        for method in METHODS:
+            times, mems = [], []
+            for seed in a.seeds:
+                stem = f"{a.out}/{scene}_{method}_{seed}"
+                subprocess.run([a.bin, "render", f"data/scenes/{scene}.json", "--method", method, "--seed", str(seed),
+                                "--width", str(w), "--height", str(h), "--time", str(a.budget),
+                                "--target-error", "0", "--reference", f"data/references/{scene}_pt.exr",
+                                "-o", stem + ".exr", "--log", stem + ".log.json", "--quiet"],
+                               check=True, stdout=subprocess.DEVNULL)
+                log = json.load(open(stem + ".log.json"))
+                t, mem, _ = first_time_below(log, a.target)
+                times.append(t if t is not None else float("inf"))
+                mems.append(mem or 0)
+                if seed == a.seeds[0]:
+                    logs.append(stem + ".log.json")
+                    resolved = log["method"]
+            med = statistics.median(times)
+            rows.append((scene, method, resolved, med, statistics.median(mems), times))
+        subprocess.run([a.bin, "convergence", *logs, "-o", f"docs/convergence-{scene}.svg",
+                        "--title", f"{scene}: mean relative error against the path-traced reference"],
+                       check=True, stdout=subprocess.DEVNULL)
+    print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | map memory at that point |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for scene, method, resolved, med, mem, times in rows:
+        fmt = lambda t: "not reached" if t == float("inf") else f"{t:.2f}"
+        print(f"| {scene} | {method} | {resolved} | {fmt(med)} | {', '.join(fmt(t) for t in times)} | "
+              f"{mem / 1e6:.1f} MB |")
+
+
+if __name__ == "__main__":
+    main()

@@ -7,6 +7,7 @@ add_library(imphoton_core STATIC
   imphoton/lights/area.cpp
   imphoton/lights/envmap.cpp
   imphoton/lights/emission.cpp
+  imphoton/lights/light_selector.cpp
   imphoton/scene/camera.cpp
   imphoton/scene/scene.cpp
   imphoton/integrators/direct_lighting.cpp

@@ -17,7 +17,7 @@ SCENES = {  # scene: (width, height)
     "cornell": (128, 128),
     "single_plane": (128, 96),
 }
-METHODS = ["pt", "pm", "cpim", "auto"]
+METHODS = ["pt", "pm", "cpim"]  # auto runs one of these, bit for bit: its row is that method's
 
 
 def first_time_below(log, target):
@@ -63,6 +63,15 @@ def main():
         subprocess.run([a.bin, "convergence", *logs, "-o", f"docs/convergence-{scene}.svg",
                         "--title", f"{scene}: mean relative error against the path-traced reference"],
                        check=True, stdout=subprocess.DEVNULL)
+    for scene in a.scenes:
+        w, h = SCENES[scene]
+        stem = f"{a.out}/{scene}_auto"
+        subprocess.run([a.bin, "render", f"data/scenes/{scene}.json", "--phases", "1", "--width", str(w),
+                        "--height", str(h), "-o", stem + ".exr", "--log", stem + ".log.json", "--quiet"],
+                       check=True, stdout=subprocess.DEVNULL)
+        log = json.load(open(stem + ".log.json"))
+        print(f"- {scene}: auto runs `{log['method']}` ({log.get('method_reason', '')})")
+    print()
     print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | map memory at that point |")
     print("| --- | --- | --- | --- | --- | --- |")
     for scene, method, resolved, med, mem, times in rows:

@@ -29,6 +29,7 @@ struct RenderOptions {
     int64_t lightPaths = -1;
     std::string reference;
     bool quiet = false;
+    double checkpointS = 60;
 };
 
 InterruptFlags* g_interrupt = nullptr;
@@ -97,15 +98,55 @@ int run(const RenderOptions& o) {
     if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
         std::filesystem::create_directories(dir);
 
+    const Camera& cam = scene->camera();
+    // Writes the EXR, the preview and the log (each atomically): at the end, and every
+    // --checkpoint seconds during the render so that a killed run loses little.
+    auto writeOutputs = [&](const RenderResult& r) {
+        io::ExrAttributes attrs;
+        attrs.strings["imphoton:units"] = "cd/m^2";
+        attrs.strings["imphoton:method"] = r.method;
+        attrs.strings["imphoton:scene"] = o.scene;
+        attrs.strings["imphoton:projection"] =
+            cam.type() == CameraType::Perspective
+                ? "perspective"
+                : (cam.projection() == FisheyeProjection::Equidistant ? "equidistant"
+                                                                      : "equisolid");
+        attrs.strings["imphoton:stop_reason"] = r.stopReason;
+        attrs.numbers["imphoton:fov_deg"] = cam.fovDeg();
+        attrs.numbers["imphoton:phases"] = r.phases.size();
+        attrs.numbers["imphoton:spp"] = r.phases.back().samplesPerPixel;
+        attrs.numbers["imphoton:seed"] = static_cast<double>(s.seed);
+        attrs.numbers["imphoton:time_s"] = r.totalTimeS;
+        attrs.numbers["imphoton:estimated_error"] =
+            std::isfinite(r.phases.back().estimatedError) ? r.phases.back().estimatedError : -1.0;
+        attrs.numbers["imphoton:dropped_samples"] = static_cast<double>(r.droppedSamples);
+        io::writeFilmExr(out, r.film, attrs);
+        io::writePreviewPng(png, r.film);
+        io::LogContext lc{o.scene,
+                          out,
+                          cam.width(),
+                          cam.height(),
+                          scene->triangleCount(),
+                          scene->lights().size()};
+        io::writeConvergenceLog(log, r, s, lc);
+    };
     InterruptFlags flags;
     g_interrupt = &flags;
     std::signal(SIGINT, onSigint);
+    std::signal(SIGTERM, onSigint);
     Progress progress(!o.quiet);
+    double lastCheckpoint = 0;
     RenderResult r =
-        render(*scene, s, &flags,
-               [&](const RenderResult& rr, const RenderSettings& ss) { progress.update(rr, ss); });
+        render(*scene, s, &flags, [&](const RenderResult& rr, const RenderSettings& ss) {
+            progress.update(rr, ss);
+            if (o.checkpointS > 0 && rr.phases.back().timeS - lastCheckpoint >= o.checkpointS) {
+                writeOutputs(rr);
+                lastCheckpoint = rr.phases.back().timeS;
+            }
+        });
     progress.finish();
     std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     g_interrupt = nullptr;
 
     if (r.phases.empty()) {
@@ -114,29 +155,7 @@ int run(const RenderOptions& o) {
         return 130;
     }
 
-    io::ExrAttributes attrs;
-    const Camera& cam = scene->camera();
-    attrs.strings["imphoton:units"] = "cd/m^2";
-    attrs.strings["imphoton:method"] = r.method;
-    attrs.strings["imphoton:scene"] = o.scene;
-    attrs.strings["imphoton:projection"] =
-        cam.type() == CameraType::Perspective
-            ? "perspective"
-            : (cam.projection() == FisheyeProjection::Equidistant ? "equidistant" : "equisolid");
-    attrs.strings["imphoton:stop_reason"] = r.stopReason;
-    attrs.numbers["imphoton:fov_deg"] = cam.fovDeg();
-    attrs.numbers["imphoton:phases"] = r.phases.size();
-    attrs.numbers["imphoton:spp"] = r.phases.back().samplesPerPixel;
-    attrs.numbers["imphoton:seed"] = static_cast<double>(s.seed);
-    attrs.numbers["imphoton:time_s"] = r.totalTimeS;
-    attrs.numbers["imphoton:estimated_error"] =
-        std::isfinite(r.phases.back().estimatedError) ? r.phases.back().estimatedError : -1.0;
-    attrs.numbers["imphoton:dropped_samples"] = static_cast<double>(r.droppedSamples);
-    io::writeFilmExr(out, r.film, attrs);
-    io::writePreviewPng(png, r.film);
-    io::LogContext lc{
-        o.scene, out, cam.width(), cam.height(), scene->triangleCount(), scene->lights().size()};
-    io::writeConvergenceLog(log, r, s, lc);
+    writeOutputs(r);
 
     const PhaseRecord& last = r.phases.back();
     std::printf("rendered %s with %s: %d phases, %d spp, %.2f s, estimated error %.3g %% (%s)\n",
@@ -161,7 +180,8 @@ Runner addRenderCommand(CLI::App& app) {
         "a\n"
         "tone-mapped OUT.png beside it, and a JSON convergence log. Stops at the first of --time,\n"
         "--target-error, --spp and --phases (defaults from the scene's \"render\" block; with no\n"
-        "limit at all, 16 phases). Ctrl-C finishes the running phase and writes; twice stops now.");
+        "limit at all, 16 phases). Ctrl-C (or SIGTERM) finishes the running phase and writes;\n"
+        "twice stops now. Outputs are also written every --checkpoint seconds.");
     c->add_option("scene", o->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
     c->add_option("-o,--output", o->output,
                   "Output EXR (default: SCENE-STEM.exr in the current folder)");
@@ -202,6 +222,10 @@ Runner addRenderCommand(CLI::App& app) {
          "Reference EXR of the same size: the log then records the true error of every phase "
          "(reference_error, reference_relmse)")
         ->check(CLI::ExistingFile);
+    c->add_option(
+         "--checkpoint", o->checkpointS,
+         "Write the outputs every S seconds while rendering (default 60; 0 = only at the end)")
+        ->check(CLI::NonNegativeNumber);
     c->add_flag("-q,--quiet", o->quiet, "No progress line");
     return [o] { return run(*o); };
 }

@@ -6,6 +6,7 @@
 
 #include "imphoton/core/rng.h"
 #include "imphoton/lights/light.h"
+#include "imphoton/lights/light_selector.h"
 
 using namespace imphoton;
 
@@ -126,4 +127,37 @@ TEST(SpotLight, FullInsideInnerConeAndDarkOutside) {
     const float mid = s.sampleLi({std::tan(degToRad(25.f)), 0, 0}, {})->L.luminance();
     EXPECT_GT(mid, 0.f);
     EXPECT_LT(mid, 50.f);
+}
+
+TEST(DirectLightSelector, PmfSumsToOneMatchesSamplesAndFavoursTheNearLamp) {
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 3}, {1, 0, 3}, {1, 1, 3}};
+    mesh.triangles = {{0, 1, 2}};
+    Material m = Material::emitter(Rgb(100.f));
+    std::vector<Light> lights = {PointLight{{0, 0, 1}, Rgb(50.f)}, UniformSkyLight{Rgb(1000.f)},
+                                 SunLight::make({0, 0, 1}, Rgb(1e5f), 0.533), AreaLight(&mesh, &m)};
+    Distribution1D byPower({1, 1, 1, 1});
+    DirectLightSelector sel(&lights, &byPower);
+    const Vec3 p{0.1f, 0.2f, 0.f};
+    double total = 0;
+    for (size_t i = 0; i < lights.size(); ++i) {
+        EXPECT_GT(sel.pmf(p, i), 0.f) << "a light that can contribute must be sampled";
+        total += sel.pmf(p, i);
+    }
+    EXPECT_NEAR(total, 1.0, 1e-6);
+    // The sun (1e5 lx) outweighs a 50 cd lamp 1 m away (50 lx) ...
+    EXPECT_GT(sel.pmf(p, 2), sel.pmf(p, 0));
+    // ... but 1 cm from the lamp, the lamp (5e5 lx) wins.
+    EXPECT_GT(sel.pmf({0, 0, 0.99f}, 0), sel.pmf({0, 0, 0.99f}, 2));
+    std::vector<int> counts(lights.size(), 0);
+    Pcg32 r(4, 5);
+    const int n = 200000;
+    for (int k = 0; k < n; ++k) {
+        float pmf;
+        const size_t i = sel.sample(p, r.uniform(), &pmf);
+        EXPECT_FLOAT_EQ(pmf, sel.pmf(p, i));
+        ++counts[i];
+    }
+    for (size_t i = 0; i < lights.size(); ++i)
+        EXPECT_NEAR(counts[i] / double(n), sel.pmf(p, i), 5 * std::sqrt(sel.pmf(p, i) / n) + 1e-4);
 }

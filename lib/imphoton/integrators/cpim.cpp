@@ -171,7 +171,6 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                     Vec3 prevP;
                     int diffuse = 0;
                     bool lastNonDelta = false;
-                    const auto& sel = scene.lightSelection();
                     const size_t recordsBefore = ro.records.size();
                     for (int depth = 0; depth < ctx.maxDepth; ++depth) {
                         SurfaceHit hit;
@@ -191,7 +190,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                             ? 1.f
                                             : bsdfMisWeight(
                                                   prevPdf,
-                                                  sel.pmf(li) *
+                                                  scene.directLights().pmf(prevP, li) *
                                                       infinitePdfLi(scene.lights()[li], ray->d));
                                     L += beta * Le * wgt;
                                 }
@@ -208,8 +207,9 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                     const auto& area =
                                         std::get<AreaLight>(scene.lights()[hit.lightId]);
                                     wgt = bsdfMisWeight(
-                                        prevPdf,
-                                        sel.pmf(hit.lightId) * area.pdfLi(prevP, hit.p, hit.ng));
+                                        prevPdf, scene.directLights().pmf(
+                                                     prevP, static_cast<size_t>(hit.lightId)) *
+                                                     area.pdfLi(prevP, hit.p, hit.ng));
                                 }
                                 L += beta * Le * wgt;
                             }
@@ -228,7 +228,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                 L +=
                                     beta * estimateDirect(scene, hit, bsdf, wo, rng,
                                                           TransportMode::Radiance, false, &ro.rays);
-                                const float r = radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
+                                const float r =
+                                    radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
                                 Imphoton rec;
                                 rec.pixel = static_cast<uint32_t>(pix);
                                 rec.weight = beta * (invSpp / (kPi * r * r));

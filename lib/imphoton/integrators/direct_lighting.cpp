@@ -4,12 +4,11 @@ namespace imphoton {
 
 Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                    Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays) {
-    const Distribution1D& sel = scene.lightSelection();
     const float uSel = rng.uniform();
     const Vec2 u{rng.uniform(), rng.uniform()};
-    if (sel.empty()) return {};
-    const size_t li = sel.sample(uSel);
-    const float pmf = sel.pmf(li);
+    if (scene.lights().empty()) return {};
+    float pmf;
+    const size_t li = scene.directLights().sample(hit.p, uSel, &pmf);
     if (pmf <= 0.f) return {};
     const auto ls = sampleLight(scene.lights()[li], hit.p, u);
     if (!ls || ls->pdf <= 0.f || ls->L.isBlack()) return {};

@@ -16,7 +16,6 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
     float prevBsdfPdf = 0.f;
     Vec3 prevP;
     const auto& lights = scene.lights();
-    const auto& sel = scene.lightSelection();
     *truncated = false;
 
     for (int depth = 0;; ++depth) {
@@ -26,10 +25,11 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
             for (uint32_t li : scene.infiniteLights()) {
                 const Rgb Le = infiniteLe(lights[li], ray.d);
                 if (Le.isBlack()) continue;
-                const float w = specularBounce
-                                    ? 1.f
-                                    : bsdfMisWeight(prevBsdfPdf,
-                                                    sel.pmf(li) * infinitePdfLi(lights[li], ray.d));
+                const float w =
+                    specularBounce
+                        ? 1.f
+                        : bsdfMisWeight(prevBsdfPdf, scene.directLights().pmf(prevP, li) *
+                                                         infinitePdfLi(lights[li], ray.d));
                 L += beta * Le * w;
             }
             break;
@@ -44,8 +44,9 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
                 float w = 1.f;
                 if (!specularBounce) {
                     const auto& area = std::get<AreaLight>(lights[hit.lightId]);
-                    w = bsdfMisWeight(prevBsdfPdf,
-                                      sel.pmf(hit.lightId) * area.pdfLi(prevP, hit.p, hit.ng));
+                    w = bsdfMisWeight(prevBsdfPdf, scene.directLights().pmf(
+                                                       prevP, static_cast<size_t>(hit.lightId)) *
+                                                       area.pdfLi(prevP, hit.p, hit.ng));
                 }
                 L += beta * Le * w;
             }

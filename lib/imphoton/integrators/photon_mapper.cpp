@@ -144,7 +144,6 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                                 const Ray r2 = scene.spawnRay(hit, bs->wi);
                                 SurfaceHit h2;
                                 ++rowRays[y];
-                                const auto& sel = scene.lightSelection();
                                 if (!scene.intersect(r2, &h2)) {
                                     for (uint32_t li : scene.infiniteLights()) {
                                         const Rgb Le = infiniteLe(scene.lights()[li], r2.d);
@@ -152,7 +151,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                                         L += fb * Le *
                                              bsdfMisWeight(
                                                  bs->pdf,
-                                                 sel.pmf(li) *
+                                                 scene.directLights().pmf(hit.p, li) *
                                                      infinitePdfLi(scene.lights()[li], r2.d));
                                     }
                                 } else if (h2.lightId >= 0) {
@@ -162,9 +161,11 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                                         const auto& area =
                                             std::get<AreaLight>(scene.lights()[h2.lightId]);
                                         L += fb * Le *
-                                             bsdfMisWeight(bs->pdf,
-                                                           sel.pmf(h2.lightId) *
-                                                               area.pdfLi(hit.p, h2.p, h2.ng));
+                                             bsdfMisWeight(
+                                                 bs->pdf,
+                                                 scene.directLights().pmf(
+                                                     hit.p, static_cast<size_t>(h2.lightId)) *
+                                                     area.pdfLi(hit.p, h2.p, h2.ng));
                                     }
                                 }
                             }

@@ -8,20 +8,24 @@ AreaLight::AreaLight(const TriangleMesh* mesh, const Material* material)
     : m_mesh(mesh), m_material(material) {
     std::vector<double> areas(mesh->triangles.size());
     double total = 0;
+    Vec3d centroid;
     for (size_t i = 0; i < areas.size(); ++i) {
         const auto& t = mesh->triangles[i];
         const Vec3d a = toDouble(mesh->positions[t[0]]), b = toDouble(mesh->positions[t[1]]),
                     c = toDouble(mesh->positions[t[2]]);
         areas[i] = 0.5 * length(cross(b - a, c - a));
         total += areas[i];
+        centroid = centroid + (a + b + c) * (areas[i] / 3.0);
     }
     m_area = static_cast<float>(total);
+    if (total > 0) m_centroid = toFloat(centroid * (1.0 / total));
     m_triangles = Distribution1D(std::move(areas));
 }
 
 AreaLight::AreaLight(const Sphere* sphere, const Material* material)
     : m_sphere(sphere), m_material(material) {
     m_area = 4.f * kPi * sphere->radius * sphere->radius;
+    m_centroid = sphere->center;
 }
 
 std::optional<AreaLight::SurfacePoint> AreaLight::samplePoint(Vec2 u) const {

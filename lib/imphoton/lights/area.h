@@ -26,6 +26,8 @@ class AreaLight {
     float pdfLi(Vec3 p, Vec3 pl, Vec3 nl) const;
     float power() const;
     float area() const { return m_area; }
+    /// Area-weighted centre of the emitting surface.
+    Vec3 centroid() const { return m_centroid; }
     const Material& material() const { return *m_material; }
 
   private:
@@ -34,6 +36,7 @@ class AreaLight {
     const Material* m_material;
     Distribution1D m_triangles;
     float m_area = 0;
+    Vec3 m_centroid;
 };
 
 }  // namespace imphoton

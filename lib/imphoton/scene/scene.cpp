@@ -223,6 +223,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         if (isInfinite(s->m_lights[i])) s->m_infinite.push_back(static_cast<uint32_t>(i));
     }
     s->m_lightSelection = Distribution1D(std::move(power));
+    s->m_directLights = DirectLightSelector(&s->m_lights, &s->m_lightSelection);
     s->m_transport = analyseTransport(desc, s->m_lights.empty());
     return s;
 }

@@ -11,6 +11,7 @@
 #include "imphoton/core/distribution.h"
 #include "imphoton/geometry/embree_scene.h"
 #include "imphoton/lights/light.h"
+#include "imphoton/lights/light_selector.h"
 #include "imphoton/scene/description.h"
 #include "imphoton/scene/hit.h"
 
@@ -43,7 +44,10 @@ class Scene {
     const Camera& camera() const { return m_camera; }
     const Material& material(uint32_t id) const { return m_materials[id]; }
     const std::vector<Light>& lights() const { return m_lights; }
+    /// Lights chosen by flux: for emitting photons.
     const Distribution1D& lightSelection() const { return m_lightSelection; }
+    /// Lights chosen for next-event estimation at a receiver (lights/light_selector.h).
+    const DirectLightSelector& directLights() const { return m_directLights; }
     const std::vector<uint32_t>& infiniteLights() const { return m_infinite; }
     /// Radius of the bounding sphere of the geometry (m), for the power of infinite lights.
     float radius() const { return m_radius; }
@@ -76,6 +80,7 @@ class Scene {
     std::vector<Light> m_lights;
     std::vector<uint32_t> m_infinite;
     Distribution1D m_lightSelection;
+    DirectLightSelector m_directLights;
     Camera m_camera;
     Vec3d m_origin;
     float m_radius = 1;

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Ctrl-C finishes the running phase and writes everything (exit status 130).
+set -u
+BIN="$1"; SCENE="$2"; OUT="$3"
+rm -f "$OUT.exr" "$OUT.png" "$OUT.log.json"
+"$BIN" render "$SCENE" -o "$OUT.exr" --time 60 --target-error 0 --width 64 --height 64 --quiet &
+pid=$!
+sleep 2
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -eq 130 ] || { echo "exit status $rc, expected 130"; exit 1; }
+for f in "$OUT.exr" "$OUT.png" "$OUT.log.json"; do
+  [ -s "$f" ] || { echo "missing $f"; exit 1; }
+done
+grep -q '"stop_reason": "interrupted"' "$OUT.log.json" || { echo "log does not say interrupted"; exit 1; }
+echo "interrupt test passed"

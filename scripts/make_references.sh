@@ -16,4 +16,5 @@ for s in single_plane cornell glass_sphere mirror_room; do
   "$BIN" render "data/scenes/$s.json" --method pt --seed 12345 "${size[@]}" --time "$t" --target-error 0 \
     --threads "$THREADS" -o "data/references/${s}_pt.exr" --log "data/references/${s}_pt.log.json" --quiet
 done
-rm -f data/references/*.png
+# The EXR headers keep method, seed, samples and time; the per-phase logs are too big to commit.
+rm -f data/references/*.png data/references/*.log.json

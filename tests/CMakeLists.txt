@@ -11,7 +11,8 @@ add_executable(imphoton_unit_tests
   unit/bsdf_test.cpp
   unit/light_test.cpp
   unit/film_test.cpp
-  unit/camera_material_test.cpp)
+  unit/camera_material_test.cpp
+  unit/maps_test.cpp)
 target_link_libraries(imphoton_unit_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -58,3 +59,14 @@ target_compile_definitions(imphoton_cli_tests PRIVATE IMPHOTON_DATA_DIR="${PROJE
   IMPHOTON_CLI="$<TARGET_FILE:imphoton>")
 add_dependencies(imphoton_cli_tests imphoton)
 gtest_discover_tests(imphoton_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# pt, pm and cpim against the committed path-traced references.
+add_executable(imphoton_method_tests scenes/method_agreement_test.cpp)
+target_link_libraries(imphoton_method_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(imphoton_method_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS method)
+
+add_test(NAME cli.interrupt_writes_outputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh $<TARGET_FILE:imphoton>
+          ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json ${CMAKE_CURRENT_BINARY_DIR}/cli/interrupted)
+set_tests_properties(cli.interrupt_writes_outputs PROPERTIES PASS_REGULAR_EXPRESSION "interrupt test passed" LABELS cli)

@@ -43,7 +43,8 @@ std::optional<Ray> Camera::generateRay(float x, float y) const {
     }
     Ray ray;
     ray.o = m_position;
-    ray.d = normalize(m_frame.s * dLocal.x + m_frame.t * dLocal.y + m_frame.n * dLocal.z);
+    // The frame is orthonormal and dLocal a unit vector: no second normalisation.
+    ray.d = m_frame.s * dLocal.x + m_frame.t * dLocal.y + m_frame.n * dLocal.z;
     return ray;
 }
 

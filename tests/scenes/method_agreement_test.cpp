@@ -1,0 +1,98 @@
+// pt, pm and cpim against long path-traced references (data/references, made by
+// scripts/make_references.sh): short renders must agree within what the error estimates
+// of both images allow. Compared on 4 x 4 blocks of the image, so that the comparison has
+// power (a block mean has a small standard error) while the photon methods' blur of edges
+// averages out inside a block. Photon-method bias: see the radius setting below.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "imphoton/io/exr.h"
+#include "imphoton/io/scene_json.h"
+#include "imphoton/render/renderer.h"
+
+using namespace imphoton;
+
+namespace {
+
+struct Case {
+    const char* scene;
+    int width, height;
+    int phases;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene; }
+
+struct Block {
+    double mean = 0, se = 0;
+};
+
+std::vector<Block> blocks(int w, int h, const auto& meanAt, const auto& seAt) {
+    std::vector<Block> out(16);
+    std::vector<int> n(16, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int b = (y * 4 / h) * 4 + (x * 4 / w);
+            const size_t i = static_cast<size_t>(y) * w + x;
+            out[b].mean += meanAt(i);
+            out[b].se += seAt(i) * seAt(i);
+            ++n[b];
+        }
+    for (int b = 0; b < 16; ++b) {
+        out[b].mean /= n[b];
+        out[b].se = std::sqrt(out[b].se) / n[b];
+    }
+    return out;
+}
+
+class MethodAgreement : public ::testing::TestWithParam<std::tuple<Case, const char*>> {};
+
+}  // namespace
+
+TEST_P(MethodAgreement, BlocksMatchThePathTracedReference) {
+    const auto [c, method] = GetParam();
+    const std::string data = IMPHOTON_DATA_DIR;
+    io::SceneFile sf = io::loadSceneFile(data + "/scenes/" + c.scene + ".json", {});
+    sf.scene.camera.width = c.width;
+    sf.scene.camera.height = c.height;
+    auto scene = Scene::build(sf.scene);
+    RenderSettings s;
+    s.method = method;
+    s.phases = c.phases;
+    s.samplesPerPhase = 4;
+    s.seed = 3;
+    // Kernel and boundary bias of the density estimates grows like r² and is not part of
+    // the noise-only error estimate; half-footprint radii keep it well below the noise of
+    // these short runs (it then falls further as the radii shrink from phase to phase).
+    s.photon.radiusFactor = 0.5f;
+    s.photon.causticRadiusFactor = 0.5f;
+    s.photon.imphotonRadiusFactor = 0.5f;
+    const RenderResult r = render(*scene, s);
+    EXPECT_EQ(r.droppedSamples, 0u);
+
+    const io::ExrLuminance ref = io::readExrLuminance(data + "/references/" + c.scene + "_pt.exr");
+    ASSERT_EQ(ref.width, c.width);
+    ASSERT_EQ(ref.height, c.height);
+    const auto a = blocks(
+        c.width, c.height, [&](size_t i) { return r.film.meanY(i); }, [&](size_t i) { return r.film.stdErrY(i); });
+    const auto b = blocks(
+        c.width, c.height, [&](size_t i) { return double{ref.Y[i]}; }, [&](size_t i) { return double{ref.Ystderr[i]}; });
+    for (int k = 0; k < 16; ++k) {
+        if (b[k].mean <= 0) continue;
+        const double sigma = std::sqrt(a[k].se * a[k].se + b[k].se * b[k].se);
+        // 4 sigma over 16 blocks x 12 cases: a false alarm about once in 800 runs.
+        EXPECT_LE(std::fabs(a[k].mean - b[k].mean), 4 * sigma)
+            << c.scene << " " << method << " block " << k << ": " << a[k].mean << " +- " << a[k].se << " vs reference "
+            << b[k].mean << " +- " << b[k].se;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, MethodAgreement,
+    ::testing::Combine(::testing::Values(Case{"single_plane", 128, 96, 8}, Case{"cornell", 128, 128, 24},
+                                         Case{"glass_sphere", 128, 96, 24}, Case{"mirror_room", 128, 96, 16}),
+                       ::testing::Values("pt", "pm", "cpim")),
+    [](const auto& info) {
+        return std::string(std::get<0>(info.param).scene) + "_" + std::get<1>(info.param);
+    });

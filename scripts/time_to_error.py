@@ -49,6 +49,7 @@ def main():
                 subprocess.run([a.bin, "render", f"data/scenes/{scene}.json", "--method", method, "--seed", str(seed),
                                 "--width", str(w), "--height", str(h), "--time", str(a.budget),
                                 "--target-error", "0", "--reference", f"data/references/{scene}_pt.exr",
+                                "--reference-target", str(a.target),
                                 "-o", stem + ".exr", "--log", stem + ".log.json", "--quiet"],
                                check=True, stdout=subprocess.DEVNULL)
                 log = json.load(open(stem + ".log.json"))

@@ -28,6 +28,7 @@ struct RenderOptions {
     int64_t seed = -1;
     int64_t lightPaths = -1;
     std::string reference;
+    double referenceTarget = 0;
     bool quiet = false;
     double checkpointS = 60;
 };
@@ -83,6 +84,7 @@ int run(const RenderOptions& o) {
                              std::to_string(sf.scene.camera.width) + " x " +
                              std::to_string(sf.scene.camera.height));
         s.referenceY = std::make_shared<const std::vector<float>>(ref.Y);
+        s.referenceTarget = o.referenceTarget;
     }
 
     SceneBuildReport report;
@@ -225,6 +227,10 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option(
          "--checkpoint", o->checkpointS,
          "Write the outputs every S seconds while rendering (default 60; 0 = only at the end)")
+        ->check(CLI::NonNegativeNumber);
+    c->add_option("--reference-target", o->referenceTarget,
+                  "With --reference: stop once the mean relative error against it is at most this "
+                  "(time-to-error measurements)")
         ->check(CLI::NonNegativeNumber);
     c->add_flag("-q,--quiet", o->quiet, "No progress line");
     return [o] { return run(*o); };

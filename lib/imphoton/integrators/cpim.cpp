@@ -167,7 +167,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                         cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
                     if (!ray) continue;
                     Rgb L, beta(1.f);
-                    float pathLength = 0, prevPdf = 0;
+                    float pathLength = 0, prevPdf = 0, etaScale = 1.f;
                     Vec3 prevP;
                     int diffuse = 0;
                     bool lastNonDelta = false;
@@ -253,11 +253,13 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                         if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
                         beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
                         lastNonDelta = !bs->delta;
+                        if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
                         prevPdf = bs->pdf;
                         prevP = hit.p;
                         ray = scene.spawnRay(hit, bs->wi);
                         if (depth >= 2) {
-                            const float m = beta.maxComponent();
+                            // As in the path tracer: etaScale keeps paths inside glass alive.
+                            const float m = beta.maxComponent() * etaScale;
                             if (m < 1.f) {
                                 if (rng.uniform() >= m) break;
                                 beta *= 1.f / m;

@@ -126,9 +126,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             autoReason = "auto: no caustic (" + t.causticsReason + ") and no indirect light (" +
                          t.indirectReason + "): the maps would be empty, path tracing only";
         } else {
-            method = "pt";
+            // Measured (BENCHMARKS.md, time to 5 %): on the Cornell box pm reaches it 1.3x
+            // sooner than pt and 1.9x sooner than cpim.
+            method = "pm";
             autoReason = "auto: indirect light only (" + t.indirectReason + "), no caustics (" +
-                         t.causticsReason + "): the path tracer";
+                         t.causticsReason + "): the single photon map";
         }
     }
     auto integrator = makeIntegrator(method);
@@ -199,6 +201,10 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         }
         if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError) {
             res.stopReason = "target error reached";
+            break;
+        }
+        if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget) {
+            res.stopReason = "reference error reached";
             break;
         }
         if (s.phases > 0 && rec.phase >= s.phases) {

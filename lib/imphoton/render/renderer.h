@@ -23,12 +23,15 @@ struct RenderSettings {
     int samplesPerPhase = 4;  ///< samples per pixel in one phase
     int minPhases = 4;        ///< before trusting the error estimate for stopping
     uint64_t seed = 1;
-    int threads = 0;       ///< 0 = all cores
+    int threads = 0;        ///< 0 = all cores
     int maxDepth = 16384;   ///< a safety net only: Russian roulette ends paths
     PhotonSettings photon;  ///< pm and cpim
     /// Optional reference luminance (cd/m², row-major, same size as the image): each phase
     /// record then carries the true error against it.
     std::shared_ptr<const std::vector<float>> referenceY;
+    /// With a reference: also stop once the true mean relative error is at most this (0 = off);
+    /// for time-to-error measurements.
+    double referenceTarget = 0;
 };
 
 struct PhaseRecord {

@@ -25,6 +25,16 @@ target_include_directories(imphoton_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_core PUBLIC TBB::tbb PRIVATE embree imphoton_warnings)
 set_target_properties(imphoton_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Sun, sky and site: depends on core only.
+add_library(imphoton_sky STATIC
+  imphoton/sky/civil_time.cpp
+  imphoton/sky/solar_position.cpp
+  imphoton/sky/daylight.cpp)
+add_library(imphoton::sky ALIAS imphoton_sky)
+target_include_directories(imphoton_sky PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_sky PRIVATE imphoton_warnings)
+set_target_properties(imphoton_sky PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # ... and its I/O: scene JSON, EXR, PNG, convergence log. Third-party formats stay here.
 add_library(imphoton_io STATIC
   imphoton/io/scene_json.cpp

@@ -17,6 +17,11 @@ target_link_libraries(imphoton_unit_tests PRIVATE imphoton_core GTest::gtest_mai
 target_include_directories(imphoton_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# Sun position and civil time.
+add_executable(imphoton_sky_tests unit/solar_position_test.cpp)
+target_link_libraries(imphoton_sky_tests PRIVATE imphoton_sky imphoton_core GTest::gtest_main imphoton_test_warnings)
+gtest_discover_tests(imphoton_sky_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sky)
+
 # Whole-scene renders against closed-form answers, with tolerances from the error estimate.
 add_executable(imphoton_scene_tests
   scenes/analytic_test.cpp
@@ -70,3 +75,19 @@ add_test(NAME cli.interrupt_writes_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh $<TARGET_FILE:imphoton>
           ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json ${CMAKE_CURRENT_BINARY_DIR}/cli/interrupted)
 set_tests_properties(cli.interrupt_writes_outputs PROPERTIES PASS_REGULAR_EXPRESSION "interrupt test passed" LABELS cli)
+
+# imphoton sun: the published SPA example through the command line, and a bad latitude.
+add_test(NAME cli.sun_published_example
+  COMMAND imphoton sun --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30-07:00
+          --elevation 1830.14 --pressure 820 --temperature 11 --delta-t 67)
+set_tests_properties(cli.sun_published_example PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"zenith_deg\": 50.1116[12].*\"azimuth_deg\": 194.3402[34].*\"sunrise\": \"2003-10-17T06:12:4"
+  LABELS cli)
+add_test(NAME cli.sun_bad_latitude COMMAND imphoton sun --lat 91 --lon 0 --time 2026-06-21T12:00:00Z)
+set_tests_properties(cli.sun_bad_latitude PROPERTIES WILL_FAIL TRUE LABELS cli)
+add_test(NAME cli.sun_bad_latitude_message COMMAND imphoton sun --lat 91 --lon 0 --time 2026-06-21T12:00:00Z)
+set_tests_properties(cli.sun_bad_latitude_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "imphoton: error: latitude: 91.000000 is outside \\[-90, 90\\] degrees" LABELS cli)
+add_test(NAME cli.sun_bad_time_message COMMAND imphoton sun --lat 48 --lon 11 --time "21.6.2026 08:30")
+set_tests_properties(cli.sun_bad_time_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "is not an ISO 8601 time" LABELS cli)

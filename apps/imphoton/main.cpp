@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "imphoton 0.1.0");
     const auto runRender = imphoton::cli::addRenderCommand(app);
     const auto runConvergence = imphoton::cli::addConvergenceCommand(app);
+    const auto runSun = imphoton::cli::addSunCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return runRender();
         if (app.got_subcommand("convergence")) return runConvergence();
+        if (app.got_subcommand("sun")) return runSun();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

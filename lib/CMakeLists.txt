@@ -29,7 +29,8 @@ set_target_properties(imphoton_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(imphoton_sky STATIC
   imphoton/sky/civil_time.cpp
   imphoton/sky/solar_position.cpp
-  imphoton/sky/daylight.cpp)
+  imphoton/sky/daylight.cpp
+  imphoton/sky/cie_sky.cpp)
 add_library(imphoton::sky ALIAS imphoton_sky)
 target_include_directories(imphoton_sky PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_sky PRIVATE imphoton_warnings)
@@ -44,6 +45,6 @@ add_library(imphoton_io STATIC
   imphoton/io/svg_plot.cpp)
 add_library(imphoton::io ALIAS imphoton_io)
 target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_io PUBLIC imphoton_core
+target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky
   PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR ${OpenCV_LIBS} imphoton_warnings)
 set_target_properties(imphoton_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

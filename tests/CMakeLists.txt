@@ -66,8 +66,9 @@ add_dependencies(imphoton_cli_tests imphoton)
 gtest_discover_tests(imphoton_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # pt, pm and cpim against the committed path-traced references.
-add_executable(imphoton_method_tests scenes/method_agreement_test.cpp)
+add_executable(imphoton_method_tests scenes/method_agreement_test.cpp scenes/environment_test.cpp)
 target_link_libraries(imphoton_method_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_method_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(imphoton_method_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS method)
 

@@ -90,6 +90,8 @@ int run(const RenderOptions& o) {
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
     for (const auto& w : sf.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+    if (!sf.environmentSummary.empty() && !o.quiet)
+        std::fprintf(stderr, "imphoton: environment: %s\n", sf.environmentSummary.c_str());
     for (const auto& w : report.warnings)
         std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "imphoton/core/error.h"
+#include "imphoton/sky/cie_sky.h"
 #include "imphoton/sky/daylight.h"
 #include "imphoton/sky/solar_position.h"
 
@@ -192,4 +193,38 @@ TEST(Daylight, ClearSkySunAtTheZenithIsAbout1point5e9CandelaPerSquareMetre) {
     // IES design values: overcast at 30° altitude 0.3 + 21 * 0.5 klx.
     EXPECT_NEAR(diffuseHorizontalIlluminance(30, SkyCondition::Overcast), 10800.0, 1e-6);
     EXPECT_EQ(diffuseHorizontalIlluminance(-2, SkyCondition::Clear), 0.0);
+}
+
+TEST(CieSky, ZenithToHorizontalRatiosMatchTheRegressionValues) {
+    // REFERENCE.md §2.1 (180 x 360 midpoint quadrature, +-1e-4).
+    EXPECT_NEAR(cieZenithToHorizontal(1, 30), 0.4082, 2e-4);
+    EXPECT_NEAR(cieZenithToHorizontal(5, 50), 1 / std::numbers::pi, 2e-4);
+    EXPECT_NEAR(cieZenithToHorizontal(12, 30), 0.1564, 2e-4);
+    EXPECT_NEAR(cieZenithToHorizontal(12, 70), 0.4449, 2e-4);
+    EXPECT_NEAR(cieZenithToHorizontal(7, 10), 0.2557, 2e-4);
+    EXPECT_NEAR(cieZenithToHorizontal(15, 90), 1.2506, 5e-4);
+}
+
+TEST(CieSky, OvercastIsThreeTimesBrighterAtTheZenithThanAtTheHorizon) {
+    // Type 1 = Moon–Spencer overcast: L(horizon) / L(zenith) = 1/3 for any sun position.
+    const CieSkyParameters p = cieSkyParameters(1);
+    const Vec3d sun = normalize(Vec3d{0.3, 0.4, 0.8});
+    EXPECT_NEAR(cieRelativeLuminance(p, {1e-9, 1, 1e-7}, sun), 1.0 / 3.0, 2e-3);
+    EXPECT_NEAR(cieRelativeLuminance(p, {0, 0, 1}, sun), 1.0, 1e-12);
+    EXPECT_EQ(cieRelativeLuminance(p, {0, 0, -1}, sun), 0.0);
+}
+
+TEST(CieSky, ImageIsScaledToTheDiffuseHorizontalIlluminance) {
+    const ImageRgb img = makeCieSkyImage(12, normalize(Vec3d{0.5, -0.3, 0.6}), 15000.0, 256, 128);
+    double e = 0;
+    for (int y = 0; y < img.height; ++y) {
+        const double c0 = std::cos(std::numbers::pi * y / img.height),
+                     c1 = std::cos(std::numbers::pi * (y + 1) / img.height);
+        for (int x = 0; x < img.width; ++x)
+            e += img.at(x, y).luminance() * 0.5 *
+                 (std::max(0.0, c0) * std::max(0.0, c0) - std::max(0.0, c1) * std::max(0.0, c1)) *
+                 2 * std::numbers::pi / img.width;
+    }
+    EXPECT_NEAR(e, 15000.0, 1.0);
+    EXPECT_THROW(makeCieSkyImage(16, {0, 0, 1}, 1000), InputError);
 }

@@ -1,15 +1,20 @@
 #include "imphoton/io/scene_json.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 
 #include "imphoton/core/error.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
+#include "imphoton/sky/cie_sky.h"
+#include "imphoton/sky/daylight.h"
+#include "imphoton/sky/solar_position.h"
 
 namespace imphoton::io {
 
@@ -360,6 +365,113 @@ LightDesc parseLight(Node n, const Ctx& ctx) {
     return l;
 }
 
+// "environment": the sun and sky of a site and a moment (NREL SPA for the position, the CIE
+// general sky for the sky's luminance distribution, the clear-sky models of sky/daylight.h for
+// the magnitudes). The scene's frame is East-North-Up at the site, or the vehicle's frame
+// (X right, Y forward, Z up) when "vehicle_heading_deg" (from north, clockwise) is given.
+std::vector<LightDesc> parseEnvironment(Node n, std::string* summary) {
+    Node site = n.child("site");
+    sky::Site s;
+    s.latitudeDeg = site.number("latitude");
+    s.longitudeDeg = site.number("longitude");
+    s.elevationM = site.number("elevation", 0);
+    s.pressureMbar = site.number("pressure", s.pressureMbar);
+    s.temperatureC = site.number("temperature", s.temperatureC);
+    s.deltaTS = site.number("delta_t", s.deltaTS);
+    const std::string timeText = site.string("time");
+    sky::CivilTime t;
+    try {
+        t = sky::parseIso8601(timeText);
+        sky::validateSite(s);
+    } catch (const InputError& e) {
+        site.fail(e.what());
+    }
+    site.finish();
+    const std::string skyName = n.string("sky", "cie-clear");
+    int type = 12;
+    if (skyName == "cie-clear")
+        type = 12;
+    else if (skyName == "cie-overcast")
+        type = 1;
+    else if (skyName == "cie-intermediate")
+        type = 7;
+    else if (skyName.rfind("cie-type-", 0) == 0) {
+        try {
+            type = std::stoi(skyName.substr(9));
+        } catch (...) {
+            type = 0;
+        }
+        if (type < 1 || type > 15)
+            n.failAt(n.keyPath("sky"), "CIE sky types are 1..15, got '" + skyName + "'");
+    } else {
+        n.failAt(n.keyPath("sky"),
+                 "unknown sky '" + skyName +
+                     "' (expected cie-clear, cie-overcast, cie-intermediate or cie-type-N)");
+    }
+    // Types 1-5 hide the sun; 6-10 are partly cloudy; 11-15 clear (ISO 15469 descriptions).
+    const sky::SkyCondition cond = type <= 5    ? sky::SkyCondition::Overcast
+                                   : type <= 10 ? sky::SkyCondition::PartlyCloudy
+                                                : sky::SkyCondition::Clear;
+    const double turbidity = n.number("turbidity", 2.5);
+    if (!(turbidity >= 1 && turbidity <= 10))
+        n.failAt(n.keyPath("turbidity"), "must be in [1, 10]");
+    const double nightLuminance = n.number("night_sky_luminance", 1e-3);
+    if (nightLuminance < 0) n.failAt(n.keyPath("night_sky_luminance"), "must not be negative");
+    const double heading = n.number("vehicle_heading_deg", 0);
+    const bool vehicleFrame = n.has("vehicle_heading_deg");
+
+    const sky::SolarPosition p = sky::solarPosition(sky::julianDay(t), s);
+    int dayOfYear = t.day;
+    for (int m = 1; m < t.month; ++m) dayOfYear += sky::daysInMonth(t.year, m);
+    double dni =
+        sky::directNormalIlluminance(p.zenithDeg, s.pressureMbar, dayOfYear, turbidity, cond);
+    double dhi = sky::diffuseHorizontalIlluminance(p.elevationDeg, cond);
+    if (n.has("direct_normal_illuminance")) dni = n.number("direct_normal_illuminance");
+    if (n.has("diffuse_horizontal_illuminance")) dhi = n.number("diffuse_horizontal_illuminance");
+    if (dni < 0) n.failAt(n.keyPath("direct_normal_illuminance"), "must not be negative");
+    if (dhi < 0) n.failAt(n.keyPath("diffuse_horizontal_illuminance"), "must not be negative");
+    n.finish();
+
+    // ENU -> scene frame.
+    const double h = heading * std::numbers::pi / 180.0;
+    auto toScene = [&](Vec3d d) -> Vec3d {
+        if (!vehicleFrame) return d;
+        const Vec3d right{std::cos(h), -std::sin(h), 0}, forward{std::sin(h), std::cos(h), 0};
+        return {dot(d, right), dot(d, forward), d.z};
+    };
+    const Vec3d sunEnu = p.directionEnu();
+    std::vector<LightDesc> lights;
+    if (dni > 0 && p.elevationDeg > -0.27) {
+        LightDesc sun;
+        sun.type = LightDesc::Type::Sun;
+        sun.direction = toScene(sunEnu);
+        sun.illuminance = Rgb(static_cast<float>(dni));
+        lights.push_back(sun);
+    }
+    if (dhi > 0) {
+        // The sky image is made in ENU and turned into the scene frame by rotating the sun
+        // vector: the CIE distribution depends only on the sun's direction.
+        LightDesc skyLight;
+        skyLight.type = LightDesc::Type::EnvMap;
+        skyLight.envmap =
+            std::make_shared<ImageRgb>(sky::makeCieSkyImage(type, toScene(sunEnu), dhi));
+        lights.push_back(skyLight);
+    } else if (nightLuminance > 0) {
+        LightDesc night;
+        night.type = LightDesc::Type::UniformSky;
+        night.luminance = Rgb(static_cast<float>(nightLuminance));
+        lights.push_back(night);
+    }
+    char buf[256];
+    std::snprintf(
+        buf, sizeof buf,
+        "sun zenith %.4f deg, azimuth %.4f deg; CIE sky type %d; direct normal %.0f lx, diffuse "
+        "horizontal %.0f lx",
+        p.zenithDeg, p.azimuthDeg, type, dni, dhi);
+    *summary = buf;
+    return lights;
+}
+
 RenderSettings parseRender(Node n) {
     RenderSettings r;
     r.method = n.string("method", "auto");
@@ -447,10 +559,10 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
             out.scene.lights.push_back(
                 parseLight(Node(ls[i], "lights[" + std::to_string(i) + "]", &ctx.label), ctx));
     }
-    if (root.has("environment"))
-        root.failAt(
-            "environment",
-            "site-based sun and sky are not available yet; use explicit 'sun' and 'sky' lights");
+    if (root.has("environment")) {
+        for (LightDesc& l : parseEnvironment(root.child("environment"), &out.environmentSummary))
+            out.scene.lights.push_back(std::move(l));
+    }
     if (root.has("render")) out.render = parseRender(root.child("render"));
     root.finish();
 

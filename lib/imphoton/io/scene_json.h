@@ -18,6 +18,8 @@ struct SceneFile {
     SceneDescription scene;
     RenderSettings render;
     std::vector<std::string> warnings;
+    /// What the "environment" block produced (sun position, sky type, illuminances), or empty.
+    std::string environmentSummary;
 };
 
 /// Reads and validates a scene file. Relative paths inside it (meshes, textures, envmaps)

@@ -111,10 +111,83 @@ TEST(Environment, BadInputNamesTheKey) {
 }
 
 TEST(Environment, NightLeavesADarkSky) {
-    // 23:00 in Munich in June: the sun is below the horizon; a 1e-3 cd/m² night sky remains.
+    // 23:00 in Munich in December: the sun is far below -18°; a 1e-3 cd/m² night sky remains.
+    const auto r = renderPlane(
+        R"({"site": {"latitude": 48.14, "longitude": 11.58, "time": "2026-12-21T23:00:00+01:00"},
+                                   "sky": "cie-clear"})",
+        4);
+    expectWithin(r, 0.5 * 1e-3, "night");
+}
+
+TEST(Environment, SunInViewNextToADarkObjectConverges) {
+    // The 0.533° sun disk (about 1.5e9 cd/m², smaller than a pixel here) in view beside a
+    // surface of about 1 cd/m². No sample may be dropped, the error estimate must fall, and
+    // the sun's pixels must hold its illuminance: sum of L * pixel solid angle = E_n.
+    const sky::SolarPosition p = munichSun();
+    const Vec3d s = p.directionEnu();
+    char cam[512];
+    std::snprintf(
+        cam, sizeof cam,
+        R"({"camera": {"position": [0, 0, 1.5], "look_at": [%f, %f, %f], "up": [0, 0, 1], "fov_deg": 20,
+                                 "width": 48, "height": 48},)",
+        s.x, s.y, 1.5 + s.z);
+    const std::string text =
+        std::string(cam) + R"(
+        "materials": {"dark": {"type": "diffuse", "reflectance": 0.00005}},
+        "objects": [{"shape": "rectangle", "corner": [-50, -50, 0], "u": [100, 0, 0], "v": [0, 100, 0], "material": "dark"},
+                    {"shape": "sphere", "center": [)" +
+        std::to_string(4 * s.x + 0.35) + ", " + std::to_string(4 * s.y) + ", " +
+        std::to_string(1.5 + 4 * s.z) + R"(], "radius": 0.2, "material": "dark"}],
+        "environment": {)" +
+        kSite +
+        R"(, "sky": "cie-clear", "diffuse_horizontal_illuminance": 0, "night_sky_luminance": 0}})";
+    io::SceneFile sf = io::parseScene(text, "scene.json", ".", {});
+    auto scene = Scene::build(sf.scene);
+    RenderSettings st;
+    st.method = "pt";
+    st.phases = 24;
+    st.samplesPerPhase = 16;
+    const RenderResult r = render(*scene, st);
+    EXPECT_EQ(r.droppedSamples, 0u);
+    EXPECT_LT(r.phases.back().estimatedError, 0.8 * r.phases[3].estimatedError);
+    // The dark sphere: rho E cos / pi of order 1 cd/m².
+    const double dni =
+        sky::directNormalIlluminance(p.zenithDeg, 1013.25, 172, 2.5, sky::SkyCondition::Clear);
+    double eSun = 0, se2 = 0;
+    const Camera& c = scene->camera();
+    const double pixelOmega =
+        c.pixelSolidAngle();  // the field is 20°: the centre value is within 1 % across
+    for (size_t i = 0; i < 48 * 48; ++i) {
+        if (r.film.meanY(i) > 1e6) {
+            eSun += r.film.meanY(i) * pixelOmega;
+            se2 += r.film.stdErrY(i) * r.film.stdErrY(i) * pixelOmega * pixelOmega;
+        }
+    }
+    EXPECT_NEAR(eSun, dni, 3 * std::sqrt(se2) + 0.02 * dni);
+}
+
+TEST(Environment, TwilightFollowsTheSunBelowTheHorizon) {
+    // 23:00 in Munich in June: the sun is still within 18° of the horizon (astronomical
+    // twilight lasts all night at 48° N in midsummer), so the sky is brighter than the night.
+    sky::Site site;
+    site.latitudeDeg = 48.14;
+    site.longitudeDeg = 11.58;
+    const auto p =
+        sky::solarPosition(sky::julianDay(sky::parseIso8601("2026-06-21T23:00:00+02:00")), site);
+    ASSERT_LT(p.elevationDeg, -6);
+    ASSERT_GT(p.elevationDeg, -18);
+    const double e =
+        sky::twilightHorizontalIlluminance(p.elevationDeg, sky::SkyCondition::Clear, 1e-3);
+    EXPECT_GT(e, std::numbers::pi * 1e-3);
+    EXPECT_LT(e, 3.4);
     const auto r = renderPlane(
         R"({"site": {"latitude": 48.14, "longitude": 11.58, "time": "2026-06-21T23:00:00+02:00"},
                                    "sky": "cie-clear"})",
         4);
-    expectWithin(r, 0.5 * 1e-3, "night");
+    expectWithin(r, 0.5 * e / std::numbers::pi, "twilight");
+    // Continuous at -18° and monotonic.
+    EXPECT_NEAR(sky::twilightHorizontalIlluminance(-18.0, sky::SkyCondition::Clear, 1e-3),
+                std::numbers::pi * 1e-3, 1e-9);
+    EXPECT_LT(sky::twilightHorizontalIlluminance(-10.0, sky::SkyCondition::Clear, 1e-3),
+              sky::twilightHorizontalIlluminance(-5.0, sky::SkyCondition::Clear, 1e-3));
 }

@@ -417,6 +417,9 @@ std::vector<LightDesc> parseEnvironment(Node n, std::string* summary) {
         n.failAt(n.keyPath("turbidity"), "must be in [1, 10]");
     const double nightLuminance = n.number("night_sky_luminance", 1e-3);
     if (nightLuminance < 0) n.failAt(n.keyPath("night_sky_luminance"), "must not be negative");
+    const double groundRho = n.number("ground_reflectance", 0);
+    if (groundRho < 0 || groundRho > 1)
+        n.failAt(n.keyPath("ground_reflectance"), "must be in [0, 1]");
     const double heading = n.number("vehicle_heading_deg", 0);
     const bool vehicleFrame = n.has("vehicle_heading_deg");
 
@@ -448,19 +451,28 @@ std::vector<LightDesc> parseEnvironment(Node n, std::string* summary) {
         sun.illuminance = Rgb(static_cast<float>(dni));
         lights.push_back(sun);
     }
+    const double globalHorizontal = dhi + dni * std::max(0.0, sunEnu.z);
+    const double groundLuminance = groundRho * globalHorizontal / std::numbers::pi;
     if (dhi > 0) {
         // The sky image is made in ENU and turned into the scene frame by rotating the sun
         // vector: the CIE distribution depends only on the sun's direction.
         LightDesc skyLight;
         skyLight.type = LightDesc::Type::EnvMap;
-        skyLight.envmap =
-            std::make_shared<ImageRgb>(sky::makeCieSkyImage(type, toScene(sunEnu), dhi));
+        skyLight.envmap = std::make_shared<ImageRgb>(
+            sky::makeCieSkyImage(type, toScene(sunEnu), dhi, 512, 256, groundLuminance));
         lights.push_back(skyLight);
-    } else if (nightLuminance > 0) {
-        LightDesc night;
-        night.type = LightDesc::Type::UniformSky;
-        night.luminance = Rgb(static_cast<float>(nightLuminance));
-        lights.push_back(night);
+    } else if (!n.has("diffuse_horizontal_illuminance")) {
+        // Twilight down to -18°, then the night sky: a uniform sky of the model's illuminance.
+        const double e = p.elevationDeg > -18 ? sky::twilightHorizontalIlluminance(
+                                                    p.elevationDeg, cond, nightLuminance)
+                                              : std::numbers::pi * nightLuminance;
+        if (e > 0 && nightLuminance > 0) {
+            LightDesc night;
+            night.type = LightDesc::Type::UniformSky;
+            night.luminance = Rgb(static_cast<float>(e / std::numbers::pi));
+            lights.push_back(night);
+        }
+        dhi = e;
     }
     char buf[256];
     std::snprintf(

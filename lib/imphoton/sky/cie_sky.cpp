@@ -42,8 +42,8 @@ double cieRelativeLuminance(const CieSkyParameters& p, Vec3d w, Vec3d sun) {
     return indicatrix(p, chi) * gradation(p, w.z) / (indicatrix(p, zs) * gradation(p, 1.0));
 }
 
-ImageRgb makeCieSkyImage(int type, Vec3d sunEnu, double diffuseHorizontalLx, int width,
-                         int height) {
+ImageRgb makeCieSkyImage(int type, Vec3d sunEnu, double diffuseHorizontalLx, int width, int height,
+                         double groundLuminance) {
     const CieSkyParameters p = cieSkyParameters(type);
     const Vec3d sun = normalize(sunEnu);
     ImageRgb img;
@@ -71,7 +71,10 @@ ImageRgb makeCieSkyImage(int type, Vec3d sunEnu, double diffuseHorizontalLx, int
         }
     }
     const double scale = e > 0 ? diffuseHorizontalLx / e : 0;
-    for (size_t i = 0; i < rel.size(); ++i) img.pixels[i] = Rgb(static_cast<float>(rel[i] * scale));
+    for (size_t i = 0; i < rel.size(); ++i) {
+        const bool below = std::cos(kPi * (static_cast<double>(i / width) + 0.5) / height) < 0;
+        img.pixels[i] = Rgb(static_cast<float>(below ? groundLuminance : rel[i] * scale));
+    }
     return img;
 }
 

@@ -23,8 +23,10 @@ double cieRelativeLuminance(const CieSkyParameters& p, Vec3d w, Vec3d sun);
 /// 2pi from +X toward +Y) of the sky's luminance in cd/m², zero below the horizon, scaled so
 /// that the horizontal illuminance it gives — integrated over the very pixels a renderer
 /// will sample — equals diffuseHorizontalLx.
+/// Below the horizon the image holds groundLuminance (cd/m²): the glow of a ground plane that
+/// the scene does not model.
 ImageRgb makeCieSkyImage(int type, Vec3d sunEnu, double diffuseHorizontalLx, int width = 512,
-                         int height = 256);
+                         int height = 256, double groundLuminance = 0);
 
 /// Zenith luminance over diffuse horizontal illuminance, L_z / D_v (sr⁻¹), by quadrature.
 double cieZenithToHorizontal(int type, double sunAltitudeDeg);

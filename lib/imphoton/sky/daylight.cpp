@@ -53,4 +53,20 @@ double diffuseHorizontalIlluminance(double elevationDeg, SkyCondition sky) {
     return 0.0;
 }
 
+double twilightHorizontalIlluminance(double elevationDeg, SkyCondition sky, double nightLuminance) {
+    const double night = std::numbers::pi * std::max(nightLuminance, 1e-9);
+    if (elevationDeg <= -18.0) return night;
+    const double e0 = std::max(1.0, 1000.0 * (sky == SkyCondition::Clear ? 0.8 : 0.3));
+    const double xs[4] = {-18.0, -12.0, -6.0, 0.0};
+    const double ys[4] = {std::log(night), std::log(std::max(0.008, night)), std::log(3.4),
+                          std::log(e0)};
+    const double e = std::min(0.0, elevationDeg);
+    for (int i = 0; i < 3; ++i)
+        if (e <= xs[i + 1]) {
+            const double t = (e - xs[i]) / (xs[i + 1] - xs[i]);
+            return std::exp(ys[i] + t * (ys[i + 1] - ys[i]));
+        }
+    return e0;
+}
+
 }  // namespace imphoton::sky

@@ -25,5 +25,10 @@ double directNormalIlluminance(double zenithDeg, double pressureMbar, int dayOfY
                                double turbidity, SkyCondition sky);
 /// Diffuse horizontal illuminance (lx) from the sky; 0 with the sun below the horizon.
 double diffuseHorizontalIlluminance(double elevationDeg, SkyCondition sky);
+/// Horizontal illuminance (lx) of the twilight sky for a sun between 0° and -18°: log-linear
+/// between the daylight model at 0°, 3.4 lx at -6° (end of civil twilight), 0.008 lx at -12°
+/// (nautical) and the night sky (pi * nightLuminance) at -18° (astronomical) — typical
+/// values of twilight illuminance tables, good to a factor of about 2.
+double twilightHorizontalIlluminance(double elevationDeg, SkyCondition sky, double nightLuminance);
 
 }  // namespace imphoton::sky

@@ -31,6 +31,15 @@ find_package(OpenEXR 3.1 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Debian ships only a Find module for GeographicLib, off the default path, without a target
+# (VTK-NOTES.md pitfall 18): wrap it.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+if (NOT TARGET GeographicLib::GeographicLib)
+  add_library(GeographicLib::GeographicLib INTERFACE IMPORTED)
+  target_include_directories(GeographicLib::GeographicLib INTERFACE ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(GeographicLib::GeographicLib INTERFACE ${GeographicLib_LIBRARIES})
+endif ()
 
 if (IMPHOTON_VTK)
   # ParaView 5.11 bundles VTK 9.2; its CMake package lives beside ParaView's (VTK-NOTES).

@@ -30,10 +30,11 @@ add_library(imphoton_sky STATIC
   imphoton/sky/civil_time.cpp
   imphoton/sky/solar_position.cpp
   imphoton/sky/daylight.cpp
-  imphoton/sky/cie_sky.cpp)
+  imphoton/sky/cie_sky.cpp
+  imphoton/sky/site_frame.cpp)
 add_library(imphoton::sky ALIAS imphoton_sky)
 target_include_directories(imphoton_sky PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_sky PRIVATE imphoton_warnings)
+target_link_libraries(imphoton_sky PRIVATE GeographicLib::GeographicLib imphoton_warnings)
 set_target_properties(imphoton_sky PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ... and its I/O: scene JSON, EXR, PNG, convergence log. Third-party formats stay here.

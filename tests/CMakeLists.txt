@@ -92,3 +92,8 @@ set_tests_properties(cli.sun_bad_latitude_message PROPERTIES
 add_test(NAME cli.sun_bad_time_message COMMAND imphoton sun --lat 48 --lon 11 --time "21.6.2026 08:30")
 set_tests_properties(cli.sun_bad_time_message PROPERTIES
   PASS_REGULAR_EXPRESSION "is not an ISO 8601 time" LABELS cli)
+add_test(NAME cli.sun_route
+  COMMAND imphoton sun --route ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/route.csv --time 2026-06-21T18:00:00+02:00)
+set_tests_properties(cli.sun_route PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"heading_deg\": 0.000000.*\"sun_relative_azimuth_deg\": -87.0.*\"heading_deg\": 89.99"
+  LABELS cli)

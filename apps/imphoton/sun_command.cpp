@@ -1,12 +1,17 @@
 // imphoton sun: the sun's position and daylight magnitudes for a site and a moment, as JSON.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <numbers>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "imphoton/core/error.h"
 #include "imphoton/sky/daylight.h"
+#include "imphoton/sky/site_frame.h"
 #include "imphoton/sky/solar_position.h"
 
 namespace imphoton::cli {
@@ -16,6 +21,7 @@ namespace {
 struct SunOptions {
     double lat = 1000, lon = 1000;
     std::string time;
+    std::string route;
     sky::Site site;
     std::string sky = "clear";
     double turbidity = 2.5;
@@ -34,7 +40,62 @@ int dayOfYear(const sky::CivilTime& t) {
     return d;
 }
 
+// A route file: one waypoint per line, "latitude, longitude" in degrees; '#' starts a comment.
+std::vector<sky::Geodetic> readRoute(const std::string& path) {
+    std::ifstream f(path);
+    if (!f) throw InputError(path + ": cannot open the route file");
+    std::vector<sky::Geodetic> w;
+    std::string line;
+    for (int n = 1; std::getline(f, line); ++n) {
+        if (const auto c = line.find('#'); c != std::string::npos) line.resize(c);
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        double lat, lon;
+        char comma;
+        std::istringstream is(line);
+        if (!(is >> lat >> comma >> lon) || comma != ',')
+            throw InputError(path + ":" + std::to_string(n) + ": expected 'latitude, longitude'");
+        if (std::fabs(lat) > 90 || std::fabs(lon) > 180)
+            throw InputError(path + ":" + std::to_string(n) +
+                             ": latitude or longitude out of range");
+        w.push_back({lat, lon, 0});
+    }
+    return w;
+}
+
+int runRoute(const SunOptions& o) {
+    const auto w = readRoute(o.route);
+    const auto headings = sky::routeHeadingsDeg(w);
+    const sky::CivilTime t = sky::parseIso8601(o.time);
+    std::printf("{\n  \"time\": \"%s\",\n  \"waypoints\": [\n",
+                sky::formatIso8601(sky::julianDay(t), t.offsetMinutes).c_str());
+    for (size_t i = 0; i < w.size(); ++i) {
+        sky::Site s = o.site;
+        s.latitudeDeg = w[i].latitudeDeg;
+        s.longitudeDeg = w[i].longitudeDeg;
+        const sky::SolarPosition p = sky::solarPosition(sky::julianDay(t), s);
+        const Vec3d d = p.directionEnu();
+        const double h = headings[i] * std::numbers::pi / 180;
+        // Vehicle frame: X to the right, Y forward, Z up.
+        const Vec3d v{d.x * std::cos(h) - d.y * std::sin(h), d.x * std::sin(h) + d.y * std::cos(h),
+                      d.z};
+        double rel = std::fmod(p.azimuthDeg - headings[i] + 540.0, 360.0) - 180.0;
+        std::printf(
+            "    {\"latitude_deg\": %s, \"longitude_deg\": %s, \"heading_deg\": %s, "
+            "\"sun_azimuth_deg\": %s, "
+            "\"sun_elevation_deg\": %s, \"sun_relative_azimuth_deg\": %s, \"sun_vehicle\": [%s, "
+            "%s, %s]}%s\n",
+            num(w[i].latitudeDeg).c_str(), num(w[i].longitudeDeg).c_str(), num(headings[i]).c_str(),
+            num(p.azimuthDeg).c_str(), num(p.elevationDeg).c_str(), num(rel).c_str(),
+            num(v.x, 9).c_str(), num(v.y, 9).c_str(), num(v.z, 9).c_str(),
+            i + 1 < w.size() ? "," : "");
+    }
+    std::printf("  ]\n}\n");
+    return 0;
+}
+
 int run(const SunOptions& o) {
+    if (!o.route.empty()) return runRoute(o);
+    if (o.lat > 900 || o.lon > 900) throw InputError("sun: give --lat and --lon, or --route");
     sky::Site s = o.site;
     s.latitudeDeg = o.lat;
     s.longitudeDeg = o.lon;
@@ -88,8 +149,13 @@ Runner addSunCommand(CLI::App& app) {
         "sunset of that local day and clear-sky daylight illuminances, as JSON. Azimuth is "
         "measured\n"
         "from north, clockwise; sun_enu is the unit vector toward the sun (East, North, Up).");
-    c->add_option("--lat", o->lat, "Latitude in degrees, north positive")->required();
-    c->add_option("--lon", o->lon, "Longitude in degrees, east positive")->required();
+    c->add_option("--lat", o->lat, "Latitude in degrees, north positive");
+    c->add_option("--lon", o->lon, "Longitude in degrees, east positive");
+    c->add_option("--route", o->route,
+                  "Route file, one 'latitude, longitude' per line: prints, per waypoint, the "
+                  "vehicle's heading "
+                  "(geodesic, from north clockwise) and the sun relative to the vehicle")
+        ->check(CLI::ExistingFile);
     c->add_option("--time", o->time,
                   "ISO 8601 time with its UTC offset, e.g. 2026-06-21T08:30:00+02:00")
         ->required();

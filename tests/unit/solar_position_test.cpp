@@ -7,6 +7,7 @@
 #include "imphoton/core/error.h"
 #include "imphoton/sky/cie_sky.h"
 #include "imphoton/sky/daylight.h"
+#include "imphoton/sky/site_frame.h"
 #include "imphoton/sky/solar_position.h"
 
 using namespace imphoton;
@@ -227,4 +228,32 @@ TEST(CieSky, ImageIsScaledToTheDiffuseHorizontalIlluminance) {
     }
     EXPECT_NEAR(e, 15000.0, 1.0);
     EXPECT_THROW(makeCieSkyImage(16, {0, 0, 1}, 1000), InputError);
+}
+
+TEST(SiteFrame, EastNorthUpRoundTripAndScale) {
+    const SiteFrame f({48.137, 11.575, 520});
+    // One arc-minute of latitude is about 1852 m (the nautical mile) near 48°: WGS84 gives 1853.3
+    // m.
+    const Vec3d n = f.toEnu({48.137 + 1.0 / 60, 11.575, 520});
+    EXPECT_NEAR(n.x, 0.0, 1e-6);
+    EXPECT_NEAR(n.y, 1853.3, 0.5);
+    EXPECT_LT(n.z, 0.0);  // the Earth curves away: about -0.27 m
+    const Geodetic g = f.toGeodetic({500, -250, 10});
+    const Vec3d back = f.toEnu(g);
+    EXPECT_NEAR(back.x, 500, 1e-6);
+    EXPECT_NEAR(back.y, -250, 1e-6);
+    EXPECT_NEAR(back.z, 10, 1e-6);
+}
+
+TEST(SiteFrame, GeodesicDistanceAndRouteHeadings) {
+    // GeographicLib's documented example: JFK (40.6, -73.8) to LHR (51.6, -0.5) is 5551.76 km.
+    EXPECT_NEAR(geodesicDistanceM({40.6, -73.8, 0}, {51.6, -0.5, 0}), 5551.76e3, 20.0);
+    // Due north, then due east along a parallel (great circles bend north of the parallel).
+    const auto h = routeHeadingsDeg({{48.0, 11.0, 0}, {48.01, 11.0, 0}, {48.01, 11.01, 0}});
+    ASSERT_EQ(h.size(), 3u);
+    EXPECT_NEAR(h[0], 0.0, 1e-6);
+    EXPECT_NEAR(h[1], 90.0, 0.01);
+    EXPECT_NEAR(h[2], 90.0, 0.01);
+    EXPECT_THROW(routeHeadingsDeg({{48, 11, 0}}), InputError);
+    EXPECT_THROW(routeHeadingsDeg({{48, 11, 0}, {48, 11, 0}}), InputError);
 }

@@ -191,3 +191,41 @@ TEST(Environment, TwilightFollowsTheSunBelowTheHorizon) {
     EXPECT_LT(sky::twilightHorizontalIlluminance(-10.0, sky::SkyCondition::Clear, 1e-3),
               sky::twilightHorizontalIlluminance(-5.0, sky::SkyCondition::Clear, 1e-3));
 }
+
+TEST(Environment, ObjectsPlacedByLatitudeLongitudeAndHeight) {
+    // A box 500 m north of the site (0.0045° of latitude at 48° is 500.1 m) and 30 m up.
+    const std::string text = R"({"camera": {"position": [0, 0, 2], "look_at": [0, 1, 2]},
+        "materials": {"w": {"type": "diffuse", "reflectance": 0.5}},
+        "objects": [{"shape": "sphere", "center": [0, 0, 0], "radius": 5, "material": "w",
+                     "geo": {"latitude": 48.1445, "longitude": 11.58, "height": 550}}],
+        "environment": {"site": {"latitude": 48.14, "longitude": 11.58, "elevation": 520,
+                                 "time": "2026-06-21T12:00:00+02:00"}, "sky": "cie-overcast"}})";
+    const io::SceneFile sf = io::parseScene(text, "scene.json", ".", {});
+    ASSERT_EQ(sf.scene.objects.size(), 1u);
+    const Vec3d c = sf.scene.objects[0].center;
+    EXPECT_NEAR(c.x, 0.0, 1e-6);
+    EXPECT_NEAR(c.y, 500.1, 0.5);
+    EXPECT_NEAR(c.z, 30.0, 0.1);  // minus the Earth's curvature over 500 m (2 cm)
+}
+
+TEST(Environment, RouteHeadingTurnsTheSceneLikeAnExplicitHeading) {
+    auto sunOf = [](const std::string& extra) {
+        const std::string text =
+            std::string(R"({"camera": {"position": [0, 0, 2], "look_at": [0, 1, 2]},
+            "environment": {)") +
+            kSite + R"(, "sky": "cie-clear", )" + extra + "}}";
+        const io::SceneFile sf = io::parseScene(text, "scene.json", ".", {});
+        for (const LightDesc& l : sf.scene.lights)
+            if (l.type == LightDesc::Type::Sun) return l.direction;
+        return Vec3d{};
+    };
+    const Vec3d byRoute = sunOf(
+        R"("route": [[48.137, 11.575], [48.140, 11.575], [48.140, 11.585]], "route_index": 1)");
+    const Vec3d byHeading = sunOf(R"("vehicle_heading_deg": 89.996276)");
+    EXPECT_NEAR(byRoute.x, byHeading.x, 1e-6);
+    EXPECT_NEAR(byRoute.y, byHeading.y, 1e-6);
+    EXPECT_NEAR(byRoute.z, byHeading.z, 1e-9);
+    // Heading 90° (east): a sun in the south-east at 10:00 is ahead and to the right.
+    EXPECT_GT(byHeading.x, 0.0);
+    EXPECT_GT(byHeading.y, 0.0);
+}

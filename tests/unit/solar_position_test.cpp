@@ -257,3 +257,35 @@ TEST(SiteFrame, GeodesicDistanceAndRouteHeadings) {
     EXPECT_THROW(routeHeadingsDeg({{48, 11, 0}}), InputError);
     EXPECT_THROW(routeHeadingsDeg({{48, 11, 0}, {48, 11, 0}}), InputError);
 }
+
+TEST(Spa, ExtraRegressionValuesMidnightSunPolarNightAntarcticaSydney) {
+    // REFERENCE.md §1.1: computed with the NREL reference code, P = 1013.25 mbar,
+    // refraction 0.5667°. Tolerance: the algorithm's stated accuracy, 0.0003°.
+    struct Row {
+        const char* time;
+        double lat, lon, elev, temp, e0, zenith, azimuth;
+    };
+    const Row rows[] = {
+        {"2020-06-21T00:00:00Z", 78.216667, 15.633333, 0, 5, 12.033716, 77.888832, 14.223603},
+        {"2020-12-21T11:00:00Z", 78.216667, 15.633333, 0, -10, -11.658090, 101.658090, 180.995850},
+        // McMurdo: the table does not give the temperature its refraction used (the zenith
+        // implies about -5 °C), so only the refraction-free values are compared.
+        {"2020-12-21T00:00:00Z", -77.846323, 166.668235, 24, std::nan(""), 35.248215, std::nan(""),
+         14.464107},
+        {"2021-01-15T12:00:00+11:00", -33.8688, 151.2093, 0, 12, 70.882149, 19.112280, 52.284154},
+        {"2021-07-15T12:00:00+10:00", -33.8688, 151.2093, 0, 12, 34.622491, 55.353470, 0.323145},
+    };
+    for (const Row& r : rows) {
+        Site s;
+        s.latitudeDeg = r.lat;
+        s.longitudeDeg = r.lon;
+        s.elevationM = r.elev;
+        s.temperatureC = std::isnan(r.temp) ? 12 : r.temp;
+        s.pressureMbar = 1013.25;
+        s.deltaTS = 69.3;
+        const SolarPosition p = solarPosition(julianDay(parseIso8601(r.time)), s);
+        EXPECT_NEAR(p.trueElevationDeg, r.e0, 3e-4) << r.time;
+        if (!std::isnan(r.zenith)) EXPECT_NEAR(p.zenithDeg, r.zenith, 3e-4) << r.time;
+        EXPECT_NEAR(p.azimuthDeg, r.azimuth, 3e-4) << r.time;
+    }
+}

@@ -14,6 +14,7 @@
 #include "imphoton/io/png.h"
 #include "imphoton/sky/cie_sky.h"
 #include "imphoton/sky/daylight.h"
+#include "imphoton/sky/site_frame.h"
 #include "imphoton/sky/solar_position.h"
 
 namespace imphoton::io {
@@ -139,11 +140,27 @@ class Node {
     std::set<std::string> m_used;
 };
 
+// Where geo-placed objects go: the environment's site and the scene frame's heading.
+struct GeoPlacement {
+    bool valid = false;
+    sky::Geodetic origin;
+    double headingDeg = 0;
+    bool vehicleFrame = false;
+    /// East-North-Up (or vehicle-frame) offset of a geodetic point from the site.
+    Vec3d offsetOf(const sky::Geodetic& g) const {
+        const Vec3d e = sky::SiteFrame(origin).toEnu(g);
+        if (!vehicleFrame) return e;
+        const double h = headingDeg * std::numbers::pi / 180.0;
+        return {e.x * std::cos(h) - e.y * std::sin(h), e.x * std::sin(h) + e.y * std::cos(h), e.z};
+    }
+};
+
 struct Ctx {
     std::string label;
     fs::path baseDir;
     const MeshLoader* meshLoader;
     std::vector<std::string>* warnings;
+    GeoPlacement geo;
     std::string resolve(const std::string& p) const {
         const fs::path fp(p);
         return (fp.is_absolute() ? fp : baseDir / fp).lexically_normal().string();
@@ -310,6 +327,20 @@ ObjectDesc parseObject(Node n, const std::map<std::string, uint32_t>& materials,
                                              "' (expected sphere, rectangle, quad, box or disk)");
         }
     }
+    if (n.has("geo")) {
+        // Placed by latitude, longitude and height: the shape's coordinates are then relative
+        // to that point (a second building, a distant landmark).
+        if (!ctx.geo.valid)
+            n.failAt(n.keyPath("geo"), "needs environment.site to place objects geographically");
+        Node g = n.child("geo");
+        sky::Geodetic p{g.number("latitude"), g.number("longitude"), g.number("height", 0)};
+        if (std::fabs(p.latitudeDeg) > 90 || std::fabs(p.longitudeDeg) > 180)
+            g.fail("latitude must be in [-90, 90] and longitude in [-180, 180]");
+        g.finish();
+        const Vec3d off = ctx.geo.offsetOf(p);
+        o.center = o.center + off;
+        for (Vec3d& v : o.mesh.positions) v = v + off;
+    }
     n.finish();
     return o;
 }
@@ -369,7 +400,7 @@ LightDesc parseLight(Node n, const Ctx& ctx) {
 // general sky for the sky's luminance distribution, the clear-sky models of sky/daylight.h for
 // the magnitudes). The scene's frame is East-North-Up at the site, or the vehicle's frame
 // (X right, Y forward, Z up) when "vehicle_heading_deg" (from north, clockwise) is given.
-std::vector<LightDesc> parseEnvironment(Node n, std::string* summary) {
+std::vector<LightDesc> parseEnvironment(Node n, std::string* summary, GeoPlacement* geo) {
     Node site = n.child("site");
     sky::Site s;
     s.latitudeDeg = site.number("latitude");
@@ -420,8 +451,36 @@ std::vector<LightDesc> parseEnvironment(Node n, std::string* summary) {
     const double groundRho = n.number("ground_reflectance", 0);
     if (groundRho < 0 || groundRho > 1)
         n.failAt(n.keyPath("ground_reflectance"), "must be in [0, 1]");
-    const double heading = n.number("vehicle_heading_deg", 0);
-    const bool vehicleFrame = n.has("vehicle_heading_deg");
+    double heading = n.number("vehicle_heading_deg", 0);
+    bool vehicleFrame = n.has("vehicle_heading_deg");
+    if (n.has("route")) {
+        // The vehicle's heading at one waypoint of a route (geodesic, GeographicLib).
+        if (vehicleFrame) n.fail("give either vehicle_heading_deg or route, not both");
+        const json& r = n.get("route");
+        if (!r.is_array())
+            n.failAt(n.keyPath("route"), "must be an array of [latitude, longitude]");
+        std::vector<sky::Geodetic> w;
+        for (size_t i = 0; i < r.size(); ++i) {
+            if (!r[i].is_array() || r[i].size() != 2 || !r[i][0].is_number() ||
+                !r[i][1].is_number())
+                n.failAt(n.keyPath("route") + "[" + std::to_string(i) + "]",
+                         "must be [latitude, longitude]");
+            w.push_back({r[i][0].get<double>(), r[i][1].get<double>(), 0});
+        }
+        const int index = n.integer("route_index", 0);
+        if (index < 0 || index >= static_cast<int>(w.size()))
+            n.failAt(n.keyPath("route_index"), "must index a waypoint of the route");
+        try {
+            heading = sky::routeHeadingsDeg(w)[static_cast<size_t>(index)];
+        } catch (const InputError& e) {
+            n.failAt(n.keyPath("route"), e.what());
+        }
+        vehicleFrame = true;
+    }
+    geo->valid = true;
+    geo->origin = {s.latitudeDeg, s.longitudeDeg, s.elevationM};
+    geo->headingDeg = heading;
+    geo->vehicleFrame = vehicleFrame;
 
     const sky::SolarPosition p = sky::solarPosition(sky::julianDay(t), s);
     int dayOfYear = t.day;
@@ -542,10 +601,16 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
                          ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
     }
     SceneFile out;
-    Ctx ctx{label, baseDir, &meshLoader, &out.warnings};
+    Ctx ctx{label, baseDir, &meshLoader, &out.warnings, {}};
     Node root(j, "", &ctx.label);
 
     out.scene.camera = parseCamera(root.child("camera"));
+
+    // The environment first: geo-placed objects need its site.
+    std::vector<LightDesc> environmentLights;
+    if (root.has("environment"))
+        environmentLights =
+            parseEnvironment(root.child("environment"), &out.environmentSummary, &ctx.geo);
 
     std::map<std::string, uint32_t> matIndex;
     if (root.has("materials")) {
@@ -571,10 +636,8 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
             out.scene.lights.push_back(
                 parseLight(Node(ls[i], "lights[" + std::to_string(i) + "]", &ctx.label), ctx));
     }
-    if (root.has("environment")) {
-        for (LightDesc& l : parseEnvironment(root.child("environment"), &out.environmentSummary))
-            out.scene.lights.push_back(std::move(l));
-    }
+
+    for (LightDesc& l : environmentLights) out.scene.lights.push_back(std::move(l));
     if (root.has("render")) out.render = parseRender(root.child("render"));
     root.finish();
 

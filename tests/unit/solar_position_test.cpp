@@ -285,7 +285,9 @@ TEST(Spa, ExtraRegressionValuesMidnightSunPolarNightAntarcticaSydney) {
         s.deltaTS = 69.3;
         const SolarPosition p = solarPosition(julianDay(parseIso8601(r.time)), s);
         EXPECT_NEAR(p.trueElevationDeg, r.e0, 3e-4) << r.time;
-        if (!std::isnan(r.zenith)) EXPECT_NEAR(p.zenithDeg, r.zenith, 3e-4) << r.time;
+        if (!std::isnan(r.zenith)) {
+            EXPECT_NEAR(p.zenithDeg, r.zenith, 3e-4) << r.time;
+        }
         EXPECT_NEAR(p.azimuthDeg, r.azimuth, 3e-4) << r.time;
     }
 }

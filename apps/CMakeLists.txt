@@ -3,9 +3,10 @@ add_executable(imphoton
   imphoton/render_command.cpp
   imphoton/convergence_command.cpp
   imphoton/sun_command.cpp
+  imphoton/glare_command.cpp
   imphoton/progress.cpp
   imphoton/mesh_loader.cpp)
-target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky CLI11::CLI11 imphoton_warnings)
+target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 imphoton_warnings)
 if (IMPHOTON_VTK)
   target_link_libraries(imphoton PRIVATE imphoton_vtk_meshio)
   target_compile_definitions(imphoton PRIVATE IMPHOTON_HAVE_VTK=1)

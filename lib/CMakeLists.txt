@@ -37,6 +37,16 @@ target_include_directories(imphoton_sky PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_sky PRIVATE GeographicLib::GeographicLib imphoton_warnings)
 set_target_properties(imphoton_sky PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Glare, contrast and visibility on luminance images: depends on core only; OpenCV here.
+add_library(imphoton_analysis STATIC
+  imphoton/analysis/fisheye.cpp
+  imphoton/analysis/glare.cpp)
+add_library(imphoton::analysis ALIAS imphoton_analysis)
+target_include_directories(imphoton_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_analysis PRIVATE ${OpenCV_LIBS} imphoton_warnings)
+target_include_directories(imphoton_analysis PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(imphoton_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # ... and its I/O: scene JSON, EXR, PNG, convergence log. Third-party formats stay here.
 add_library(imphoton_io STATIC
   imphoton/io/scene_json.cpp

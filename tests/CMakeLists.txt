@@ -22,6 +22,11 @@ add_executable(imphoton_sky_tests unit/solar_position_test.cpp)
 target_link_libraries(imphoton_sky_tests PRIVATE imphoton_sky imphoton_core GTest::gtest_main imphoton_test_warnings)
 gtest_discover_tests(imphoton_sky_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sky)
 
+# Glare and visibility analysis.
+add_executable(imphoton_analysis_tests unit/glare_test.cpp)
+target_link_libraries(imphoton_analysis_tests PRIVATE imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
+gtest_discover_tests(imphoton_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analysis)
+
 # Whole-scene renders against closed-form answers, with tolerances from the error estimate.
 add_executable(imphoton_scene_tests
   scenes/analytic_test.cpp
@@ -97,3 +102,18 @@ add_test(NAME cli.sun_route
 set_tests_properties(cli.sun_route PROPERTIES
   PASS_REGULAR_EXPRESSION "\"heading_deg\": 0.000000.*\"sun_relative_azimuth_deg\": -87.0.*\"heading_deg\": 89.99"
   LABELS cli)
+
+# imphoton glare on a fisheye render of a site with the sun in view.
+add_test(NAME cli.render_fisheye
+  COMMAND imphoton render ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/fisheye_sun.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.exr --quiet)
+set_tests_properties(cli.render_fisheye PROPERTIES FIXTURES_SETUP fisheye LABELS cli)
+add_test(NAME cli.glare_fisheye COMMAND imphoton glare ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.exr)
+set_tests_properties(cli.glare_fisheye PROPERTIES FIXTURES_REQUIRED fisheye
+  PASS_REGULAR_EXPRESSION "\"projection\": \"equidistant\".*\"ev_lx\": [0-9].*\"dgp\": .*\"ugr\": .*\"dgi\": .*\"veiling_luminance_cd_m2\": .*\"sources\": \\[.*\"position_index\""
+  LABELS cli)
+add_test(NAME cli.glare_rejects_perspective COMMAND imphoton glare ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr)
+set_tests_properties(cli.glare_rejects_perspective PROPERTIES
+  PASS_REGULAR_EXPRESSION "glare analysis needs a fisheye image, the header says perspective" LABELS cli)
+add_test(NAME cli.glare_not_an_exr COMMAND imphoton glare ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/route.csv --projection equidistant)
+set_tests_properties(cli.glare_not_an_exr PROPERTIES
+  PASS_REGULAR_EXPRESSION "route.csv: not a readable OpenEXR file" LABELS cli)

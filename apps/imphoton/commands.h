@@ -13,6 +13,7 @@ using Runner = std::function<int()>;
 Runner addRenderCommand(CLI::App& app);
 Runner addConvergenceCommand(CLI::App& app);
 Runner addSunCommand(CLI::App& app);
+Runner addGlareCommand(CLI::App& app);
 
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 io::MeshLoader meshLoader();

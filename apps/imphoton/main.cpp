@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     const auto runRender = imphoton::cli::addRenderCommand(app);
     const auto runConvergence = imphoton::cli::addConvergenceCommand(app);
     const auto runSun = imphoton::cli::addSunCommand(app);
+    const auto runGlare = imphoton::cli::addGlareCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("render")) return runRender();
         if (app.got_subcommand("convergence")) return runConvergence();
         if (app.got_subcommand("sun")) return runSun();
+        if (app.got_subcommand("glare")) return runGlare();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

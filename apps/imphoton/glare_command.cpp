@@ -1,0 +1,127 @@
+// imphoton glare IN.exr: discomfort and disability glare of a fisheye luminance image, as JSON.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "imphoton/analysis/glare.h"
+#include "imphoton/core/error.h"
+#include "imphoton/io/exr.h"
+
+namespace imphoton::cli {
+
+namespace {
+
+struct GlareCliOptions {
+    std::string input, json, projection;
+    double fovDeg = -1, threshold = -1, thresholdFactor = -1, age = 25, pigmentation = 1;
+};
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+int run(const GlareCliOptions& o) {
+    const io::ExrLuminance e = io::readExrLuminance(o.input);
+    analysis::GlareOptions opt;
+    // Projection and field of view: the flags, else the header the renderer writes.
+    std::string proj = o.projection;
+    if (proj.empty()) {
+        const auto it = e.attrs.strings.find("imphoton:projection");
+        proj = it != e.attrs.strings.end() ? it->second : "";
+        if (proj.empty())
+            throw InputError(
+                o.input +
+                ": the header does not say how the image was projected; pass --projection");
+        if (proj == "perspective")
+            throw InputError(o.input +
+                             ": glare analysis needs a fisheye image, the header says perspective "
+                             "(pass --projection to override)");
+    }
+    if (proj == "equidistant")
+        opt.projection = analysis::Projection::Equidistant;
+    else if (proj == "equisolid")
+        opt.projection = analysis::Projection::Equisolid;
+    else
+        throw InputError(o.input + ": unknown projection '" + proj +
+                         "' (expected equidistant or equisolid)");
+    opt.fovDeg = o.fovDeg;
+    if (opt.fovDeg <= 0) {
+        const auto it = e.attrs.numbers.find("imphoton:fov_deg");
+        opt.fovDeg = it != e.attrs.numbers.end() ? it->second : 180.0;
+    }
+    if (o.threshold > 0) opt.thresholdCdM2 = o.threshold;
+    if (o.thresholdFactor > 0) opt.thresholdFactor = o.thresholdFactor;
+    opt.ageYears = o.age;
+    opt.pigmentation = o.pigmentation;
+    analysis::LuminanceImage img{e.width, e.height, e.Y};
+    analysis::GlareResult r;
+    try {
+        r = analysis::analyseGlare(img, opt);
+    } catch (const InputError& err) {
+        throw InputError(o.input + ": " + err.what());
+    }
+    std::ostringstream j;
+    j << "{\n  \"image\": \"" << o.input << "\",\n  \"projection\": \"" << proj
+      << "\",\n  \"fov_deg\": " << num(opt.fovDeg)
+      << ",\n  \"threshold_cd_m2\": " << num(r.thresholdCdM2) << ",\n  \"ev_lx\": " << num(r.evLx)
+      << ",\n  \"direct_ev_lx\": " << num(r.directEvLx)
+      << ",\n  \"background_luminance_cd_m2\": " << num(r.backgroundCdM2)
+      << ",\n  \"dgp\": " << num(r.dgp) << ",\n  \"ugr\": " << num(r.ugr)
+      << ",\n  \"dgi\": " << num(r.dgi)
+      << ",\n  \"veiling_luminance_cd_m2\": " << num(r.veilingLuminanceCdM2)
+      << ",\n  \"age_years\": " << num(opt.ageYears) << ",\n  \"sources\": [";
+    for (size_t i = 0; i < r.sources.size(); ++i) {
+        const auto& s = r.sources[i];
+        j << (i ? ",\n" : "\n") << "    {\"luminance_cd_m2\": " << num(s.luminanceCdM2)
+          << ", \"solid_angle_sr\": " << num(s.solidAngleSr)
+          << ", \"position_index\": " << num(s.positionIndex) << ", \"direction\": ["
+          << num(s.direction.x) << ", " << num(s.direction.y) << ", " << num(s.direction.z)
+          << "], \"pixels\": " << s.pixels << "}";
+    }
+    j << (r.sources.empty() ? "]\n}\n" : "\n  ]\n}\n");
+    std::fputs(j.str().c_str(), stdout);
+    if (!o.json.empty()) {
+        std::ofstream f(o.json);
+        if (!f) throw std::runtime_error(o.json + ": cannot write");
+        f << j.str();
+    }
+    return 0;
+}
+
+}  // namespace
+
+Runner addGlareCommand(CLI::App& app) {
+    auto o = std::make_shared<GlareCliOptions>();
+    CLI::App* c = app.add_subcommand(
+        "glare",
+        "Glare of a fisheye luminance image (EXR with Y in cd/m²; the view direction is the image\n"
+        "centre, image up is up): vertical eye illuminance Ev, DGP (Wienold & Christoffersen "
+        "2006),\n"
+        "UGR (CIE 117), DGI (Hopkinson), CIE disability-glare veiling luminance, and the glare\n"
+        "sources (pixels above the threshold, merged by 8-connectivity). Prints JSON.");
+    c->add_option("image", o->input,
+                  "Luminance EXR (from 'imphoton render' with a fisheye camera, or any other)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--projection", o->projection,
+                  "equidistant or equisolid (default: from the EXR header)");
+    c->add_option("--fov-deg", o->fovDeg,
+                  "Field of view in degrees (default: from the header, else 180)");
+    c->add_option("--threshold", o->threshold, "Glare-source threshold in cd/m² (default 2000)");
+    c->add_option("--threshold-factor", o->thresholdFactor,
+                  "Threshold as a factor times the mean image luminance (instead of --threshold)");
+    c->add_option("--age", o->age, "Observer age in years, for the veiling luminance (default 25)");
+    c->add_option("--pigmentation", o->pigmentation,
+                  "Eye pigmentation factor p (0 very dark ... 1.2 very light blue; default 1)");
+    c->add_option("--json", o->json, "Also write the JSON to this file");
+    return [o] { return run(*o); };
+}
+
+}  // namespace imphoton::cli

@@ -1,0 +1,131 @@
+// Glare metrics against hand-computed values (REFERENCE.md §3–4) and a synthetic image of a
+// disk source on a uniform background, whose metrics have closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "imphoton/analysis/glare.h"
+#include "imphoton/core/error.h"
+
+using namespace imphoton;
+using namespace imphoton::analysis;
+
+namespace {
+constexpr double kPiD = std::numbers::pi;
+double rad(double d) {
+    return d * kPiD / 180;
+}
+Vec3d fromTauSigma(double tauDeg, double sigmaDeg) {
+    const double t = rad(tauDeg), s = rad(sigmaDeg);
+    return {std::sin(s) * std::sin(t), std::sin(s) * std::cos(t), std::cos(s)};
+}
+}  // namespace
+
+TEST(Fisheye, PixelSolidAnglesSumToTheHemisphere) {
+    for (Projection p : {Projection::Equidistant, Projection::Equisolid}) {
+        const FisheyeGeometry g(p, 180, 1000, 1000);
+        double om = 0, omCos = 0;
+        for (int y = 0; y < 1000; ++y)
+            for (int x = 0; x < 1000; ++x)
+                if (g.inside(x, y)) {
+                    om += g.solidAngle(x, y);
+                    omCos += g.solidAngle(x, y) * std::cos(g.theta(x, y));
+                }
+        EXPECT_NEAR(om, 2 * kPiD, 0.002 * 2 * kPiD);
+        EXPECT_NEAR(omCos, kPiD, 0.002 * kPiD);
+    }
+}
+
+TEST(Glare, GuthPositionIndexMatchesTabulatedValues) {
+    EXPECT_NEAR(positionIndex(fromTauSigma(90, 10)), 1.0898, 1e-4);
+    EXPECT_NEAR(positionIndex(fromTauSigma(90, 30)), 1.4681, 1e-4);
+    EXPECT_NEAR(positionIndex(fromTauSigma(0, 10)), 1.4345, 1e-4);
+    EXPECT_NEAR(positionIndex(fromTauSigma(0, 30)), 3.3481, 1e-4);
+    EXPECT_NEAR(positionIndex(fromTauSigma(45, 20)), 1.6905, 1e-4);
+    EXPECT_NEAR(positionIndex({0, 0, 1}), 1.0, 1e-12);
+    EXPECT_LE(positionIndex(fromTauSigma(0, 89)), 16.0);
+    EXPECT_GT(positionIndex({0, -0.5, 0.866}), 1.0);  // Iwata below the line of sight
+}
+
+TEST(Glare, DgpWorkedValues) {
+    EXPECT_NEAR(dgpFrom(2000, 5000.0 * 5000 * 0.01 / std::pow(2000, 1.87)), 0.2836, 1e-4);
+    EXPECT_NEAR(dgpFrom(3000, 20000.0 * 20000 * 0.05 / (std::pow(3000, 1.87) * 1.5 * 1.5)), 0.3893,
+                1e-4);
+    EXPECT_NEAR(dgpFrom(6000, 1e5 * 1e5 * 0.002 / std::pow(6000, 1.87)), 0.5521, 1e-4);
+    EXPECT_NEAR(dgpFrom(1000, 0), 0.2187, 1e-4);
+    // Low-light correction below 1000 lx.
+    // evalglare's factor exp(0.024 Ev - 4) / (1 + exp(0.024 Ev - 4)): 0.168 at 100 lx.
+    const double f = std::exp(0.024 * 100 - 4) / (1 + std::exp(0.024 * 100 - 4));
+    EXPECT_NEAR(dgpFrom(100, 0), (5.87e-5 * 100 + 0.16) * f, 1e-12);
+    EXPECT_NEAR(f, 0.168, 1e-3);
+}
+
+TEST(Glare, CieDisabilityGlareWorkedValues) {
+    // E = 10 lx, age 25, p = 1: 152.3, 25.86, 3.081, 0.740, 0.217 cd/m²; age 70: 231.3 ... 0.488.
+    const double e = 10;
+    EXPECT_NEAR(e * veilingFactor(1, 25, 1), 152.3, 0.1);
+    EXPECT_NEAR(e * veilingFactor(2, 25, 1), 25.86, 0.01);
+    EXPECT_NEAR(e * veilingFactor(5, 25, 1), 3.081, 0.001);
+    EXPECT_NEAR(e * veilingFactor(10, 25, 1), 0.740, 0.001);
+    EXPECT_NEAR(e * veilingFactor(20, 25, 1), 0.217, 0.001);
+    EXPECT_NEAR(e * veilingFactor(1, 70, 1), 231.3, 0.1);
+    EXPECT_NEAR(e * veilingFactor(20, 70, 1), 0.488, 0.001);
+}
+
+TEST(Glare, DiskSourceOnUniformBackgroundMatchesClosedForms) {
+    // 180° equidistant fisheye; background 100 cd/m²; a disk of 20000 cd/m² and angular radius
+    // 10° at the centre of view (P = 1). Continuous closed forms:
+    //   omega = 2 pi (1 - cos a), Ev = pi Lb0 + (Ls - Lb0) pi sin² a, E_dir = Ls pi sin² a,
+    //   Lb = (Ev - E_dir) / pi.
+    const int n = 1201;
+    const double lb0 = 100, ls = 20000, a = rad(10);
+    const FisheyeGeometry g(Projection::Equidistant, 180, n, n);
+    LuminanceImage img{n, n, std::vector<float>(static_cast<size_t>(n) * n, 0.f)};
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            img.Y[static_cast<size_t>(y) * n + x] =
+                g.inside(x, y) ? (g.theta(x, y) < a ? ls : lb0) : 0.f;
+    GlareOptions opt;
+    opt.thresholdCdM2 = 2000;
+    const GlareResult r = analyseGlare(img, opt);
+    ASSERT_EQ(r.sources.size(), 1u);
+    const double omega = 2 * kPiD * (1 - std::cos(a));
+    const double ev = kPiD * lb0 + (ls - lb0) * kPiD * std::sin(a) * std::sin(a);
+    const double edir = ls * kPiD * std::sin(a) * std::sin(a);
+    const double lb = (ev - edir) / kPiD;
+    const double dgp =
+        5.87e-5 * ev + 9.18e-2 * std::log10(1 + ls * ls * omega / std::pow(ev, 1.87)) + 0.16;
+    const double ugr = 8 * std::log10(0.25 / lb * ls * ls * omega);
+    const double dgi = 10 * std::log10(0.478 * std::pow(ls, 1.6) * std::pow(omega, 0.8) /
+                                       (lb + 0.07 * std::sqrt(omega) * ls));
+    EXPECT_NEAR(r.sources[0].solidAngleSr, omega, 0.005 * omega);
+    EXPECT_NEAR(r.sources[0].luminanceCdM2, ls, 1e-6 * ls);
+    EXPECT_NEAR(r.sources[0].positionIndex, 1.0, 1e-3);
+    EXPECT_NEAR(r.evLx, ev, 0.005 * ev);
+    EXPECT_NEAR(r.backgroundCdM2, lb, 0.005 * lb);
+    EXPECT_NEAR(r.dgp, dgp, 0.005 * dgp);
+    EXPECT_NEAR(r.ugr, ugr, 0.005 * ugr);
+    EXPECT_NEAR(r.dgi, dgi, 0.005 * dgi);
+    EXPECT_GT(r.veilingLuminanceCdM2, 0);
+}
+
+TEST(Glare, NoSourceAndBadPixels) {
+    const int n = 101;
+    LuminanceImage img{n, n, std::vector<float>(static_cast<size_t>(n) * n, 50.f)};
+    const GlareResult r = analyseGlare(img, GlareOptions{});
+    EXPECT_TRUE(r.sources.empty());
+    EXPECT_NEAR(r.evLx, kPiD * 50, 0.01 * kPiD * 50);
+    EXPECT_EQ(r.ugr, 0.0);
+    EXPECT_NEAR(r.dgp, dgpFrom(r.evLx, 0), 1e-12);
+    img.Y[5 * n + 7] = -1.f;
+    try {
+        analyseGlare(img, GlareOptions{});
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "glare: pixel (7, 5) has a negative or non-finite luminance");
+    }
+    img.Y[5 * n + 7] = std::nanf("");
+    EXPECT_THROW(analyseGlare(img, GlareOptions{}), InputError);
+    EXPECT_THROW(analyseGlare(LuminanceImage{}, GlareOptions{}), InputError);
+}

@@ -40,7 +40,9 @@ set_target_properties(imphoton_sky PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Glare, contrast and visibility on luminance images: depends on core only; OpenCV here.
 add_library(imphoton_analysis STATIC
   imphoton/analysis/fisheye.cpp
-  imphoton/analysis/glare.cpp)
+  imphoton/analysis/glare.cpp
+  imphoton/analysis/visibility.cpp
+  imphoton/analysis/contrast.cpp)
 add_library(imphoton::analysis ALIAS imphoton_analysis)
 target_include_directories(imphoton_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_analysis PRIVATE ${OpenCV_LIBS} imphoton_warnings)

@@ -23,7 +23,7 @@ target_link_libraries(imphoton_sky_tests PRIVATE imphoton_sky imphoton_core GTes
 gtest_discover_tests(imphoton_sky_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sky)
 
 # Glare and visibility analysis.
-add_executable(imphoton_analysis_tests unit/glare_test.cpp)
+add_executable(imphoton_analysis_tests unit/glare_test.cpp unit/visibility_test.cpp)
 target_link_libraries(imphoton_analysis_tests PRIVATE imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
 gtest_discover_tests(imphoton_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analysis)
 
@@ -117,3 +117,18 @@ set_tests_properties(cli.glare_rejects_perspective PROPERTIES
 add_test(NAME cli.glare_not_an_exr COMMAND imphoton glare ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/route.csv --projection equidistant)
 set_tests_properties(cli.glare_not_an_exr PROPERTIES
   PASS_REGULAR_EXPRESSION "route.csv: not a readable OpenEXR file" LABELS cli)
+
+# imphoton contrast on the Cornell reference: the lamp against the ceiling, and a mask of the wrong size.
+add_test(NAME cli.contrast_lamp
+  COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr
+          --target ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_target.png
+          --background ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_background.png)
+set_tests_properties(cli.contrast_lamp PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"target_luminance_cd_m2\": .*\"weber_contrast\": .*\"michelson_contrast\": .*\"contrast_ratio\": .*\"target_size_arcmin\": .*\"threshold_delta_l_cd_m2\": .*\"visibility_level\": .*\"visible\": true"
+  LABELS cli)
+add_test(NAME cli.contrast_mask_size
+  COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr
+          --target ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/small.png
+          --background ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_background.png)
+set_tests_properties(cli.contrast_mask_size PROPERTIES
+  PASS_REGULAR_EXPRESSION "small.png: mask is 16 x 16 pixels, the image 128 x 128" LABELS cli)

@@ -14,6 +14,7 @@ Runner addRenderCommand(CLI::App& app);
 Runner addConvergenceCommand(CLI::App& app);
 Runner addSunCommand(CLI::App& app);
 Runner addGlareCommand(CLI::App& app);
+Runner addContrastCommand(CLI::App& app);
 
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 io::MeshLoader meshLoader();

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     const auto runConvergence = imphoton::cli::addConvergenceCommand(app);
     const auto runSun = imphoton::cli::addSunCommand(app);
     const auto runGlare = imphoton::cli::addGlareCommand(app);
+    const auto runContrast = imphoton::cli::addContrastCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("convergence")) return runConvergence();
         if (app.got_subcommand("sun")) return runSun();
         if (app.got_subcommand("glare")) return runGlare();
+        if (app.got_subcommand("contrast")) return runContrast();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

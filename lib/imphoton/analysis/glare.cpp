@@ -75,7 +75,8 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
     cv::Mat mask(img.height, img.width, CV_8U, cv::Scalar(0));
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x)
-            if (geo.inside(x, y) && double{img.Y[static_cast<size_t>(y) * img.width + x]} > r.thresholdCdM2)
+            if (geo.inside(x, y) &&
+                double{img.Y[static_cast<size_t>(y) * img.width + x]} > r.thresholdCdM2)
                 mask.at<uint8_t>(y, x) = 255;
     cv::Mat labels;
     const int n = cv::connectedComponents(mask, labels, 8, CV_32S);

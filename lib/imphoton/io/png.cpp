@@ -28,6 +28,20 @@ ImageRgb readImage(const std::string& path) {
     return img;
 }
 
+Mask readMask(const std::string& path) {
+    if (!std::filesystem::exists(path)) throw InputError(path + ": file not found");
+    cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    if (m.empty()) throw InputError(path + ": not a readable image (a PNG mask expected)");
+    Mask k;
+    k.width = m.cols;
+    k.height = m.rows;
+    k.inside.resize(static_cast<size_t>(m.cols) * m.rows);
+    for (int y = 0; y < m.rows; ++y)
+        for (int x = 0; x < m.cols; ++x)
+            k.inside[static_cast<size_t>(y) * m.cols + x] = m.at<uint8_t>(y, x) > 0;
+    return k;
+}
+
 void writePreviewPng(const std::string& path, const Film& film) {
     const int w = film.width(), h = film.height();
     double logSum = 0;

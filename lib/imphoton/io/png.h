@@ -1,6 +1,8 @@
 #pragma once
 // 8/16-bit images through OpenCV (used only in png.cpp): textures in, previews out.
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "imphoton/core/image.h"
 #include "imphoton/render/film.h"
@@ -9,6 +11,13 @@ namespace imphoton::io {
 
 /// Reads PNG/JPEG/TIFF as linear RGB in [0, 1] (sRGB decoded). Throws InputError.
 ImageRgb readImage(const std::string& path);
+
+/// A mask image (PNG etc.): true where the pixel is not black. Throws InputError.
+struct Mask {
+    int width = 0, height = 0;
+    std::vector<uint8_t> inside;
+};
+Mask readMask(const std::string& path);
 
 /// Tone-mapped preview: exposure from the log-average luminance (key 0.18), Reinhard's
 /// L/(1+L) on luminance with hue kept, sRGB encoding. Only for looking at; the numbers are

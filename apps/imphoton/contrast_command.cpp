@@ -1,0 +1,136 @@
+// imphoton contrast IN.exr --target MASK.png --background MASK.png: contrast and visibility
+// of a target (a HUD symbol, the LCD's bright spot) against its background, as JSON.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "imphoton/analysis/contrast.h"
+#include "imphoton/core/error.h"
+#include "imphoton/io/exr.h"
+#include "imphoton/io/png.h"
+
+namespace imphoton::cli {
+
+namespace {
+
+struct ContrastCliOptions {
+    std::string input, target, background, json, projection;
+    double fovDeg = -1, age = 23, exposure = 2, k = 1, veiling = 0, requiredVl = 1;
+};
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+int run(const ContrastCliOptions& o) {
+    const io::ExrLuminance e = io::readExrLuminance(o.input);
+    const io::Mask t = io::readMask(o.target), b = io::readMask(o.background);
+    for (const auto* m : {&t, &b})
+        if (m->width != e.width || m->height != e.height)
+            throw InputError((m == &t ? o.target : o.background) + ": mask is " +
+                             std::to_string(m->width) + " x " + std::to_string(m->height) +
+                             " pixels, the image " + std::to_string(e.width) + " x " +
+                             std::to_string(e.height));
+    std::string proj = o.projection;
+    if (proj.empty()) {
+        const auto it = e.attrs.strings.find("imphoton:projection");
+        proj = it != e.attrs.strings.end() ? it->second : "perspective";
+    }
+    double fov = o.fovDeg;
+    if (fov <= 0) {
+        const auto it = e.attrs.numbers.find("imphoton:fov_deg");
+        if (it == e.attrs.numbers.end())
+            throw InputError(o.input + ": the header gives no field of view; pass --fov-deg");
+        fov = it->second;
+    }
+    // Solid angle of a pixel at the image centre (the target is assumed near the centre).
+    const double half = 0.5 * fov * std::numbers::pi / 180.0;
+    double pixelAngle;
+    if (proj == "perspective")
+        pixelAngle = 2.0 * std::tan(half) / e.height;
+    else if (proj == "equidistant" || proj == "equisolid")
+        pixelAngle = (proj == "equidistant" ? half : 2.0 * std::sin(0.5 * half)) /
+                     (0.5 * std::min(e.width, e.height));
+    else
+        throw InputError(o.input + ": unknown projection '" + proj + "'");
+    analysis::ContrastInput in;
+    in.width = e.width;
+    in.height = e.height;
+    in.Y = e.Y;
+    in.target = t.inside;
+    in.background = b.inside;
+    in.pixelSolidAngleSr = pixelAngle * pixelAngle;
+    in.veilingCdM2 = o.veiling;
+    in.ageYears = o.age;
+    in.exposureS = o.exposure;
+    in.k = o.k;
+    in.requiredVl = o.requiredVl;
+    analysis::ContrastResult r;
+    try {
+        r = analysis::analyseContrast(in);
+    } catch (const InputError& err) {
+        throw InputError(o.input + ": " + err.what());
+    }
+    std::ostringstream j;
+    j << "{\n  \"image\": \"" << o.input
+      << "\",\n  \"target_luminance_cd_m2\": " << num(r.targetCdM2)
+      << ",\n  \"background_luminance_cd_m2\": " << num(r.backgroundCdM2)
+      << ",\n  \"veiling_luminance_cd_m2\": " << num(o.veiling)
+      << ",\n  \"weber_contrast\": " << num(r.weber)
+      << ",\n  \"michelson_contrast\": " << num(r.michelson)
+      << ",\n  \"contrast_ratio\": " << num(r.ratio)
+      << ",\n  \"target_size_arcmin\": " << num(r.targetArcmin)
+      << ",\n  \"threshold_delta_l_cd_m2\": " << num(r.thresholdDeltaLCdM2)
+      << ",\n  \"visibility_level\": " << num(r.visibilityLevel)
+      << ",\n  \"required_visibility_level\": " << num(o.requiredVl)
+      << ",\n  \"visible\": " << (r.visible ? "true" : "false")
+      << ",\n  \"model\": \"Adrian 1989, k " << num(o.k) << ", age " << num(o.age) << ", exposure "
+      << num(o.exposure) << " s\"\n}\n";
+    std::fputs(j.str().c_str(), stdout);
+    if (!o.json.empty()) {
+        std::ofstream f(o.json);
+        if (!f) throw std::runtime_error(o.json + ": cannot write");
+        f << j.str();
+    }
+    return 0;
+}
+
+}  // namespace
+
+Runner addContrastCommand(CLI::App& app) {
+    auto o = std::make_shared<ContrastCliOptions>();
+    CLI::App* c = app.add_subcommand(
+        "contrast",
+        "Contrast and visibility of a target against its background in a luminance EXR, from two\n"
+        "masks (non-black pixels are in the region): luminances, Weber and Michelson contrast,\n"
+        "contrast ratio, the target's angular size, Adrian's threshold luminance difference and "
+        "the\n"
+        "visibility level VL = |Lt - Lb| / dL_th, with an optional veiling luminance added to "
+        "both.");
+    c->add_option("image", o->input, "Luminance EXR")->required()->check(CLI::ExistingFile);
+    c->add_option("--target", o->target, "Target mask (PNG, same size)")->required();
+    c->add_option("--background", o->background, "Background mask (PNG, same size)")->required();
+    c->add_option("--projection", o->projection,
+                  "perspective, equidistant or equisolid (default: EXR header)");
+    c->add_option("--fov-deg", o->fovDeg, "Field of view in degrees (default: EXR header)");
+    c->add_option("--age", o->age, "Observer age in years (default 23)");
+    c->add_option("--exposure-s", o->exposure, "Observation time in seconds (default 2)");
+    c->add_option("--k", o->k,
+                  "Detection factor: 1 = 50 % in the laboratory (default), RP-8 uses 2.6");
+    c->add_option("--veiling", o->veiling,
+                  "Veiling luminance in cd/m² added to target and background (default 0)");
+    c->add_option("--required-vl", o->requiredVl,
+                  "Visibility level counted as visible (default 1)");
+    c->add_option("--json", o->json, "Also write the JSON to this file");
+    return [o] { return run(*o); };
+}
+
+}  // namespace imphoton::cli

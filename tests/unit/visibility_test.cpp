@@ -1,0 +1,93 @@
+// Adrian's threshold model against values computed from the published fits (REFERENCE.md
+// §4.2), within the 2 %, and the contrast measures on a synthetic target.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "imphoton/analysis/contrast.h"
+#include "imphoton/analysis/visibility.h"
+#include "imphoton/core/error.h"
+
+using namespace imphoton;
+using namespace imphoton::analysis;
+
+namespace {
+double dl(double lb, double arcmin, double age, double t, double k) {
+    VisibilityParams p;
+    p.backgroundCdM2 = lb;
+    p.targetArcmin = arcmin;
+    p.ageYears = age;
+    p.exposureS = t;
+    p.k = k;
+    return thresholdDeltaL(p);
+}
+}  // namespace
+
+TEST(Adrian, PublishedPoints) {
+    EXPECT_NEAR(dl(1, 10, 23, 2, 1), 0.0204, 0.02 * 0.0204);
+    EXPECT_NEAR(dl(1, 10, 60, 0.2, 2.6), 0.143, 0.02 * 0.143);   // RP-8 parameters
+    EXPECT_NEAR(dl(0.5, 7, 60, 0.2, 2.6), 0.157, 0.02 * 0.157);  // middle luminance range
+    EXPECT_NEAR(dl(10, 4, 23, 2, 1), 0.302, 0.02 * 0.302);
+    EXPECT_NEAR(dl(0.01, 10, 23, 2, 1), 0.00299, 0.02 * 0.00299);  // mesopic range
+}
+
+TEST(Adrian, BehavesLikeVision) {
+    // Bigger targets, longer looks and younger eyes need less contrast.
+    EXPECT_LT(dl(1, 20, 23, 2, 1), dl(1, 5, 23, 2, 1));
+    EXPECT_LT(dl(1, 10, 23, 2, 1), dl(1, 10, 23, 0.1, 1));
+    EXPECT_LT(dl(1, 10, 30, 2, 1), dl(1, 10, 70, 2, 1));
+    // Weber's law at photopic levels: dL/L roughly constant for large targets.
+    EXPECT_NEAR(dl(100, 60, 23, 2, 1) / 100, dl(1000, 60, 23, 2, 1) / 1000,
+                0.5 * dl(100, 60, 23, 2, 1) / 100);
+    VisibilityParams neg;
+    neg.negativeContrast = true;
+    EXPECT_GT(thresholdDeltaL(neg), 0.0);
+    EXPECT_LE(thresholdDeltaL(neg), dl(1, 10, 23, 2, 1) * 1.0000001);
+    VisibilityParams bad;
+    bad.ageYears = 80;
+    EXPECT_THROW(thresholdDeltaL(bad), InputError);
+}
+
+TEST(Contrast, SyntheticSymbolOnBackground) {
+    // 20 x 20 image: a 4 x 4 symbol of 300 cd/m² on 100 cd/m², 1 arcmin² pixels, 10 cd/m² veil.
+    ContrastInput in;
+    in.width = in.height = 20;
+    in.Y.assign(400, 100.f);
+    in.target.assign(400, 0);
+    in.background.assign(400, 0);
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 20; ++x) {
+            const bool t = x >= 8 && x < 12 && y >= 8 && y < 12;
+            in.Y[y * 20 + x] = t ? 300.f : 100.f;
+            (t ? in.target : in.background)[y * 20 + x] = 1;
+        }
+    const double arcmin = 1.0 / 60 * 3.14159265358979 / 180;
+    in.pixelSolidAngleSr = arcmin * arcmin;
+    in.veilingCdM2 = 10;
+    in.requiredVl = 5;
+    const ContrastResult r = analyseContrast(in);
+    EXPECT_DOUBLE_EQ(r.targetCdM2, 310);
+    EXPECT_DOUBLE_EQ(r.backgroundCdM2, 110);
+    EXPECT_NEAR(r.weber, 200.0 / 110, 1e-12);
+    EXPECT_NEAR(r.michelson, 200.0 / 420, 1e-12);
+    EXPECT_NEAR(r.ratio, 310.0 / 110, 1e-12);
+    EXPECT_NEAR(r.targetArcmin, 2 * std::sqrt(16 / 3.14159265358979),
+                1e-6);  // a disk of 16 arcmin²
+    EXPECT_NEAR(r.visibilityLevel, 200 / r.thresholdDeltaLCdM2, 1e-9);
+    EXPECT_TRUE(r.visible);
+    // Bad input.
+    ContrastInput bad = in;
+    bad.target.assign(400, 0);
+    try {
+        analyseContrast(bad);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "contrast: the target mask is empty");
+    }
+    bad = in;
+    bad.background.resize(10);
+    EXPECT_THROW(analyseContrast(bad), InputError);
+    bad = in;
+    bad.Y[0] = -3;
+    EXPECT_THROW(analyseContrast(bad), InputError);
+}

@@ -132,3 +132,11 @@ add_test(NAME cli.contrast_mask_size
           --background ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_background.png)
 set_tests_properties(cli.contrast_mask_size PROPERTIES
   PASS_REGULAR_EXPRESSION "small.png: mask is 16 x 16 pixels, the image 128 x 128" LABELS cli)
+add_test(NAME cli.falsecolor_fisheye
+  COMMAND imphoton falsecolor ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.exr -o ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye_fc.png)
+set_tests_properties(cli.falsecolor_fisheye PROPERTIES FIXTURES_REQUIRED fisheye
+  PASS_REGULAR_EXPRESSION "wrote .*fisheye_fc.png" LABELS cli)
+add_test(NAME cli.falsecolor_bad_scale
+  COMMAND imphoton falsecolor ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr --min 100 --max 10 -o ${CMAKE_CURRENT_BINARY_DIR}/cli/bad.png)
+set_tests_properties(cli.falsecolor_bad_scale PROPERTIES
+  PASS_REGULAR_EXPRESSION "falsecolor: the maximum must exceed the minimum" LABELS cli)

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     const auto runSun = imphoton::cli::addSunCommand(app);
     const auto runGlare = imphoton::cli::addGlareCommand(app);
     const auto runContrast = imphoton::cli::addContrastCommand(app);
+    const auto runFalseColor = imphoton::cli::addFalseColorCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("sun")) return runSun();
         if (app.got_subcommand("glare")) return runGlare();
         if (app.got_subcommand("contrast")) return runContrast();
+        if (app.got_subcommand("falsecolor")) return runFalseColor();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

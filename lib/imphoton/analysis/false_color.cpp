@@ -1,0 +1,92 @@
+#include "imphoton/analysis/false_color.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "imphoton/core/error.h"
+
+namespace imphoton::analysis {
+
+void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
+                        const FalseColorOptions& opt) {
+    const size_t n = static_cast<size_t>(img.width) * img.height;
+    if (n == 0 || img.Y.size() != n) throw InputError("falsecolor: empty image");
+    std::vector<float> sorted;
+    sorted.reserve(n);
+    for (float v : img.Y)
+        if (std::isfinite(v) && v > 0) sorted.push_back(v);
+    double hi = opt.maxCdM2;
+    if (hi <= 0) {
+        if (sorted.empty()) {
+            hi = 1;
+        } else {
+            std::nth_element(sorted.begin(),
+                             sorted.begin() + static_cast<ptrdiff_t>(0.995 * (sorted.size() - 1)),
+                             sorted.end());
+            hi = sorted[static_cast<size_t>(0.995 * (sorted.size() - 1))];
+        }
+    }
+    double lo = opt.minCdM2 > 0 ? opt.minCdM2 : (opt.logScale ? hi * 1e-4 : 0.0);
+    if (!(hi > lo)) throw InputError("falsecolor: the maximum must exceed the minimum");
+    if (opt.logScale && !(lo > 0)) throw InputError("falsecolor: a log scale needs a minimum > 0");
+    auto toUnit = [&](double v) {
+        const double t = opt.logScale ? (std::log10(std::max(v, lo)) - std::log10(lo)) /
+                                            (std::log10(hi) - std::log10(lo))
+                                      : (v - lo) / (hi - lo);
+        return std::clamp(t, 0.0, 1.0);
+    };
+    cv::Mat grey(img.height, img.width, CV_8U);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const float v = img.Y[static_cast<size_t>(y) * img.width + x];
+            grey.at<uint8_t>(y, x) =
+                static_cast<uint8_t>(std::lround(255.0 * toUnit(std::isfinite(v) ? double{v} : 0.0)));
+        }
+    cv::Mat colour;
+    cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
+    if (opt.glare && !opt.glare->sources.empty()) {
+        cv::Mat mask(img.height, img.width, CV_8U, cv::Scalar(0));
+        for (size_t i = 0; i < n; ++i)
+            if (double{img.Y[i]} > opt.glare->thresholdCdM2) mask.data[i] = 255;
+        std::vector<std::vector<cv::Point>> contours;
+        cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+        cv::drawContours(colour, contours, -1, cv::Scalar(255, 255, 255), 1);
+    }
+    // Legend: a colour bar with tick labels to the right of the image.
+    const int barW = 18, labelW = 90, h = std::max(img.height, 160);
+    cv::Mat out(h, img.width + barW + labelW + 10, CV_8UC3, cv::Scalar(255, 255, 255));
+    colour.copyTo(out(cv::Rect(0, 0, img.width, img.height)));
+    const int top = 10, bottom = h - 22, x0 = img.width + 6;
+    cv::Mat ramp(bottom - top, 1, CV_8U);
+    for (int i = 0; i < ramp.rows; ++i)
+        ramp.at<uint8_t>(i, 0) =
+            static_cast<uint8_t>(std::lround(255.0 * (1.0 - double(i) / (ramp.rows - 1))));
+    cv::Mat rampC;
+    cv::applyColorMap(ramp, rampC, cv::COLORMAP_TURBO);
+    cv::resize(rampC, rampC, cv::Size(barW, ramp.rows), 0, 0, cv::INTER_NEAREST);
+    rampC.copyTo(out(cv::Rect(x0, top, barW, ramp.rows)));
+    auto label = [&](double v) {
+        const double t = toUnit(v);
+        const int y = static_cast<int>(std::lround(bottom - 1 - t * (bottom - top - 1)));
+        char b[32];
+        std::snprintf(b, sizeof b, "%.3g", v);
+        cv::line(out, {x0 + barW, y}, {x0 + barW + 4, y}, cv::Scalar(0, 0, 0), 1);
+        cv::putText(out, b, {x0 + barW + 6, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35,
+                    cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    };
+    if (opt.logScale) {
+        for (double d = std::ceil(std::log10(lo)); d <= std::floor(std::log10(hi)); d += 1)
+            label(std::pow(10.0, d));
+    } else {
+        for (int i = 0; i <= 4; ++i) label(lo + (hi - lo) * i / 4.0);
+    }
+    cv::putText(out, "cd/m2", {x0, h - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
+    if (!cv::imwrite(path, out))
+        throw std::runtime_error(path + ": cannot write the false-colour image");
+}
+
+}  // namespace imphoton::analysis

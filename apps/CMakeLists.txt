@@ -6,6 +6,7 @@ add_executable(imphoton
   imphoton/glare_command.cpp
   imphoton/contrast_command.cpp
   imphoton/falsecolor_command.cpp
+  imphoton/report_command.cpp
   imphoton/progress.cpp
   imphoton/mesh_loader.cpp)
 target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 imphoton_warnings)

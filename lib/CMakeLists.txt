@@ -56,9 +56,10 @@ add_library(imphoton_io STATIC
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp
-  imphoton/io/svg_plot.cpp)
+  imphoton/io/svg_plot.cpp
+  imphoton/io/report.cpp)
 add_library(imphoton::io ALIAS imphoton_io)
 target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky
+target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky imphoton_analysis
   PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR ${OpenCV_LIBS} imphoton_warnings)
 set_target_properties(imphoton_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -9,6 +9,7 @@ IMPHOTON_PACKAGES=(
   libembree-dev libtbb-dev libopenexr-dev libopencv-dev libgeographiclib-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   paraview paraview-dev python3-paraview python3-numpy
+  chromium
 )
 
 imphoton_install_deps() {

@@ -140,3 +140,10 @@ add_test(NAME cli.falsecolor_bad_scale
   COMMAND imphoton falsecolor ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr --min 100 --max 10 -o ${CMAKE_CURRENT_BINARY_DIR}/cli/bad.png)
 set_tests_properties(cli.falsecolor_bad_scale PROPERTIES
   PASS_REGULAR_EXPRESSION "falsecolor: the maximum must exceed the minimum" LABELS cli)
+
+# The HTML report renders in headless Chromium with no console message.
+add_test(NAME cli.report_in_chromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:imphoton>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.log.json ${CMAKE_CURRENT_BINARY_DIR}/cli/report)
+set_tests_properties(cli.report_in_chromium PROPERTIES FIXTURES_REQUIRED fisheye
+  PASS_REGULAR_EXPRESSION "report test passed" LABELS cli TIMEOUT 180)

@@ -16,6 +16,7 @@ Runner addSunCommand(CLI::App& app);
 Runner addGlareCommand(CLI::App& app);
 Runner addContrastCommand(CLI::App& app);
 Runner addFalseColorCommand(CLI::App& app);
+Runner addReportCommand(CLI::App& app);
 
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 io::MeshLoader meshLoader();

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     const auto runGlare = imphoton::cli::addGlareCommand(app);
     const auto runContrast = imphoton::cli::addContrastCommand(app);
     const auto runFalseColor = imphoton::cli::addFalseColorCommand(app);
+    const auto runReport = imphoton::cli::addReportCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("glare")) return runGlare();
         if (app.got_subcommand("contrast")) return runContrast();
         if (app.got_subcommand("falsecolor")) return runFalseColor();
+        if (app.got_subcommand("report")) return runReport();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

@@ -10,8 +10,9 @@
 
 namespace imphoton::analysis {
 
-void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
-                        const FalseColorOptions& opt) {
+namespace {
+
+cv::Mat renderFalseColor(const LuminanceImage& img, const FalseColorOptions& opt) {
     const size_t n = static_cast<size_t>(img.width) * img.height;
     if (n == 0 || img.Y.size() != n) throw InputError("falsecolor: empty image");
     std::vector<float> sorted;
@@ -42,8 +43,8 @@ void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
             const float v = img.Y[static_cast<size_t>(y) * img.width + x];
-            grey.at<uint8_t>(y, x) =
-                static_cast<uint8_t>(std::lround(255.0 * toUnit(std::isfinite(v) ? double{v} : 0.0)));
+            grey.at<uint8_t>(y, x) = static_cast<uint8_t>(
+                std::lround(255.0 * toUnit(std::isfinite(v) ? double{v} : 0.0)));
         }
     cv::Mat colour;
     cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
@@ -85,8 +86,21 @@ void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
     }
     cv::putText(out, "cd/m2", {x0, h - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
                 cv::LINE_AA);
-    if (!cv::imwrite(path, out))
+    return out;
+}
+
+}  // namespace
+
+void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
+                        const FalseColorOptions& opt) {
+    if (!cv::imwrite(path, renderFalseColor(img, opt)))
         throw std::runtime_error(path + ": cannot write the false-colour image");
+}
+
+std::vector<unsigned char> falseColorPng(const LuminanceImage& img, const FalseColorOptions& opt) {
+    std::vector<unsigned char> buf;
+    cv::imencode(".png", renderFalseColor(img, opt), buf);
+    return buf;
 }
 
 }  // namespace imphoton::analysis

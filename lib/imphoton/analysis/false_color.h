@@ -2,6 +2,7 @@
 // False-colour rendering of a luminance image with a labelled legend in cd/m² (OpenCV's
 // "turbo" colour map), optionally outlining glare sources.
 #include <string>
+#include <vector>
 
 #include "imphoton/analysis/glare.h"
 
@@ -17,5 +18,7 @@ struct FalseColorOptions {
 /// Writes a PNG. Throws InputError for an empty image or a bad scale, std::runtime_error on I/O.
 void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
                         const FalseColorOptions& opt);
+/// The same PNG as bytes (for embedding in a report).
+std::vector<unsigned char> falseColorPng(const LuminanceImage& img, const FalseColorOptions& opt);
 
 }  // namespace imphoton::analysis

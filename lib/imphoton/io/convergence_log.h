@@ -21,7 +21,8 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
 /// A log read back for plotting: per phase the wall time, the estimated error and (when the
 /// run had a reference) the true error against it.
 struct LogSeries {
-    std::string method, scene;
+    std::string method, scene, output, stopReason;
+    double totalTimeS = 0;
     std::vector<double> timeS, estimatedError, referenceError;
 };
 /// Throws InputError naming the file when it is not a convergence log.

@@ -1,0 +1,182 @@
+#include "imphoton/io/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+#include "imphoton/analysis/contrast.h"
+#include "imphoton/analysis/false_color.h"
+#include "imphoton/analysis/glare.h"
+#include "imphoton/core/error.h"
+#include "imphoton/io/convergence_log.h"
+#include "imphoton/io/exr.h"
+#include "imphoton/io/png.h"
+#include "imphoton/io/svg_plot.h"
+
+namespace imphoton::io {
+
+namespace {
+
+std::string base64(const std::vector<unsigned char>& in) {
+    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    size_t i = 0;
+    for (; i + 2 < in.size(); i += 3) {
+        const unsigned v = (in[i] << 16) | (in[i + 1] << 8) | in[i + 2];
+        out += t[v >> 18], out += t[(v >> 12) & 63], out += t[(v >> 6) & 63], out += t[v & 63];
+    }
+    if (i + 1 == in.size()) {
+        const unsigned v = in[i] << 16;
+        out += t[v >> 18], out += t[(v >> 12) & 63], out += "==";
+    } else if (i + 2 == in.size()) {
+        const unsigned v = (in[i] << 16) | (in[i + 1] << 8);
+        out += t[v >> 18], out += t[(v >> 12) & 63], out += t[(v >> 6) & 63], out += '=';
+    }
+    return out;
+}
+
+std::string esc(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else if (c == '&')
+            o += "&amp;";
+        else if (c == '"')
+            o += "&quot;";
+        else
+            o += c;
+    }
+    return o;
+}
+
+std::string num(double v, int p = 4) {
+    if (!std::isfinite(v)) return "–";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", p, v);
+    return b;
+}
+
+}  // namespace
+
+std::string makeReport(const ReportOptions& opt) {
+    if (opt.logs.empty()) throw InputError("report: give at least one convergence log");
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>"
+      << esc(opt.title)
+      << "</"
+         "title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1100px}table{border-"
+         "collapse:collapse;"
+         "margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px "
+         "8px;text-align:right}th{background:#eee}"
+         ".run{margin-bottom:2em}img{image-rendering:pixelated;max-width:100%}</style></"
+         "head><body>\n<h1>"
+      << esc(opt.title) << "</h1>\n";
+    std::vector<PlotSeries> series;
+    for (const std::string& logPath : opt.logs) {
+        const LogSeries log = readConvergenceLog(logPath);
+        PlotSeries p;
+        p.label = log.method + " (" + std::filesystem::path(log.scene).stem().string() + ")";
+        p.x = log.timeS;
+        const bool hasRef = std::any_of(log.referenceError.begin(), log.referenceError.end(),
+                                        [](double v) { return std::isfinite(v); });
+        p.y = hasRef ? log.referenceError : log.estimatedError;
+        series.push_back(p);
+
+        h << "<div class=\"run\"><h2>" << esc(std::filesystem::path(log.scene).filename().string())
+          << " — " << esc(log.method) << "</h2>\n<p>" << log.timeS.size() << " phases, "
+          << num(log.totalTimeS) << " s, " << esc(log.stopReason) << "; final estimated error "
+          << (log.estimatedError.empty() ? "–" : num(100 * log.estimatedError.back(), 3) + " %")
+          << ".</p>\n";
+        if (log.output.empty() || !std::filesystem::exists(log.output)) {
+            h << "<p>The luminance image named in the log is missing: " << esc(log.output)
+              << "</p></div>\n";
+            continue;
+        }
+        const ExrLuminance e = readExrLuminance(log.output);
+        analysis::LuminanceImage img{e.width, e.height, e.Y};
+        const auto proj = e.attrs.strings.find("imphoton:projection");
+        const bool fisheye = proj != e.attrs.strings.end() && proj->second != "perspective";
+        std::optional<analysis::GlareResult> glare;
+        if (fisheye) {
+            analysis::GlareOptions g;
+            g.projection = proj->second == "equisolid" ? analysis::Projection::Equisolid
+                                                       : analysis::Projection::Equidistant;
+            const auto fov = e.attrs.numbers.find("imphoton:fov_deg");
+            if (fov != e.attrs.numbers.end()) g.fovDeg = fov->second;
+            g.thresholdCdM2 = opt.glareThresholdCdM2;
+            g.ageYears = opt.ageYears;
+            glare = analysis::analyseGlare(img, g);
+        }
+        analysis::FalseColorOptions fc;
+        fc.glare = glare ? &*glare : nullptr;
+        h << "<img alt=\"false-colour luminance\" src=\"data:image/png;base64,"
+          << base64(analysis::falseColorPng(img, fc)) << "\">\n";
+        if (glare) {
+            h << "<h3>Glare</h3><table><tr><th>Ev "
+                 "(lx)</th><th>DGP</th><th>UGR</th><th>DGI</th><th>veiling luminance "
+                 "(cd/m²)</th><th>sources</th></tr><tr><td>"
+              << num(glare->evLx) << "</td><td>" << num(glare->dgp, 3) << "</td><td>"
+              << num(glare->ugr, 3) << "</td><td>" << num(glare->dgi, 3) << "</td><td>"
+              << num(glare->veilingLuminanceCdM2) << "</td><td>" << glare->sources.size()
+              << "</td></tr></table>\n";
+            if (!glare->sources.empty()) {
+                h << "<table><tr><th>source</th><th>luminance (cd/m²)</th><th>solid angle "
+                     "(sr)</th><th>position "
+                     "index</th><th>direction (x right, y up, z view)</th></tr>";
+                for (size_t i = 0; i < glare->sources.size(); ++i) {
+                    const auto& s = glare->sources[i];
+                    h << "<tr><td>" << i + 1 << "</td><td>" << num(s.luminanceCdM2) << "</td><td>"
+                      << num(s.solidAngleSr) << "</td><td>" << num(s.positionIndex, 3)
+                      << "</td><td>(" << num(s.direction.x, 3) << ", " << num(s.direction.y, 3)
+                      << ", " << num(s.direction.z, 3) << ")</td></tr>";
+                }
+                h << "</table>\n";
+            }
+        }
+        if (!opt.targetMask.empty() && !opt.backgroundMask.empty()) {
+            const Mask t = readMask(opt.targetMask), b = readMask(opt.backgroundMask);
+            if (t.width == e.width && t.height == e.height && b.width == e.width &&
+                b.height == e.height) {
+                analysis::ContrastInput in;
+                in.width = e.width;
+                in.height = e.height;
+                in.Y = e.Y;
+                in.target = t.inside;
+                in.background = b.inside;
+                const auto fov = e.attrs.numbers.find("imphoton:fov_deg");
+                const double half = 0.5 * (fov != e.attrs.numbers.end() ? fov->second : 40.0) *
+                                    std::acos(-1.0) / 180;
+                const double pix = fisheye ? half / (0.5 * std::min(e.width, e.height))
+                                           : 2 * std::tan(half) / e.height;
+                in.pixelSolidAngleSr = pix * pix;
+                in.veilingCdM2 = glare ? glare->veilingLuminanceCdM2 : 0;
+                in.ageYears = opt.ageYears;
+                const analysis::ContrastResult c = analysis::analyseContrast(in);
+                h << "<h3>Contrast and visibility</h3><table><tr><th>target "
+                     "(cd/m²)</th><th>background (cd/m²)</th>"
+                     "<th>Weber</th><th>Michelson</th><th>ratio</th><th>size (arcmin)</th><th>ΔL "
+                     "threshold (cd/m²)</th>"
+                     "<th>VL</th><th>visible</th></tr><tr><td>"
+                  << num(c.targetCdM2) << "</td><td>" << num(c.backgroundCdM2) << "</td><td>"
+                  << num(c.weber, 3) << "</td><td>" << num(c.michelson, 3) << "</td><td>"
+                  << num(c.ratio, 3) << "</td><td>" << num(c.targetArcmin, 3) << "</td><td>"
+                  << num(c.thresholdDeltaLCdM2, 3) << "</td><td>" << num(c.visibilityLevel, 3)
+                  << "</td><td>" << (c.visible ? "yes" : "no") << "</td></tr></table>\n";
+            } else {
+                h << "<p>Masks and image differ in size: no contrast table.</p>\n";
+            }
+        }
+        h << "</div>\n";
+    }
+    h << "<h2>Error against run time</h2>\n"
+      << logLogPlotSvg(series, "Error against run time", "wall time (s)", "relative error")
+      << "</body></html>\n";
+    return h.str();
+}
+
+}  // namespace imphoton::io

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "imphoton/analysis/contrast.h"
 #include "imphoton/core/error.h"
+#include "imphoton/io/analysis_input.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
 
@@ -39,35 +40,8 @@ int run(const ContrastCliOptions& o) {
                              std::to_string(m->width) + " x " + std::to_string(m->height) +
                              " pixels, the image " + std::to_string(e.width) + " x " +
                              std::to_string(e.height));
-    std::string proj = o.projection;
-    if (proj.empty()) {
-        const auto it = e.attrs.strings.find("imphoton:projection");
-        proj = it != e.attrs.strings.end() ? it->second : "perspective";
-    }
-    double fov = o.fovDeg;
-    if (fov <= 0) {
-        const auto it = e.attrs.numbers.find("imphoton:fov_deg");
-        if (it == e.attrs.numbers.end())
-            throw InputError(o.input + ": the header gives no field of view; pass --fov-deg");
-        fov = it->second;
-    }
-    // Solid angle of a pixel at the image centre (the target is assumed near the centre).
-    const double half = 0.5 * fov * std::numbers::pi / 180.0;
-    double pixelAngle;
-    if (proj == "perspective")
-        pixelAngle = 2.0 * std::tan(half) / e.height;
-    else if (proj == "equidistant" || proj == "equisolid")
-        pixelAngle = (proj == "equidistant" ? half : 2.0 * std::sin(0.5 * half)) /
-                     (0.5 * std::min(e.width, e.height));
-    else
-        throw InputError(o.input + ": unknown projection '" + proj + "'");
-    analysis::ContrastInput in;
-    in.width = e.width;
-    in.height = e.height;
-    in.Y = e.Y;
-    in.target = t.inside;
-    in.background = b.inside;
-    in.pixelSolidAngleSr = pixelAngle * pixelAngle;
+    analysis::ContrastInput in =
+        io::contrastInput(e, t, b, io::centralPixelAngle(e, o.input, o.projection, o.fovDeg));
     in.veilingCdM2 = o.veiling;
     in.ageYears = o.age;
     in.exposureS = o.exposure;

@@ -96,8 +96,10 @@ LogSeries readConvergenceLog(const std::string& path) {
     s.method = j["method"].get<std::string>();
     if (j.contains("scene") && j["scene"].is_string()) s.scene = j["scene"].get<std::string>();
     if (j.contains("output") && j["output"].is_string()) s.output = j["output"].get<std::string>();
-    if (j.contains("stop_reason") && j["stop_reason"].is_string()) s.stopReason = j["stop_reason"].get<std::string>();
-    if (j.contains("total_time_s") && j["total_time_s"].is_number()) s.totalTimeS = j["total_time_s"].get<double>();
+    if (j.contains("stop_reason") && j["stop_reason"].is_string())
+        s.stopReason = j["stop_reason"].get<std::string>();
+    if (j.contains("total_time_s") && j["total_time_s"].is_number())
+        s.totalTimeS = j["total_time_s"].get<double>();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     auto num = [&](const nlohmann::json& p, const char* k) {
         return p.contains(k) && p[k].is_number() ? p[k].get<double>() : nan;

@@ -10,6 +10,7 @@
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/analysis/glare.h"
 #include "imphoton/core/error.h"
+#include "imphoton/io/analysis_input.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
@@ -38,20 +39,7 @@ std::string base64(const std::vector<unsigned char>& in) {
 }
 
 std::string esc(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<')
-            o += "&lt;";
-        else if (c == '>')
-            o += "&gt;";
-        else if (c == '&')
-            o += "&amp;";
-        else if (c == '"')
-            o += "&quot;";
-        else
-            o += c;
-    }
-    return o;
+    return escapeMarkup(s);
 }
 
 std::string num(double v, int p = 4) {
@@ -142,18 +130,8 @@ std::string makeReport(const ReportOptions& opt) {
             const Mask t = readMask(opt.targetMask), b = readMask(opt.backgroundMask);
             if (t.width == e.width && t.height == e.height && b.width == e.width &&
                 b.height == e.height) {
-                analysis::ContrastInput in;
-                in.width = e.width;
-                in.height = e.height;
-                in.Y = e.Y;
-                in.target = t.inside;
-                in.background = b.inside;
-                const auto fov = e.attrs.numbers.find("imphoton:fov_deg");
-                const double half = 0.5 * (fov != e.attrs.numbers.end() ? fov->second : 40.0) *
-                                    std::acos(-1.0) / 180;
-                const double pix = fisheye ? half / (0.5 * std::min(e.width, e.height))
-                                           : 2 * std::tan(half) / e.height;
-                in.pixelSolidAngleSr = pix * pix;
+                analysis::ContrastInput in =
+                    contrastInput(e, t, b, centralPixelAngle(e, log.output, "", 0));
                 in.veilingCdM2 = glare ? glare->veilingLuminanceCdM2 : 0;
                 in.ageYears = opt.ageYears;
                 const analysis::ContrastResult c = analysis::analyseContrast(in);

@@ -1,5 +1,7 @@
 #include "imphoton/io/svg_plot.h"
 
+#include "imphoton/io/analysis_input.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -7,21 +9,6 @@
 namespace imphoton::io {
 
 namespace {
-
-std::string escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<')
-            o += "&lt;";
-        else if (c == '>')
-            o += "&gt;";
-        else if (c == '&')
-            o += "&amp;";
-        else
-            o += c;
-    }
-    return o;
-}
 
 std::string decadeLabel(int e) {
     if (e >= -2 && e <= 3) {
@@ -55,7 +42,7 @@ std::string logLogPlotSvg(const std::vector<PlotSeries>& series, const std::stri
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
          "fill=\"white\"/>\n";
-    o << "<text x=\"" << L << "\" y=\"24\" font-size=\"15\">" << escape(title) << "</text>\n";
+    o << "<text x=\"" << L << "\" y=\"24\" font-size=\"15\">" << escapeMarkup(title) << "</text>\n";
     for (int e = static_cast<int>(x0); e <= static_cast<int>(x1); ++e)
         o << "<line x1=\"" << px(e) << "\" y1=\"" << py(y0) << "\" x2=\"" << px(e) << "\" y2=\""
           << py(y1) << "\" stroke=\"#ddd\"/><text x=\"" << px(e) << "\" y=\"" << H - B + 18
@@ -67,9 +54,9 @@ std::string logLogPlotSvg(const std::vector<PlotSeries>& series, const std::stri
     o << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\""
       << H - T - B << "\" fill=\"none\" stroke=\"black\"/>\n";
     o << "<text x=\"" << (L + W - R) / 2 << "\" y=\"" << H - 18 << "\" text-anchor=\"middle\">"
-      << escape(xLabel) << "</text>\n";
+      << escapeMarkup(xLabel) << "</text>\n";
     o << "<text transform=\"translate(20," << (T + H - B) / 2
-      << ") rotate(-90)\" text-anchor=\"middle\">" << escape(yLabel) << "</text>\n";
+      << ") rotate(-90)\" text-anchor=\"middle\">" << escapeMarkup(yLabel) << "</text>\n";
     for (size_t k = 0; k < series.size(); ++k) {
         const char* c = colours[k % 7];
         o << "<polyline fill=\"none\" stroke=\"" << c << "\" stroke-width=\"2\" points=\"";
@@ -82,7 +69,8 @@ std::string logLogPlotSvg(const std::vector<PlotSeries>& series, const std::stri
         const double ly = T + 16 + 20.0 * static_cast<double>(k);
         o << "<line x1=\"" << W - R + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - R + 36
           << "\" y2=\"" << ly << "\" stroke=\"" << c << "\" stroke-width=\"2\"/><text x=\""
-          << W - R + 42 << "\" y=\"" << ly + 4 << "\">" << escape(series[k].label) << "</text>\n";
+          << W - R + 42 << "\" y=\"" << ly + 4 << "\">" << escapeMarkup(series[k].label)
+          << "</text>\n";
     }
     o << "</svg>\n";
     return o.str();

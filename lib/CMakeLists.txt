@@ -43,7 +43,8 @@ add_library(imphoton_analysis STATIC
   imphoton/analysis/glare.cpp
   imphoton/analysis/visibility.cpp
   imphoton/analysis/contrast.cpp
-  imphoton/analysis/false_color.cpp)
+  imphoton/analysis/false_color.cpp
+  imphoton/analysis/segmentation.cpp)
 add_library(imphoton::analysis ALIAS imphoton_analysis)
 target_include_directories(imphoton_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_analysis PRIVATE ${OpenCV_LIBS} imphoton_warnings)

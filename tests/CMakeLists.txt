@@ -147,3 +147,14 @@ add_test(NAME cli.report_in_chromium
           ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.log.json ${CMAKE_CURRENT_BINARY_DIR}/cli/report)
 set_tests_properties(cli.report_in_chromium PROPERTIES FIXTURES_REQUIRED fisheye
   PASS_REGULAR_EXPRESSION "report test passed" LABELS cli TIMEOUT 180)
+add_test(NAME cli.contrast_auto
+  COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr --auto
+          --region ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_lamp_region.png)
+set_tests_properties(cli.contrast_auto PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"target_luminance_cd_m2\": [0-9]{4}.*\"visible\": true" LABELS cli)
+add_test(NAME cli.contrast_needs_masks COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr)
+set_tests_properties(cli.contrast_needs_masks PROPERTIES
+  PASS_REGULAR_EXPRESSION "give --target and --background masks, or --auto" LABELS cli)
+add_test(NAME cli.glare_task_zone COMMAND imphoton glare ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.exr --task-zone 48 48 5)
+set_tests_properties(cli.glare_task_zone PROPERTIES FIXTURES_REQUIRED fisheye
+  PASS_REGULAR_EXPRESSION "\"task_luminance_cd_m2\": [1-9]" LABELS cli)

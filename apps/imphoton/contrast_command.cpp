@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "imphoton/analysis/contrast.h"
+#include "imphoton/analysis/segmentation.h"
 #include "imphoton/core/error.h"
 #include "imphoton/io/analysis_input.h"
 #include "imphoton/io/exr.h"
@@ -20,7 +21,8 @@ namespace imphoton::cli {
 namespace {
 
 struct ContrastCliOptions {
-    std::string input, target, background, json, projection;
+    std::string input, target, background, json, projection, region;
+    bool autoSegment = false;
     double fovDeg = -1, age = 23, exposure = 2, k = 1, veiling = 0, requiredVl = 1;
 };
 
@@ -33,7 +35,33 @@ std::string num(double v) {
 
 int run(const ContrastCliOptions& o) {
     const io::ExrLuminance e = io::readExrLuminance(o.input);
-    const io::Mask t = io::readMask(o.target), b = io::readMask(o.background);
+    io::Mask t, b;
+    if (o.autoSegment) {
+        // Otsu on log luminance (within --region if given), the background a ring around it.
+        std::vector<uint8_t> region;
+        if (!o.region.empty()) {
+            const io::Mask r = io::readMask(o.region);
+            if (r.width != e.width || r.height != e.height)
+                throw InputError(o.region + ": mask is " + std::to_string(r.width) + " x " +
+                                 std::to_string(r.height) + " pixels, the image " +
+                                 std::to_string(e.width) + " x " + std::to_string(e.height));
+            region = r.inside;
+        }
+        analysis::LuminanceImage img{e.width, e.height, e.Y};
+        analysis::Segmentation seg;
+        try {
+            seg = analysis::segmentTarget(img, 3, region.empty() ? nullptr : &region);
+        } catch (const InputError& err) {
+            throw InputError(o.input + ": " + err.what());
+        }
+        t = {e.width, e.height, seg.target};
+        b = {e.width, e.height, seg.background};
+    } else {
+        if (o.target.empty() || o.background.empty())
+            throw InputError("contrast: give --target and --background masks, or --auto");
+        t = io::readMask(o.target);
+        b = io::readMask(o.background);
+    }
     for (const auto* m : {&t, &b})
         if (m->width != e.width || m->height != e.height)
             throw InputError((m == &t ? o.target : o.background) + ": mask is " +
@@ -90,8 +118,13 @@ Runner addContrastCommand(CLI::App& app) {
         "visibility level VL = |Lt - Lb| / dL_th, with an optional veiling luminance added to "
         "both.");
     c->add_option("image", o->input, "Luminance EXR")->required()->check(CLI::ExistingFile);
-    c->add_option("--target", o->target, "Target mask (PNG, same size)")->required();
-    c->add_option("--background", o->background, "Background mask (PNG, same size)")->required();
+    c->add_option("--target", o->target, "Target mask (PNG, same size)");
+    c->add_option("--background", o->background, "Background mask (PNG, same size)");
+    c->add_flag("--auto", o->autoSegment,
+                "Find the target automatically (Otsu threshold on log luminance, morphological "
+                "opening) and "
+                "take a 3-pixel ring around it as the background");
+    c->add_option("--region", o->region, "With --auto: search only inside this mask");
     c->add_option("--projection", o->projection,
                   "perspective, equidistant or equisolid (default: EXR header)");
     c->add_option("--fov-deg", o->fovDeg, "Field of view in degrees (default: EXR header)");

@@ -18,6 +18,7 @@ namespace {
 struct GlareCliOptions {
     std::string input, json, projection;
     double fovDeg = -1, threshold = -1, thresholdFactor = -1, age = 25, pigmentation = 1;
+    std::vector<double> taskZone;
 };
 
 std::string num(double v) {
@@ -60,6 +61,10 @@ int run(const GlareCliOptions& o) {
     if (o.thresholdFactor > 0) opt.thresholdFactor = o.thresholdFactor;
     opt.ageYears = o.age;
     opt.pigmentation = o.pigmentation;
+    if (!o.taskZone.empty()) {
+        opt.hasTaskZone = true;
+        opt.taskX = o.taskZone[0], opt.taskY = o.taskZone[1], opt.taskRadiusPx = o.taskZone[2];
+    }
     analysis::LuminanceImage img{e.width, e.height, e.Y};
     analysis::GlareResult r;
     try {
@@ -70,8 +75,9 @@ int run(const GlareCliOptions& o) {
     std::ostringstream j;
     j << "{\n  \"image\": \"" << o.input << "\",\n  \"projection\": \"" << proj
       << "\",\n  \"fov_deg\": " << num(opt.fovDeg)
-      << ",\n  \"threshold_cd_m2\": " << num(r.thresholdCdM2) << ",\n  \"ev_lx\": " << num(r.evLx)
-      << ",\n  \"direct_ev_lx\": " << num(r.directEvLx)
+      << ",\n  \"threshold_cd_m2\": " << num(r.thresholdCdM2)
+      << ",\n  \"task_luminance_cd_m2\": " << num(r.taskLuminanceCdM2)
+      << ",\n  \"ev_lx\": " << num(r.evLx) << ",\n  \"direct_ev_lx\": " << num(r.directEvLx)
       << ",\n  \"background_luminance_cd_m2\": " << num(r.backgroundCdM2)
       << ",\n  \"dgp\": " << num(r.dgp) << ",\n  \"ugr\": " << num(r.ugr)
       << ",\n  \"dgi\": " << num(r.dgi)
@@ -117,6 +123,11 @@ Runner addGlareCommand(CLI::App& app) {
     c->add_option("--threshold", o->threshold, "Glare-source threshold in cd/m² (default 2000)");
     c->add_option("--threshold-factor", o->thresholdFactor,
                   "Threshold as a factor times the mean image luminance (instead of --threshold)");
+    c->add_option("--task-zone", o->taskZone,
+                  "Task zone X Y R in pixels: the threshold becomes --threshold-factor (default 5) "
+                  "times its mean "
+                  "luminance")
+        ->expected(3);
     c->add_option("--age", o->age, "Observer age in years, for the veiling luminance (default 25)");
     c->add_option("--pigmentation", o->pigmentation,
                   "Eye pigmentation factor p (0 very dark ... 1.2 very light blue; default 1)");

@@ -129,3 +129,29 @@ TEST(Glare, NoSourceAndBadPixels) {
     EXPECT_THROW(analyseGlare(img, GlareOptions{}), InputError);
     EXPECT_THROW(analyseGlare(LuminanceImage{}, GlareOptions{}), InputError);
 }
+
+TEST(Glare, TaskZoneSetsTheThreshold) {
+    // Background 100 cd/m², a task disk of 400 cd/m² at the centre, a 3000 cd/m² patch off axis:
+    // with a task zone the threshold is 5 x 400 = 2000, so the patch is a source; with a factor
+    // of 10 it is not.
+    const int n = 201;
+    const FisheyeGeometry g(Projection::Equidistant, 180, n, n);
+    LuminanceImage img{n, n, std::vector<float>(static_cast<size_t>(n) * n, 100.f)};
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const double dx = x + 0.5 - 100.5, dy = y + 0.5 - 100.5;
+            if (dx * dx + dy * dy < 100) img.Y[y * n + x] = 400.f;
+            if (x >= 150 && x < 160 && y >= 95 && y < 105) img.Y[y * n + x] = 3000.f;
+        }
+    GlareOptions opt;
+    opt.hasTaskZone = true;
+    opt.taskX = opt.taskY = 100.5;
+    opt.taskRadiusPx = 9;
+    GlareResult r = analyseGlare(img, opt);
+    EXPECT_NEAR(r.taskLuminanceCdM2, 400, 1e-3);
+    EXPECT_NEAR(r.thresholdCdM2, 2000, 1e-2);
+    EXPECT_EQ(r.sources.size(), 1u);
+    opt.thresholdFactor = 10;
+    r = analyseGlare(img, opt);
+    EXPECT_TRUE(r.sources.empty());
+}

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "imphoton/analysis/contrast.h"
+#include "imphoton/analysis/segmentation.h"
 #include "imphoton/analysis/visibility.h"
 #include "imphoton/core/error.h"
 
@@ -90,4 +91,29 @@ TEST(Contrast, SyntheticSymbolOnBackground) {
     bad = in;
     bad.Y[0] = -3;
     EXPECT_THROW(analyseContrast(bad), InputError);
+}
+
+TEST(Segmentation, FindsABrightSymbolAndARingAroundIt) {
+    analysis::LuminanceImage img{40, 30, std::vector<float>(1200, 50.f)};
+    for (int y = 10; y < 16; ++y)
+        for (int x = 12; x < 20; ++x) img.Y[y * 40 + x] = 800.f;  // a 8 x 6 symbol
+    img.Y[3 * 40 + 3] = 900.f;  // a single hot pixel: removed by the opening
+    const Segmentation s = segmentTarget(img, 3);
+    int t = 0, b = 0;
+    for (size_t i = 0; i < 1200; ++i) {
+        t += s.target[i], b += s.background[i];
+        EXPECT_FALSE(s.target[i] && s.background[i]);
+    }
+    EXPECT_EQ(t, 48);
+    EXPECT_EQ(s.target[12 * 40 + 15], 1);
+    EXPECT_EQ(s.target[3 * 40 + 3], 0);
+    EXPECT_GT(b, 48);
+    EXPECT_EQ(s.background[12 * 40 + 20], 0);  // the ring leaves a 1-pixel gap (x = 20) ...
+    EXPECT_EQ(s.background[12 * 40 + 21], 1);  // ... and is 3 pixels wide (x = 21..23)
+    EXPECT_EQ(s.background[12 * 40 + 23], 1);
+    EXPECT_EQ(s.background[12 * 40 + 24], 0);
+    EXPECT_GT(s.thresholdCdM2, 49.9);
+    EXPECT_LT(s.thresholdCdM2, 800);
+    analysis::LuminanceImage flat{10, 10, std::vector<float>(100, 5.f)};
+    EXPECT_THROW(segmentTarget(flat), InputError);
 }

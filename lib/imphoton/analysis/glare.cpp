@@ -70,6 +70,24 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
         }
     meanL /= omegaSum;
     r.thresholdCdM2 = opt.thresholdFactor > 0 ? opt.thresholdFactor * meanL : opt.thresholdCdM2;
+    if (opt.hasTaskZone) {
+        if (!(opt.taskRadiusPx > 0))
+            throw InputError("glare: the task zone's radius must be > 0 pixels");
+        double sum = 0, om = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const double dx = x + 0.5 - opt.taskX, dy = y + 0.5 - opt.taskY;
+                if (dx * dx + dy * dy > opt.taskRadiusPx * opt.taskRadiusPx || !geo.inside(x, y))
+                    continue;
+                const double w = geo.solidAngle(x, y);
+                sum += double{img.Y[static_cast<size_t>(y) * img.width + x]} * w;
+                om += w;
+            }
+        if (om <= 0) throw InputError("glare: the task zone lies outside the image circle");
+        r.taskLuminanceCdM2 = sum / om;
+        r.thresholdCdM2 =
+            (opt.thresholdFactor > 0 ? opt.thresholdFactor : 5.0) * r.taskLuminanceCdM2;
+    }
 
     // Source pixels and their 8-connected components.
     cv::Mat mask(img.height, img.width, CV_8U, cv::Scalar(0));

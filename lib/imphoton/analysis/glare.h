@@ -27,7 +27,12 @@ struct GlareOptions {
     Projection projection = Projection::Equidistant;
     double fovDeg = 180;
     double thresholdCdM2 = 2000;  ///< fixed threshold (evalglare's default) unless factor > 0
-    double thresholdFactor = 0;   ///< > 0: threshold = factor * mean luminance of the image
+    double thresholdFactor =
+        0;  ///< > 0: threshold = factor * mean luminance of the image (or task zone)
+    /// Task zone (evalglare -t): a disk of the image, centre and radius in pixels; when set,
+    /// the threshold is thresholdFactor (default 5) times its mean luminance.
+    bool hasTaskZone = false;
+    double taskX = 0, taskY = 0, taskRadiusPx = 0;
     double ageYears = 25;
     double pigmentation = 1.0;  ///< 0 very dark eyes ... 1.2 very light blue
 };
@@ -45,6 +50,7 @@ struct GlareResult {
     double dgp = 0, ugr = 0, dgi = 0;
     double veilingLuminanceCdM2 = 0;
     double thresholdCdM2 = 0;
+    double taskLuminanceCdM2 = 0;  ///< mean over the task zone, 0 without one
     std::vector<GlareSource> sources;
 };
 

@@ -151,7 +151,7 @@ add_test(NAME cli.contrast_auto
   COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr --auto
           --region ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_lamp_region.png)
 set_tests_properties(cli.contrast_auto PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"target_luminance_cd_m2\": [0-9]{4}.*\"visible\": true" LABELS cli)
+  PASS_REGULAR_EXPRESSION "\"target_luminance_cd_m2\": [0-9][0-9][0-9][0-9].*\"visible\": true" LABELS cli)
 add_test(NAME cli.contrast_needs_masks COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr)
 set_tests_properties(cli.contrast_needs_masks PROPERTIES
   PASS_REGULAR_EXPRESSION "give --target and --background masks, or --auto" LABELS cli)

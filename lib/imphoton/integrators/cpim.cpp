@@ -5,8 +5,10 @@
 
 #include <array>
 #include <chrono>
+#include <optional>
 
 #include "imphoton/geometry/embree_scene.h"
+#include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
 
@@ -137,148 +139,120 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
 
     // ---- 3. backward paths: direct light, caustics, imphotons ----------------------------
     t0 = Clock::now();
-    out.width = w;
-    out.height = h;
-    out.pixels.assign(static_cast<size_t>(w) * h, Rgb());
-    struct RowOut {
+    // A dropped sample must not leave an imphoton behind: rollback() undoes what it stored.
+    struct RowOut : CameraRow {
         std::vector<std::pair<Vec3, float>> spheres;
         std::vector<Imphoton> records;
-        uint64_t rays = 0, dropped = 0;
-    };
-    std::vector<RowOut> rows(h);
-    std::atomic<bool> aborted{false};
-    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
-    tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& rr) {
-        enableFlushToZero();
-        for (int y = rr.begin(); y != rr.end(); ++y) {
-            if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
-                aborted = true;
-                return;
-            }
-            RowOut& ro = rows[y];
-            for (int x = 0; x < w; ++x) {
-                const size_t pix = static_cast<size_t>(y) * w + x;
-                Rgb sum;
-                for (int s = 0; s < ctx.samplesPerPixel; ++s) {
-                    Pcg32 rng = Pcg32::forPath(
-                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
-                    const float jx = rng.uniform(), jy = rng.uniform();
-                    auto ray =
-                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-                    if (!ray) continue;
-                    Rgb L, beta(1.f);
-                    float pathLength = 0, prevPdf = 0, etaScale = 1.f;
-                    Vec3 prevP;
-                    int diffuse = 0;
-                    bool lastNonDelta = false;
-                    const size_t recordsBefore = ro.records.size();
-                    for (int depth = 0; depth < ctx.maxDepth; ++depth) {
-                        SurfaceHit hit;
-                        ++ro.rays;
-                        const bool found = scene.intersect(*ray, &hit);
-                        // Emission seen by this ray: full weight through the camera's delta
-                        // chain, MIS weight right after a non-delta vertex, and nothing after
-                        // delta events that follow a non-delta vertex (caustic map's share).
-                        const bool countEmission = diffuse == 0 || lastNonDelta;
-                        if (!found) {
-                            if (countEmission)
-                                for (uint32_t li : scene.infiniteLights()) {
-                                    const Rgb Le = infiniteLe(scene.lights()[li], ray->d);
-                                    if (Le.isBlack()) continue;
-                                    const float wgt =
-                                        diffuse == 0
-                                            ? 1.f
-                                            : bsdfMisWeight(
-                                                  prevPdf,
-                                                  scene.directLights().pmf(prevP, li) *
-                                                      infinitePdfLi(scene.lights()[li], ray->d));
-                                    L += beta * Le * wgt;
-                                }
-                            break;
-                        }
-                        pathLength += hit.t;
-                        const Material& mat = scene.material(hit.materialId);
-                        const Vec3 wo = -ray->d;
-                        if (hit.lightId >= 0 && countEmission) {
-                            const Rgb Le = mat.emission(hit.uv, dot(hit.ng, wo));
-                            if (!Le.isBlack()) {
-                                float wgt = 1.f;
-                                if (diffuse > 0) {
-                                    const auto& area =
-                                        std::get<AreaLight>(scene.lights()[hit.lightId]);
-                                    wgt = bsdfMisWeight(
-                                        prevPdf, scene.directLights().pmf(
-                                                     prevP, static_cast<size_t>(hit.lightId)) *
-                                                     area.pdfLi(prevP, hit.p, hit.ng));
-                                }
-                                L += beta * Le * wgt;
-                            }
-                        }
-                        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-                        if (isAbsorber(bsdf.bsdf)) break;
-                        const bool delta = bsdf.isDelta();
-                        if (!delta) {
-                            ++diffuse;
-                            if (m_caustics.size())
-                                L += beta * gatherPhotons(m_caustics, hit, bsdf, wo,
-                                                          radiusAt(ctx.photon.causticRadiusFactor,
-                                                                   pathLength),
-                                                          static_cast<double>(nL));
-                            if (storeHere(mat, diffuse, mergeDepth)) {
-                                L +=
-                                    beta * estimateDirect(scene, hit, bsdf, wo, rng,
-                                                          TransportMode::Radiance, false, &ro.rays);
-                                const float r =
-                                    radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
-                                Imphoton rec;
-                                rec.pixel = static_cast<uint32_t>(pix);
-                                rec.weight = beta * (invSpp / (kPi * r * r));
-                                rec.ngOct = encodeOct(normalToward(hit, wo));
-                                rec.nsOct = encodeOct(hit.ns);
-                                rec.woOct = encodeOct(wo);
-                                rec.material = hit.materialId;
-                                rec.uv16 = packUv(hit.uv);
-                                if (doImphotons && rec.weight.isFinite()) {
-                                    ro.spheres.push_back({hit.p, r});
-                                    ro.records.push_back(rec);
-                                }
-                                break;
-                            }
-                            L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
-                                                       TransportMode::Radiance, true, &ro.rays);
-                        }
-                        const float uc = rng.uniform();
-                        const Vec2 u{rng.uniform(), rng.uniform()};
-                        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-                        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-                        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                        lastNonDelta = !bs->delta;
-                        if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
-                        prevPdf = bs->pdf;
-                        prevP = hit.p;
-                        ray = scene.spawnRay(hit, bs->wi);
-                        if (depth >= 2) {
-                            // As in the path tracer: etaScale keeps paths inside glass alive.
-                            const float m = beta.maxComponent() * etaScale;
-                            if (m < 1.f) {
-                                if (rng.uniform() >= m) break;
-                                beta *= 1.f / m;
-                            }
-                        }
-                    }
-                    if (!L.isFinite() || L.r < 0.f || L.g < 0.f || L.b < 0.f) {
-                        ++ro.dropped;
-                        // A bad sample must not leave an imphoton behind either.
-                        ro.records.resize(recordsBefore);
-                        ro.spheres.resize(recordsBefore);
-                        continue;
-                    }
-                    sum += L;
-                }
-                out.pixels[pix] = sum * invSpp;
-            }
+        size_t mark = 0;
+        void rollback() {
+            records.resize(mark);
+            spheres.resize(mark);
         }
-    });
+    };
+    std::vector<RowOut> rows;
+    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
+    const bool done = runCameraPass(
+        scene, ctx, out, rows, [&](const Ray& cameraRay, Pcg32& rng, RowOut& row, size_t pixel) {
+            std::optional<Ray> ray = cameraRay;
+            row.mark = row.records.size();
+            Rgb L, beta(1.f);
+            float pathLength = 0, prevPdf = 0, etaScale = 1.f;
+            Vec3 prevP;
+            int diffuse = 0;
+            bool lastNonDelta = false;
+            for (int depth = 0; depth < ctx.maxDepth; ++depth) {
+                SurfaceHit hit;
+                ++row.rays;
+                const bool found = scene.intersect(*ray, &hit);
+                // Emission seen by this ray: full weight through the camera's delta
+                // chain, MIS weight right after a non-delta vertex, and nothing after
+                // delta events that follow a non-delta vertex (caustic map's share).
+                const bool countEmission = diffuse == 0 || lastNonDelta;
+                if (!found) {
+                    if (countEmission)
+                        for (uint32_t li : scene.infiniteLights()) {
+                            const Rgb Le = infiniteLe(scene.lights()[li], ray->d);
+                            if (Le.isBlack()) continue;
+                            const float wgt =
+                                diffuse == 0
+                                    ? 1.f
+                                    : bsdfMisWeight(prevPdf,
+                                                    scene.directLights().pmf(prevP, li) *
+                                                        infinitePdfLi(scene.lights()[li], ray->d));
+                            L += beta * Le * wgt;
+                        }
+                    break;
+                }
+                pathLength += hit.t;
+                const Material& mat = scene.material(hit.materialId);
+                const Vec3 wo = -ray->d;
+                if (hit.lightId >= 0 && countEmission) {
+                    const Rgb Le = mat.emission(hit.uv, dot(hit.ng, wo));
+                    if (!Le.isBlack()) {
+                        float wgt = 1.f;
+                        if (diffuse > 0) {
+                            const auto& area = std::get<AreaLight>(scene.lights()[hit.lightId]);
+                            wgt = bsdfMisWeight(
+                                prevPdf,
+                                scene.directLights().pmf(prevP, static_cast<size_t>(hit.lightId)) *
+                                    area.pdfLi(prevP, hit.p, hit.ng));
+                        }
+                        L += beta * Le * wgt;
+                    }
+                }
+                const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+                if (isAbsorber(bsdf.bsdf)) break;
+                const bool delta = bsdf.isDelta();
+                if (!delta) {
+                    ++diffuse;
+                    if (m_caustics.size())
+                        L += beta *
+                             gatherPhotons(m_caustics, hit, bsdf, wo,
+                                           radiusAt(ctx.photon.causticRadiusFactor, pathLength),
+                                           static_cast<double>(nL));
+                    if (storeHere(mat, diffuse, mergeDepth)) {
+                        L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
+                                                   TransportMode::Radiance, false, &row.rays);
+                        const float r = radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
+                        Imphoton rec;
+                        rec.pixel = static_cast<uint32_t>(pixel);
+                        rec.weight = beta * (invSpp / (kPi * r * r));
+                        rec.ngOct = encodeOct(normalToward(hit, wo));
+                        rec.nsOct = encodeOct(hit.ns);
+                        rec.woOct = encodeOct(wo);
+                        rec.material = hit.materialId;
+                        rec.uv16 = packUv(hit.uv);
+                        if (doImphotons && rec.weight.isFinite()) {
+                            row.spheres.push_back({hit.p, r});
+                            row.records.push_back(rec);
+                        }
+                        break;
+                    }
+                    L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
+                                               true, &row.rays);
+                }
+                const float uc = rng.uniform();
+                const Vec2 u{rng.uniform(), rng.uniform()};
+                const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+                if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
+                beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                lastNonDelta = !bs->delta;
+                if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
+                prevPdf = bs->pdf;
+                prevP = hit.p;
+                ray = scene.spawnRay(hit, bs->wi);
+                if (depth >= 2) {
+                    // As in the path tracer: etaScale keeps paths inside glass alive.
+                    const float m = beta.maxComponent() * etaScale;
+                    if (m < 1.f) {
+                        if (rng.uniform() >= m) break;
+                        beta *= 1.f / m;
+                    }
+                }
+            }
+            return L;
+        });
+    const bool aborted = !done;
     st.backwardS = secondsSince(t0);
 
     // ---- 4. imphoton map -------------------------------------------------------------------

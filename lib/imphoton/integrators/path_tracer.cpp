@@ -1,9 +1,6 @@
 #include "imphoton/integrators/path_tracer.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
-#include "imphoton/geometry/embree_scene.h"
+#include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/direct_lighting.h"
 
 namespace imphoton {
@@ -88,59 +85,24 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
 }
 
 PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) {
-    const Camera& cam = scene.camera();
-    const int w = cam.width(), h = cam.height();
-    out.width = w;
-    out.height = h;
-    out.pixels.assign(static_cast<size_t>(w) * h, Rgb());
-    struct RowStats {
-        uint64_t rays = 0, dropped = 0, truncated = 0, paths = 0;
+    struct Row : CameraRow {
+        uint64_t truncated = 0;
     };
-    std::vector<RowStats> rows(h);
-    std::atomic<bool> aborted{false};
-
-    tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& r) {
-        enableFlushToZero();
-        for (int y = r.begin(); y != r.end(); ++y) {
-            if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
-                aborted = true;
-                return;
-            }
-            RowStats& rs = rows[y];
-            for (int x = 0; x < w; ++x) {
-                const size_t pix = static_cast<size_t>(y) * w + x;
-                Rgb sum;
-                for (int s = 0; s < ctx.samplesPerPixel; ++s) {
-                    Pcg32 rng = Pcg32::forPath(
-                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
-                    const float jx = rng.uniform(), jy = rng.uniform();
-                    const auto ray =
-                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-                    ++rs.paths;
-                    if (!ray) continue;
-                    bool truncated;
-                    const Rgb L = Li(scene, *ray, rng, ctx.maxDepth, &rs.rays, &truncated);
-                    rs.truncated += truncated;
-                    // No NaN, Inf or negative value may reach the film; count what is dropped.
-                    if (!L.isFinite() || L.r < 0.f || L.g < 0.f || L.b < 0.f) {
-                        ++rs.dropped;
-                        continue;
-                    }
-                    sum += L;
-                }
-                out.pixels[pix] = sum / static_cast<float>(ctx.samplesPerPixel);
-            }
-        }
+    std::vector<Row> rows;
+    const bool done = runCameraPass(scene, ctx, out, rows, [&](const Ray& ray, Pcg32& rng, Row& row, size_t) {
+        bool truncated;
+        const Rgb L = Li(scene, ray, rng, ctx.maxDepth, &row.rays, &truncated);
+        row.truncated += truncated;
+        return L;
     });
-
     PhaseStats st;
-    for (const RowStats& rs : rows) {
-        st.paths += rs.paths;
-        st.rays += rs.rays;
-        st.droppedSamples += rs.dropped;
-        st.truncatedPaths += rs.truncated;
+    for (const Row& r : rows) {
+        st.paths += r.paths;
+        st.rays += r.rays;
+        st.droppedSamples += r.dropped;
+        st.truncatedPaths += r.truncated;
     }
-    st.aborted = aborted;
+    st.aborted = !done;
     return st;
 }
 

@@ -3,9 +3,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <optional>
+
 #include <chrono>
 
 #include "imphoton/geometry/embree_scene.h"
+#include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
 
@@ -93,109 +96,78 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     // 3. Backward pass: E S* to the first non-delta vertex, direct light there by MIS, the
     //    rest from the photon map.
     t0 = Clock::now();
-    out.width = w;
-    out.height = h;
-    out.pixels.assign(static_cast<size_t>(w) * h, Rgb());
-    std::vector<uint64_t> rowRays(h, 0), rowDropped(h, 0);
-    std::atomic<bool> aborted{false};
-    tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& rr) {
-        enableFlushToZero();
-        for (int y = rr.begin(); y != rr.end(); ++y) {
-            if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
-                aborted = true;
-                return;
-            }
-            for (int x = 0; x < w; ++x) {
-                const size_t pix = static_cast<size_t>(y) * w + x;
-                Rgb sum;
-                for (int s = 0; s < ctx.samplesPerPixel; ++s) {
-                    Pcg32 rng = Pcg32::forPath(
-                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
-                    const float jx = rng.uniform(), jy = rng.uniform();
-                    auto ray =
-                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-                    if (!ray) continue;
-                    Rgb L, beta(1.f);
-                    float pathLength = 0;
-                    for (int depth = 0; depth < ctx.maxDepth; ++depth) {
-                        SurfaceHit hit;
-                        ++rowRays[y];
-                        if (!scene.intersect(*ray, &hit)) {
-                            for (uint32_t li : scene.infiniteLights())
-                                L += beta * infiniteLe(scene.lights()[li], ray->d);
-                            break;
-                        }
-                        pathLength += hit.t;
-                        const Material& mat = scene.material(hit.materialId);
-                        const Vec3 wo = -ray->d;
-                        if (hit.lightId >= 0) L += beta * mat.emission(hit.uv, dot(hit.ng, wo));
-                        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-                        if (isAbsorber(bsdf.bsdf)) break;
-                        if (!bsdf.isDelta()) {
-                            // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
-                            L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
-                                                       TransportMode::Radiance, true, &rowRays[y]);
-                            const float uc = rng.uniform();
-                            const Vec2 u{rng.uniform(), rng.uniform()};
-                            if (const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-                                bs && bs->pdf > 0.f && !bs->f.isBlack()) {
-                                const Rgb fb =
-                                    beta * bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                                const Ray r2 = scene.spawnRay(hit, bs->wi);
-                                SurfaceHit h2;
-                                ++rowRays[y];
-                                if (!scene.intersect(r2, &h2)) {
-                                    for (uint32_t li : scene.infiniteLights()) {
-                                        const Rgb Le = infiniteLe(scene.lights()[li], r2.d);
-                                        if (Le.isBlack()) continue;
-                                        L += fb * Le *
-                                             bsdfMisWeight(
-                                                 bs->pdf,
-                                                 scene.directLights().pmf(hit.p, li) *
-                                                     infinitePdfLi(scene.lights()[li], r2.d));
-                                    }
-                                } else if (h2.lightId >= 0) {
-                                    const Rgb Le = scene.material(h2.materialId)
-                                                       .emission(h2.uv, dot(h2.ng, -r2.d));
-                                    if (!Le.isBlack()) {
-                                        const auto& area =
-                                            std::get<AreaLight>(scene.lights()[h2.lightId]);
-                                        L += fb * Le *
-                                             bsdfMisWeight(
-                                                 bs->pdf,
-                                                 scene.directLights().pmf(
-                                                     hit.p, static_cast<size_t>(h2.lightId)) *
-                                                     area.pdfLi(hit.p, h2.p, h2.ng));
-                                    }
-                                }
-                            }
-                            const float r = std::min(
-                                rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
-                            if (nL > 0)
-                                L += beta * gatherPhotons(m_map, hit, bsdf, wo, r,
-                                                          static_cast<double>(nL));
-                            break;
-                        }
-                        const float uc = rng.uniform();
-                        const Vec2 u{rng.uniform(), rng.uniform()};
-                        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-                        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-                        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                        ray = scene.spawnRay(hit, bs->wi);
-                    }
-                    if (!L.isFinite() || L.r < 0.f || L.g < 0.f || L.b < 0.f) {
-                        ++rowDropped[y];
-                        continue;
-                    }
-                    sum += L;
+    std::vector<CameraRow> rows;
+    const bool done = runCameraPass(
+        scene, ctx, out, rows, [&](const Ray& cameraRay, Pcg32& rng, CameraRow& row, size_t) {
+            std::optional<Ray> ray = cameraRay;
+            Rgb L, beta(1.f);
+            float pathLength = 0;
+            for (int depth = 0; depth < ctx.maxDepth; ++depth) {
+                SurfaceHit hit;
+                ++row.rays;
+                if (!scene.intersect(*ray, &hit)) {
+                    for (uint32_t li : scene.infiniteLights())
+                        L += beta * infiniteLe(scene.lights()[li], ray->d);
+                    break;
                 }
-                out.pixels[pix] = sum / static_cast<float>(ctx.samplesPerPixel);
+                pathLength += hit.t;
+                const Material& mat = scene.material(hit.materialId);
+                const Vec3 wo = -ray->d;
+                if (hit.lightId >= 0) L += beta * mat.emission(hit.uv, dot(hit.ng, wo));
+                const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+                if (isAbsorber(bsdf.bsdf)) break;
+                if (!bsdf.isDelta()) {
+                    // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
+                    L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
+                                               true, &row.rays);
+                    const float uc = rng.uniform();
+                    const Vec2 u{rng.uniform(), rng.uniform()};
+                    if (const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+                        bs && bs->pdf > 0.f && !bs->f.isBlack()) {
+                        const Rgb fb = beta * bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                        const Ray r2 = scene.spawnRay(hit, bs->wi);
+                        SurfaceHit h2;
+                        ++row.rays;
+                        if (!scene.intersect(r2, &h2)) {
+                            for (uint32_t li : scene.infiniteLights()) {
+                                const Rgb Le = infiniteLe(scene.lights()[li], r2.d);
+                                if (Le.isBlack()) continue;
+                                L += fb * Le *
+                                     bsdfMisWeight(bs->pdf,
+                                                   scene.directLights().pmf(hit.p, li) *
+                                                       infinitePdfLi(scene.lights()[li], r2.d));
+                            }
+                        } else if (h2.lightId >= 0) {
+                            const Rgb Le =
+                                scene.material(h2.materialId).emission(h2.uv, dot(h2.ng, -r2.d));
+                            if (!Le.isBlack()) {
+                                const auto& area = std::get<AreaLight>(scene.lights()[h2.lightId]);
+                                L += fb * Le *
+                                     bsdfMisWeight(bs->pdf,
+                                                   scene.directLights().pmf(
+                                                       hit.p, static_cast<size_t>(h2.lightId)) *
+                                                       area.pdfLi(hit.p, h2.p, h2.ng));
+                            }
+                        }
+                    }
+                    const float r =
+                        std::min(rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
+                    if (nL > 0)
+                        L += beta * gatherPhotons(m_map, hit, bsdf, wo, r, static_cast<double>(nL));
+                    break;
+                }
+                const float uc = rng.uniform();
+                const Vec2 u{rng.uniform(), rng.uniform()};
+                const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+                if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
+                beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+                ray = scene.spawnRay(hit, bs->wi);
             }
-        }
-    });
-    for (int y = 0; y < h; ++y) st.rays += rowRays[y], st.droppedSamples += rowDropped[y];
+            return L;
+        });
+    for (const CameraRow& r : rows) st.rays += r.rays, st.droppedSamples += r.dropped;
     st.paths = cameraSamples;
-    st.aborted = aborted;
+    st.aborted = !done;
     st.backwardS = secondsSince(t0);
     return st;
 }

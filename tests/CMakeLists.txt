@@ -37,7 +37,7 @@ gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 
 # Scene files and bad input: exact messages.
 add_executable(imphoton_io_tests cli/scene_file_test.cpp cli/exr_test.cpp)
-target_link_libraries(imphoton_io_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_link_libraries(imphoton_io_tests PRIVATE imphoton_io OpenEXR::OpenEXR GTest::gtest_main imphoton_test_warnings)
 if (IMPHOTON_VTK)
   target_sources(imphoton_io_tests PRIVATE cli/mesh_file_test.cpp)
   target_link_libraries(imphoton_io_tests PRIVATE imphoton_vtk_meshio)

@@ -1,4 +1,8 @@
 // EXR output: channels, units and header attributes survive a round trip.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -43,6 +47,31 @@ TEST(Exr, NotAnExrGivesAClearError) {
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()).rfind(path + ": not a readable OpenEXR file", 0), 0u)
             << e.what();
+    }
+    std::filesystem::remove(path);
+}
+
+TEST(Exr, NoLuminanceChannelIsAClearError) {
+    // An EXR with only a depth channel: there is no Y, and no R, G, B to compute it from.
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "imphoton_depth_only.exr").string();
+    {
+        std::vector<float> z(16, 1.f);
+        Imf::Header h(4, 4);
+        h.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+        Imf::FrameBuffer fb;
+        fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float),
+                                  4 * sizeof(float)));
+        Imf::OutputFile f(path.c_str(), h);
+        f.setFrameBuffer(fb);
+        f.writePixels(4);
+    }
+    try {
+        io::readExrLuminance(path);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  path + ": has no Y channel (nor R, G, B to compute it from)");
     }
     std::filesystem::remove(path);
 }

@@ -7,6 +7,7 @@ add_executable(imphoton
   imphoton/contrast_command.cpp
   imphoton/falsecolor_command.cpp
   imphoton/report_command.cpp
+  imphoton/validate_command.cpp
   imphoton/progress.cpp
   imphoton/mesh_loader.cpp)
 target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 imphoton_warnings)
@@ -14,3 +15,5 @@ if (IMPHOTON_VTK)
   target_link_libraries(imphoton PRIVATE imphoton_vtk_meshio)
   target_compile_definitions(imphoton PRIVATE IMPHOTON_HAVE_VTK=1)
 endif ()
+# The default case list of 'imphoton validate' is the repository's.
+target_compile_definitions(imphoton PRIVATE IMPHOTON_VALIDATION_CASES="${PROJECT_SOURCE_DIR}/data/validation/cases.json")

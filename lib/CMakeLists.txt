@@ -59,7 +59,8 @@ add_library(imphoton_io STATIC
   imphoton/io/convergence_log.cpp
   imphoton/io/svg_plot.cpp
   imphoton/io/report.cpp
-  imphoton/io/analysis_input.cpp)
+  imphoton/io/analysis_input.cpp
+  imphoton/io/validation.cpp)
 add_library(imphoton::io ALIAS imphoton_io)
 target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky imphoton_analysis

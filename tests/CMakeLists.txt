@@ -158,3 +158,9 @@ set_tests_properties(cli.contrast_needs_masks PROPERTIES
 add_test(NAME cli.glare_task_zone COMMAND imphoton glare ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.exr --task-zone 48 48 5)
 set_tests_properties(cli.glare_task_zone PROPERTIES FIXTURES_REQUIRED fisheye
   PASS_REGULAR_EXPRESSION "\"task_luminance_cd_m2\": [1-9]" LABELS cli)
+
+# A short run of the validation suite (the full one: imphoton validate, docs/validation.md).
+add_test(NAME cli.validate_short
+  COMMAND imphoton validate --time 1 --method pt --method cpim --case "point source" --case "uniform sky"
+          --case "plate" --case "reflectance 0.5" --json ${CMAKE_CURRENT_BINARY_DIR}/cli/validation.json)
+set_tests_properties(cli.validate_short PROPERTIES PASS_REGULAR_EXPRESSION "^.*8 passed, 0 failed" LABELS validate)

@@ -17,6 +17,7 @@ Runner addGlareCommand(CLI::App& app);
 Runner addContrastCommand(CLI::App& app);
 Runner addFalseColorCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
+Runner addValidateCommand(CLI::App& app);
 
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 io::MeshLoader meshLoader();

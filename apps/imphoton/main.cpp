@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     const auto runContrast = imphoton::cli::addContrastCommand(app);
     const auto runFalseColor = imphoton::cli::addFalseColorCommand(app);
     const auto runReport = imphoton::cli::addReportCommand(app);
+    const auto runValidate = imphoton::cli::addValidateCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("contrast")) return runContrast();
         if (app.got_subcommand("falsecolor")) return runFalseColor();
         if (app.got_subcommand("report")) return runReport();
+        if (app.got_subcommand("validate")) return runValidate();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

@@ -24,8 +24,8 @@ struct CameraRow {
 /// Calls sample(ray, rng, row, pixel) -> Rgb for every camera sample and writes the pixel
 /// means into `out`. Returns false when the phase was aborted.
 template <class Row, class Sample>
-bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out, std::vector<Row>& rows,
-                   Sample&& sample) {
+bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
+                   std::vector<Row>& rows, Sample&& sample) {
     const Camera& cam = scene.camera();
     const int w = cam.width(), h = cam.height();
     out.width = w;
@@ -46,9 +46,11 @@ bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
                 const size_t pix = static_cast<size_t>(y) * w + x;
                 Rgb sum;
                 for (int s = 0; s < ctx.samplesPerPixel; ++s) {
-                    Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
+                    Pcg32 rng = Pcg32::forPath(
+                        ctx.seed, ctx.phase, pix * static_cast<uint64_t>(ctx.samplesPerPixel) + s);
                     const float jx = rng.uniform(), jy = rng.uniform();
-                    const auto ray = cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+                    const auto ray =
+                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
                     ++row.paths;
                     if (!ray) continue;
                     const Rgb L = sample(*ray, rng, row, pix);

@@ -307,12 +307,14 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                 m_imphotons.forEachContaining(hit.p, [&](uint32_t i) {
                                     const Imphoton& rec = m_imphotons.record(i);
                                     const Vec3 ni = decodeOct(rec.ngOct);
-                                    if (dot(ni, ny) < 0.9f || dot(win, ni) <= 0.f) return;
+                                    if (dot(ni, ny) < 0.9f) return;
+                                    const Vec3 w = carryDirection(win, ny, ni);
+                                    if (dot(w, ni) <= 0.f) return;
                                     const Material& mi = scene.material(rec.material);
                                     const SurfaceBsdf bi{mi.bsdfAt(unpackUv(rec.uv16)),
                                                          Frame::fromNormal(decodeOct(rec.nsOct))};
                                     const Rgb f =
-                                        bi.f(decodeOct(rec.woOct), win, TransportMode::Radiance);
+                                        bi.f(decodeOct(rec.woOct), w, TransportMode::Radiance);
                                     if (f.isBlack()) return;
                                     out.push_back({i, rec.weight * f * beta});
                                 });

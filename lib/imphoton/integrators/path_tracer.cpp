@@ -89,12 +89,13 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
         uint64_t truncated = 0;
     };
     std::vector<Row> rows;
-    const bool done = runCameraPass(scene, ctx, out, rows, [&](const Ray& ray, Pcg32& rng, Row& row, size_t) {
-        bool truncated;
-        const Rgb L = Li(scene, ray, rng, ctx.maxDepth, &row.rays, &truncated);
-        row.truncated += truncated;
-        return L;
-    });
+    const bool done =
+        runCameraPass(scene, ctx, out, rows, [&](const Ray& ray, Pcg32& rng, Row& row, size_t) {
+            bool truncated;
+            const Rgb L = Li(scene, ray, rng, ctx.maxDepth, &row.rays, &truncated);
+            row.truncated += truncated;
+            return L;
+        });
     PhaseStats st;
     for (const Row& r : rows) {
         st.paths += r.paths;

@@ -34,7 +34,7 @@ Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf
     map.forEachWithin(hit.p, r, [&](Vec3, const Photon& ph) {
         const Vec3 np = decodeOct(ph.nOct);
         if (dot(np, n) < 0.9f) return;  // the other side of a thin wall, or another face
-        const Vec3 wi = decodeOct(ph.wiOct);
+        const Vec3 wi = carryDirection(decodeOct(ph.wiOct), np, n);
         if (dot(wi, n) <= 0.f) return;
         sum += bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
     });

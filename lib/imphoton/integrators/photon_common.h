@@ -29,6 +29,18 @@ inline Vec3 normalToward(const SurfaceHit& h, Vec3 w) {
     return faceForward(h.ng, w);
 }
 
+/// The direction w, given at a surface point with normal `from`, carried to a nearby point
+/// with normal `to` by the rotation that takes `from` to `to` (Rodrigues). Density estimates
+/// on curved surfaces use it: a photon arriving at grazing incidence on its own surface must
+/// not fall below the horizon of the gather point merely because the normals differ by the
+/// curvature across the radius — that would lose about (r / R)² of the light.
+inline Vec3 carryDirection(Vec3 w, Vec3 from, Vec3 to) {
+    const Vec3 v = cross(from, to);
+    const float c = dot(from, to);
+    if (c <= -0.999f) return w;
+    return w * c + cross(v, w) + v * (dot(v, w) / (1.f + c));
+}
+
 /// A photon record for a light-path hit: flux beta arriving from direction -d.
 inline Photon makePhoton(const SurfaceHit& h, Vec3 d, Rgb beta) {
     return Photon{beta, encodeOct(-d), encodeOct(normalToward(h, -d))};

@@ -1,0 +1,112 @@
+// imphoton validate: the analytic cases of data/validation rendered with each method and
+// compared with their closed forms; a table of computed against analytic values.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "imphoton/core/error.h"
+#include "imphoton/io/validation.h"
+#include "imphoton/render/renderer.h"
+
+namespace imphoton::cli {
+
+namespace {
+
+struct ValidateOptions {
+    std::string cases = IMPHOTON_VALIDATION_CASES;
+    std::vector<std::string> methods = {"pt", "pm", "cpim"};
+    std::vector<std::string> only;
+    double timeS = 5;
+    std::string markdown, json;
+};
+
+io::ValidationRow runCase(const io::ValidationCase& c, const std::string& method, double timeS) {
+    io::SceneFile sf = io::loadSceneFile(c.scene, meshLoader());
+    auto scene = Scene::build(sf.scene);
+    RenderSettings s = sf.render;
+    s.method = method;
+    s.timeS = timeS;
+    s.targetError = 0;
+    s.phases = 0;
+    s.spp = 0;
+    const RenderResult r = render(*scene, s);
+    const Film& f = r.film;
+    int x0 = 0, x1 = f.width(), y0 = 0, y1 = f.height();
+    if (c.hasRegion) x0 = c.x0, x1 = c.x1, y0 = c.y0, y1 = c.y1;
+    if (x0 < 0 || y0 < 0 || x1 > f.width() || y1 > f.height() || x0 >= x1 || y0 >= y1)
+        throw InputError(c.scene + ": the case's region lies outside the image");
+    double sum = 0, se2 = 0;
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const size_t i = static_cast<size_t>(y) * f.width() + x;
+            sum += f.meanY(i);
+            se2 += f.stdErrY(i) * f.stdErrY(i);
+            ++n;
+        }
+    io::ValidationRow row;
+    row.caseName = c.name;
+    row.method = r.method;
+    row.computed = sum / n;
+    row.analytic = c.analytic;
+    const double se = std::sqrt(se2) / n;
+    row.relativeError = (row.computed - c.analytic) / c.analytic;
+    row.estimatedError = se / std::fabs(c.analytic);
+    row.timeS = r.totalTimeS;
+    const double diff = std::fabs(row.computed - c.analytic);
+    row.pass = r.droppedSamples == 0 && diff <= 3 * se + 1e-4 * std::fabs(c.analytic) &&
+               diff <= 0.02 * std::fabs(c.analytic);
+    return row;
+}
+
+int run(const ValidateOptions& o) {
+    const auto cases = io::readValidationCases(o.cases);
+    std::vector<io::ValidationRow> rows;
+    for (const auto& c : cases) {
+        bool selected = o.only.empty();
+        for (const std::string& s : o.only) selected |= c.name.find(s) != std::string::npos;
+        if (!selected) continue;
+        for (const std::string& m : o.methods) {
+            rows.push_back(runCase(c, m, o.timeS));
+            const auto& r = rows.back();
+            std::fprintf(stderr, "%-50s %-5s %s (%+.3f %%)\n", c.name.c_str(), m.c_str(),
+                         r.pass ? "pass" : "FAIL", 100 * r.relativeError);
+        }
+    }
+    const std::string md = io::validationMarkdown(rows);
+    std::fputs(md.c_str(), stdout);
+    if (!o.markdown.empty()) std::ofstream(o.markdown) << md;
+    if (!o.json.empty()) std::ofstream(o.json) << io::validationJson(rows);
+    int failed = 0;
+    for (const auto& r : rows) failed += !r.pass;
+    std::printf("%zu passed, %d failed\n", rows.size() - failed, failed);
+    return failed ? 1 : 0;
+}
+
+}  // namespace
+
+Runner addValidateCommand(CLI::App& app) {
+    auto o = std::make_shared<ValidateOptions>();
+    CLI::App* c = app.add_subcommand(
+        "validate",
+        "Render the analytic validation cases (data/validation/cases.json) with each method and\n"
+        "compare them with their closed forms. A case passes within 3 estimated standard errors "
+        "and\n"
+        "2 %. Prints a table; exits with 1 if any case fails.");
+    c->add_option("--cases", o->cases,
+                  "Case list (default: the repository's data/validation/cases.json)")
+        ->check(CLI::ExistingFile);
+    c->add_option("--method", o->methods, "Methods to run (default: pt pm cpim)")
+        ->check(CLI::IsMember({"pt", "pm", "cpim", "auto"}));
+    c->add_option("--case", o->only, "Only cases whose name contains this text (repeatable)");
+    c->add_option("--time", o->timeS, "Render time per case and method in seconds (default 5)")
+        ->check(CLI::PositiveNumber);
+    c->add_option("-o,--output", o->markdown, "Also write the table as Markdown");
+    c->add_option("--json", o->json, "Also write the rows as JSON");
+    return [o] { return run(*o); };
+}
+
+}  // namespace imphoton::cli

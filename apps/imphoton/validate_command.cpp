@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -32,27 +33,36 @@ io::ValidationRow runCase(const io::ValidationCase& c, const std::string& method
     s.targetError = 0;
     s.phases = 0;
     s.spp = 0;
-    const RenderResult r = render(*scene, s);
-    const Film& f = r.film;
-    int x0 = 0, x1 = f.width(), y0 = 0, y1 = f.height();
+    // The region's error from the scatter of its per-phase means: pixels of one phase are
+    // correlated in the photon methods (shared light paths), so per-pixel errors would not do.
+    const Camera& cam = scene->camera();
+    int x0 = 0, x1 = cam.width(), y0 = 0, y1 = cam.height();
     if (c.hasRegion) x0 = c.x0, x1 = c.x1, y0 = c.y0, y1 = c.y1;
-    if (x0 < 0 || y0 < 0 || x1 > f.width() || y1 > f.height() || x0 >= x1 || y0 >= y1)
+    if (x0 < 0 || y0 < 0 || x1 > cam.width() || y1 > cam.height() || x0 >= x1 || y0 >= y1)
         throw InputError(c.scene + ": the case's region lies outside the image");
-    double sum = 0, se2 = 0;
-    int n = 0;
-    for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-            const size_t i = static_cast<size_t>(y) * f.width() + x;
-            sum += f.meanY(i);
-            se2 += f.stdErrY(i) * f.stdErrY(i);
-            ++n;
-        }
+    std::vector<double> perPhase;
+    double last = 0;
+    const RenderResult r =
+        render(*scene, s, nullptr, [&](const RenderResult& rr, const RenderSettings&) {
+            double sum = 0;
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                    sum += rr.film.meanY(static_cast<size_t>(y) * cam.width() + x);
+            const double cumulative = sum / ((x1 - x0) * (y1 - y0));
+            const int p = rr.film.phases();
+            perPhase.push_back(p * cumulative - (p - 1) * last);
+            last = cumulative;
+        });
+    const double p = static_cast<double>(perPhase.size());
+    double mean = 0, ss = 0;
+    for (double v : perPhase) mean += v / p;
+    for (double v : perPhase) ss += (v - mean) * (v - mean);
+    const double se = p > 1 ? std::sqrt(ss / (p - 1) / p) : std::numeric_limits<double>::infinity();
     io::ValidationRow row;
     row.caseName = c.name;
     row.method = r.method;
-    row.computed = sum / n;
+    row.computed = mean;
     row.analytic = c.analytic;
-    const double se = std::sqrt(se2) / n;
     row.relativeError = (row.computed - c.analytic) / c.analytic;
     row.estimatedError = se / std::fabs(c.analytic);
     row.timeS = r.totalTimeS;

@@ -141,13 +141,17 @@ TEST_P(PhotonFurnace, ClosedEmittingEnclosureRho08) {
     auto scene = Scene::build(d);
     RenderSettings s;
     s.method = GetParam();
-    s.phases = 12;
+    // The image mean's error comes from the scatter of its per-phase values: in the photon
+    // methods all pixels of a phase share its light paths, so their errors are correlated and
+    // the per-pixel errors would understate it. 32 phases make that scatter itself reliable.
+    s.phases = 32;
     s.samplesPerPhase = 64;
     s.seed = 11;
-    const RenderResult r = render(*scene, s);
+    RegionTracker all([](int, int) { return true; });
+    const RenderResult r = render(*scene, s, nullptr, all.callback());
     EXPECT_EQ(r.method, GetParam());
     EXPECT_EQ(r.droppedSamples, 0u);
-    expectAgreement(regionMean(r.film, [](int, int) { return true; }), 5.0, std::string("furnace ") + GetParam());
+    expectAgreement(all.estimate(), 5.0, std::string("furnace ") + GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, PhotonFurnace, ::testing::Values("pm", "cpim"));

@@ -3,7 +3,10 @@
 #include <cmath>
 #include <vector>
 
+#include <functional>
+
 #include "imphoton/render/film.h"
+#include "imphoton/render/renderer.h"
 
 namespace imphoton::test {
 
@@ -40,5 +43,50 @@ inline double chi2Critical(int dof) {
     const double a = 2.0 / (9.0 * k);
     return k * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
 }
+
+}  // namespace imphoton::test
+
+namespace imphoton::test {
+
+/// Mean of a pixel region with a standard error from the spread of its per-phase values.
+/// Pixels of one phase are correlated in the photon methods (they share the phase's light
+/// paths), so the error of a region mean must come from phase-to-phase scatter, not from the
+/// per-pixel errors. Install `callback()` as the render's PhaseCallback.
+class RegionTracker {
+  public:
+    template <class Pred>
+    explicit RegionTracker(Pred include) : m_include(include) {}
+
+    PhaseCallback callback() {
+        return [this](const RenderResult& r, const RenderSettings&) {
+            double s = 0;
+            size_t n = 0;
+            for (int y = 0; y < r.film.height(); ++y)
+                for (int x = 0; x < r.film.width(); ++x)
+                    if (m_include(x, y))
+                        s += r.film.meanY(static_cast<size_t>(y) * r.film.width() + x), ++n;
+            const double cumulative = n ? s / static_cast<double>(n) : 0.0;
+            const int p = r.film.phases();
+            m_perPhase.push_back(p * cumulative -
+                                 (p - 1) * m_lastCumulative);  // this phase's region mean
+            m_lastCumulative = cumulative;
+        };
+    }
+    RegionEstimate estimate() const {
+        RegionEstimate e;
+        const double p = static_cast<double>(m_perPhase.size());
+        for (double v : m_perPhase) e.mean += v / p;
+        double ss = 0;
+        for (double v : m_perPhase) ss += (v - e.mean) * (v - e.mean);
+        e.stdErr = p > 1 ? std::sqrt(ss / (p - 1) / p) : 0.0;
+        e.pixels = m_perPhase.size();
+        return e;
+    }
+
+  private:
+    std::function<bool(int, int)> m_include;
+    std::vector<double> m_perPhase;
+    double m_lastCumulative = 0;
+};
 
 }  // namespace imphoton::test

@@ -56,15 +56,10 @@ void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, bool caust
             if (keepStates) out.states.push_back({hit, ray.d, beta, rng});
             return;
         }
-        const float uc = rng.uniform();
-        const Vec2 u{rng.uniform(), rng.uniform()};
-        const auto bs = bsdf.sample(-ray.d, uc, u, TransportMode::Importance);
-        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return;
-        const Rgb before = beta;
-        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-        if (!photonRoulette(beta, before, rng)) return;
+        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng);
+        if (!next) return;
         ++deltaEvents;
-        ray = scene.spawnRay(hit, bs->wi);
+        ray = *next;
     }
 }
 
@@ -319,17 +314,11 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                     out.push_back({i, rec.weight * f * beta});
                                 });
                             }
-                            const float uc = rng.uniform();
-                            const Vec2 u{rng.uniform(), rng.uniform()};
-                            const auto bs = bsdf.sample(-d, uc, u, TransportMode::Importance);
-                            if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-                            const Rgb before = beta;
-                            beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                            if (!photonRoulette(beta, before, rng)) break;
-                            const Ray ray = scene.spawnRay(hit, bs->wi);
+                            const auto ray = scatterLightPath(scene, hit, bsdf, d, beta, rng);
+                            if (!ray) break;
                             ++waveRays[c - wave];
-                            if (!scene.intersect(ray, &hit)) break;
-                            d = ray.d;
+                            if (!scene.intersect(*ray, &hit)) break;
+                            d = ray->d;
                         }
                     }
                 }

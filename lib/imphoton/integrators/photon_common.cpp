@@ -41,4 +41,16 @@ Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf
     return sum * static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
 }
 
+std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,
+                                    const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng) {
+    const float uc = rng.uniform();
+    const Vec2 u{rng.uniform(), rng.uniform()};
+    const auto bs = bsdf.sample(-d, uc, u, TransportMode::Importance);
+    if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return std::nullopt;
+    const Rgb before = beta;
+    beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+    if (!photonRoulette(beta, before, rng)) return std::nullopt;
+    return scene.spawnRay(hit, bs->wi);
+}
+
 }  // namespace imphoton

@@ -64,4 +64,10 @@ inline bool photonRoulette(Rgb& beta, const Rgb& betaBefore, Pcg32& rng) {
     return true;
 }
 
+/// One scattering event of a light path at `hit` (arriving along d): samples the BSDF in
+/// importance mode, updates the flux beta, plays Russian roulette, and returns the next ray,
+/// or nothing when the path ends.
+std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,
+                                    const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng);
+
 }  // namespace imphoton

@@ -35,14 +35,9 @@ void tracePhotons(const Scene& scene, Pcg32& rng, int maxDepth, PhotonMap& out, 
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) return;
         if (!bsdf.isDelta() && depth > 0) out.add(hit.p, makePhoton(hit, ray.d, beta));
-        const float uc = rng.uniform();
-        const Vec2 u{rng.uniform(), rng.uniform()};
-        const auto bs = bsdf.sample(-ray.d, uc, u, TransportMode::Importance);
-        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return;
-        const Rgb before = beta;
-        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-        if (!photonRoulette(beta, before, rng)) return;
-        ray = scene.spawnRay(hit, bs->wi);
+        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng);
+        if (!next) return;
+        ray = *next;
     }
 }
 

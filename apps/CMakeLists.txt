@@ -9,7 +9,7 @@ add_executable(imphoton
   imphoton/report_command.cpp
   imphoton/validate_command.cpp
   imphoton/progress.cpp
-  imphoton/mesh_loader.cpp)
+  imphoton/cli_support.cpp)
 target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 imphoton_warnings)
 if (IMPHOTON_VTK)
   target_link_libraries(imphoton PRIVATE imphoton_vtk_meshio)

@@ -19,6 +19,9 @@ Runner addFalseColorCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 
+/// Prints a JSON document and, when `path` is not empty, also writes it there.
+void emitJson(const std::string& json, const std::string& path);
+
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 io::MeshLoader meshLoader();
 

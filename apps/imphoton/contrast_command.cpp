@@ -96,12 +96,7 @@ int run(const ContrastCliOptions& o) {
       << ",\n  \"visible\": " << (r.visible ? "true" : "false")
       << ",\n  \"model\": \"Adrian 1989, k " << num(o.k) << ", age " << num(o.age) << ", exposure "
       << num(o.exposure) << " s\"\n}\n";
-    std::fputs(j.str().c_str(), stdout);
-    if (!o.json.empty()) {
-        std::ofstream f(o.json);
-        if (!f) throw std::runtime_error(o.json + ": cannot write");
-        f << j.str();
-    }
+    emitJson(j.str(), o.json);
     return 0;
 }
 

@@ -92,12 +92,7 @@ int run(const GlareCliOptions& o) {
           << "], \"pixels\": " << s.pixels << "}";
     }
     j << (r.sources.empty() ? "]\n}\n" : "\n  ]\n}\n");
-    std::fputs(j.str().c_str(), stdout);
-    if (!o.json.empty()) {
-        std::ofstream f(o.json);
-        if (!f) throw std::runtime_error(o.json + ": cannot write");
-        f << j.str();
-    }
+    emitJson(j.str(), o.json);
     return 0;
 }
 

@@ -1,10 +1,21 @@
 #include "commands.h"
 
+#include <cstdio>
+#include <fstream>
+
 #ifdef IMPHOTON_HAVE_VTK
 #include "meshio/vtk_mesh_reader.h"
 #endif
 
 namespace imphoton::cli {
+
+void emitJson(const std::string& json, const std::string& path) {
+    std::fputs(json.c_str(), stdout);
+    if (path.empty()) return;
+    std::ofstream f(path);
+    if (!f) throw std::runtime_error(path + ": cannot write");
+    f << json;
+}
 
 io::MeshLoader meshLoader() {
 #ifdef IMPHOTON_HAVE_VTK

@@ -1,3 +1,4 @@
+// Helpers shared by the subcommands: JSON output and the mesh reader of this build.
 #include "commands.h"
 
 #include <cstdio>

@@ -23,6 +23,22 @@ void expectAgreement(const RegionEstimate& r, double exact, const std::string& w
     EXPECT_LE(diff, 0.01 * exact) << what << ": computed " << r.mean << ", exact " << exact;
 }
 
+// A closed sphere of radius 1 that emits 1 cd/m² on both sides and reflects rho, seen from
+// near its centre by a pixels x pixels camera.
+SceneDescription furnace(double rho, int pixels) {
+    SceneDescription d;
+    d.camera.position = {0, 0, 0};
+    d.camera.lookAt = {1, 0, 0.2};
+    d.camera.up = {0, 0, 1};
+    d.camera.fovDeg = 90;
+    d.camera.width = d.camera.height = pixels;
+    Material m = Material::emitter(Rgb(1.f), Rgb(static_cast<float>(rho)));
+    m.twoSided = true;
+    d.materials = {m};
+    d.objects = {sphere({0.1, -0.2, 0.05}, 1.0, 0)};
+    return d;
+}
+
 RenderResult renderPhases(const Scene& scene, int phases, int spp) {
     RenderSettings s;
     s.method = "pt";
@@ -101,17 +117,7 @@ TEST_P(Furnace, ClosedEmittingEnclosure) {
     // A closed diffuse enclosure of reflectance rho emitting Le everywhere: L = Le / (1 - rho),
     // the sum over all bounces. Tests Russian roulette near rho = 1 and emitter MIS.
     const double rho = GetParam();
-    SceneDescription d;
-    d.camera.position = {0, 0, 0};
-    d.camera.lookAt = {1, 0, 0.2};
-    d.camera.up = {0, 0, 1};
-    d.camera.fovDeg = 90;
-    d.camera.width = d.camera.height = 4;
-    Material m = Material::emitter(Rgb(1.f), Rgb(static_cast<float>(rho)));
-    m.twoSided = true;
-    d.materials = {m};
-    d.objects = {sphere({0.1, -0.2, 0.05}, 1.0, 0)};
-    auto scene = Scene::build(d);
+    auto scene = Scene::build(furnace(rho, 4));
     // Samples so that the standard error of the image mean is well under 1/3 %.
     const int spp = rho > 0.95 ? 1024 : 256;
     const RenderResult r = renderPhases(*scene, 16, spp);
@@ -128,17 +134,7 @@ class PhotonFurnace : public ::testing::TestWithParam<const char*> {};
 TEST_P(PhotonFurnace, ClosedEmittingEnclosureRho08) {
     // Uniform radiance: the density estimates have no kernel bias here, so the photon
     // methods must meet the closed form Le / (1 - rho) = 5 like the path tracer.
-    SceneDescription d;
-    d.camera.position = {0, 0, 0};
-    d.camera.lookAt = {1, 0, 0.2};
-    d.camera.up = {0, 0, 1};
-    d.camera.fovDeg = 90;
-    d.camera.width = d.camera.height = 8;
-    Material m = Material::emitter(Rgb(1.f), Rgb(0.8f));
-    m.twoSided = true;
-    d.materials = {m};
-    d.objects = {sphere({0.1, -0.2, 0.05}, 1.0, 0)};
-    auto scene = Scene::build(d);
+    auto scene = Scene::build(furnace(0.8, 8));
     RenderSettings s;
     s.method = GetParam();
     // The image mean's error comes from the scatter of its per-phase values: in the photon

@@ -165,36 +165,15 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 const bool countEmission = diffuse == 0 || lastNonDelta;
                 if (!found) {
                     if (countEmission)
-                        for (uint32_t li : scene.infiniteLights()) {
-                            const Rgb Le = infiniteLe(scene.lights()[li], ray->d);
-                            if (Le.isBlack()) continue;
-                            const float wgt =
-                                diffuse == 0
-                                    ? 1.f
-                                    : bsdfMisWeight(prevPdf,
-                                                    scene.directLights().pmf(prevP, li) *
-                                                        infinitePdfLi(scene.lights()[li], ray->d));
-                            L += beta * Le * wgt;
-                        }
+                        L +=
+                            beta * emissionFound(scene, *ray, nullptr, diffuse > 0, prevP, prevPdf);
                     break;
                 }
                 pathLength += hit.t;
                 const Material& mat = scene.material(hit.materialId);
                 const Vec3 wo = -ray->d;
-                if (hit.lightId >= 0 && countEmission) {
-                    const Rgb Le = mat.emission(hit.uv, dot(hit.ng, wo));
-                    if (!Le.isBlack()) {
-                        float wgt = 1.f;
-                        if (diffuse > 0) {
-                            const auto& area = std::get<AreaLight>(scene.lights()[hit.lightId]);
-                            wgt = bsdfMisWeight(
-                                prevPdf,
-                                scene.directLights().pmf(prevP, static_cast<size_t>(hit.lightId)) *
-                                    area.pdfLi(prevP, hit.p, hit.ng));
-                        }
-                        L += beta * Le * wgt;
-                    }
-                }
+                if (hit.lightId >= 0 && countEmission)
+                    L += beta * emissionFound(scene, *ray, &hit, diffuse > 0, prevP, prevPdf);
                 const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
                 if (isAbsorber(bsdf.bsdf)) break;
                 const bool delta = bsdf.isDelta();

@@ -23,4 +23,29 @@ Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf&
     return f * ls->L * (cosI * w / lightPdf);
 }
 
+Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,
+                  Vec3 prevP, float bsdfPdf) {
+    const auto& lights = scene.lights();
+    if (!hit) {
+        Rgb L;
+        for (uint32_t li : scene.infiniteLights()) {
+            const Rgb Le = infiniteLe(lights[li], ray.d);
+            if (Le.isBlack()) continue;
+            const float w = misWeighted
+                                ? bsdfMisWeight(bsdfPdf, scene.directLights().pmf(prevP, li) *
+                                                             infinitePdfLi(lights[li], ray.d))
+                                : 1.f;
+            L += Le * w;
+        }
+        return L;
+    }
+    if (hit->lightId < 0) return {};
+    const Rgb Le = scene.material(hit->materialId).emission(hit->uv, dot(hit->ng, -ray.d));
+    if (Le.isBlack() || !misWeighted) return Le;
+    const auto li = static_cast<size_t>(hit->lightId);
+    const auto& area = std::get<AreaLight>(lights[li]);
+    return Le * bsdfMisWeight(bsdfPdf, scene.directLights().pmf(prevP, li) *
+                                           area.pdfLi(prevP, hit->p, hit->ng));
+}
+
 }  // namespace imphoton

@@ -14,6 +14,14 @@ namespace imphoton {
 Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                    Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays);
 
+/// Emitted radiance that `ray` finds: at `hit` when it reached an emitting surface, or from
+/// the lights at infinity when it escaped (hit == nullptr). With misWeighted, the ray was
+/// BSDF-sampled at prevP with solid-angle pdf bsdfPdf and the result carries the power-heuristic
+/// weight against next-event estimation from prevP; otherwise (a camera ray, or a ray after a
+/// delta event) the weight is 1. Not multiplied by the path throughput.
+Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,
+                  Vec3 prevP, float bsdfPdf);
+
 /// MIS weight for radiance found by BSDF sampling on an emitter or at infinity, given the
 /// BSDF pdf of the sampled direction and the light-sampling pdf of the same direction.
 inline float bsdfMisWeight(float bsdfPdf, float lightPdf) {

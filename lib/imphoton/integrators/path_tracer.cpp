@@ -12,42 +12,21 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
     bool specularBounce = true;  // the camera ray counts as "delta": no MIS on what it sees
     float prevBsdfPdf = 0.f;
     Vec3 prevP;
-    const auto& lights = scene.lights();
     *truncated = false;
 
     for (int depth = 0;; ++depth) {
         SurfaceHit hit;
         ++*rays;
         if (!scene.intersect(ray, &hit)) {
-            for (uint32_t li : scene.infiniteLights()) {
-                const Rgb Le = infiniteLe(lights[li], ray.d);
-                if (Le.isBlack()) continue;
-                const float w =
-                    specularBounce
-                        ? 1.f
-                        : bsdfMisWeight(prevBsdfPdf, scene.directLights().pmf(prevP, li) *
-                                                         infinitePdfLi(lights[li], ray.d));
-                L += beta * Le * w;
-            }
+            L += beta * emissionFound(scene, ray, nullptr, !specularBounce, prevP, prevBsdfPdf);
             break;
         }
         const Material& mat = scene.material(hit.materialId);
         const Vec3 wo = -ray.d;
 
         // Emission seen by this ray.
-        if (hit.lightId >= 0) {
-            const Rgb Le = mat.emission(hit.uv, dot(hit.ng, wo));
-            if (!Le.isBlack()) {
-                float w = 1.f;
-                if (!specularBounce) {
-                    const auto& area = std::get<AreaLight>(lights[hit.lightId]);
-                    w = bsdfMisWeight(prevBsdfPdf, scene.directLights().pmf(
-                                                       prevP, static_cast<size_t>(hit.lightId)) *
-                                                       area.pdfLi(prevP, hit.p, hit.ng));
-                }
-                L += beta * Le * w;
-            }
-        }
+        if (hit.lightId >= 0)
+            L += beta * emissionFound(scene, ray, &hit, !specularBounce, prevP, prevBsdfPdf);
         if (depth + 1 >= maxDepth) {
             *truncated = true;
             break;

@@ -123,27 +123,9 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                         const Ray r2 = scene.spawnRay(hit, bs->wi);
                         SurfaceHit h2;
                         ++row.rays;
-                        if (!scene.intersect(r2, &h2)) {
-                            for (uint32_t li : scene.infiniteLights()) {
-                                const Rgb Le = infiniteLe(scene.lights()[li], r2.d);
-                                if (Le.isBlack()) continue;
-                                L += fb * Le *
-                                     bsdfMisWeight(bs->pdf,
-                                                   scene.directLights().pmf(hit.p, li) *
-                                                       infinitePdfLi(scene.lights()[li], r2.d));
-                            }
-                        } else if (h2.lightId >= 0) {
-                            const Rgb Le =
-                                scene.material(h2.materialId).emission(h2.uv, dot(h2.ng, -r2.d));
-                            if (!Le.isBlack()) {
-                                const auto& area = std::get<AreaLight>(scene.lights()[h2.lightId]);
-                                L += fb * Le *
-                                     bsdfMisWeight(bs->pdf,
-                                                   scene.directLights().pmf(
-                                                       hit.p, static_cast<size_t>(h2.lightId)) *
-                                                       area.pdfLi(hit.p, h2.p, h2.ng));
-                            }
-                        }
+                        const bool escaped = !scene.intersect(r2, &h2);
+                        L += fb * emissionFound(scene, r2, escaped ? nullptr : &h2, true, hit.p,
+                                                bs->pdf);
                     }
                     const float r =
                         std::min(rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);

@@ -8,9 +8,10 @@ add_executable(imphoton
   imphoton/falsecolor_command.cpp
   imphoton/report_command.cpp
   imphoton/validate_command.cpp
+  imphoton/hud_command.cpp
   imphoton/progress.cpp
   imphoton/cli_support.cpp)
-target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 imphoton_warnings)
+target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 nlohmann_json::nlohmann_json imphoton_warnings)
 if (IMPHOTON_VTK)
   target_link_libraries(imphoton PRIVATE imphoton_vtk_meshio)
   target_compile_definitions(imphoton PRIVATE IMPHOTON_HAVE_VTK=1)

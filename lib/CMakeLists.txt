@@ -51,9 +51,22 @@ target_link_libraries(imphoton_analysis PRIVATE ${OpenCV_LIBS} imphoton_warnings
 target_include_directories(imphoton_analysis PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(imphoton_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The parametric head-up display: optics design, geometry, LCD picture, regions (OpenCV).
+add_library(imphoton_hud STATIC
+  imphoton/hud/hud_optics.cpp
+  imphoton/hud/hud_build.cpp
+  imphoton/hud/symbols.cpp
+  imphoton/hud/hud_regions.cpp)
+add_library(imphoton::hud ALIAS imphoton_hud)
+target_include_directories(imphoton_hud PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_hud PUBLIC imphoton_core PRIVATE ${OpenCV_LIBS} imphoton_warnings)
+target_include_directories(imphoton_hud PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # ... and its I/O: scene JSON, EXR, PNG, convergence log. Third-party formats stay here.
 add_library(imphoton_io STATIC
   imphoton/io/scene_json.cpp
+  imphoton/io/hud_json.cpp
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp
@@ -63,6 +76,6 @@ add_library(imphoton_io STATIC
   imphoton/io/validation.cpp)
 add_library(imphoton::io ALIAS imphoton_io)
 target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky imphoton_analysis
+target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky imphoton_analysis imphoton_hud
   PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR ${OpenCV_LIBS} imphoton_warnings)
 set_target_properties(imphoton_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

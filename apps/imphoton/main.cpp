@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     const auto runFalseColor = imphoton::cli::addFalseColorCommand(app);
     const auto runReport = imphoton::cli::addReportCommand(app);
     const auto runValidate = imphoton::cli::addValidateCommand(app);
+    const auto runHud = imphoton::cli::addHudCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("falsecolor")) return runFalseColor();
         if (app.got_subcommand("report")) return runReport();
         if (app.got_subcommand("validate")) return runValidate();
+        if (app.got_subcommand("hud")) return runHud();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "imphoton/core/error.h"
+#include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
@@ -89,6 +90,13 @@ int run(const RenderOptions& o) {
 
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
+    if (sf.hud) {
+        try {
+            hud::verifyHud(*scene, *sf.hud);
+        } catch (const InputError& e) {
+            throw InputError(o.scene + ": " + e.what());
+        }
+    }
     for (const auto& w : sf.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
     if (!sf.environmentSummary.empty() && !o.quiet)
         std::fprintf(stderr, "imphoton: environment: %s\n", sf.environmentSummary.c_str());

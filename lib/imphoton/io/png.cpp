@@ -68,4 +68,17 @@ void writePreviewPng(const std::string& path, const Film& film) {
     if (!cv::imwrite(path, out)) throw std::runtime_error(path + ": cannot write the PNG preview");
 }
 
+void writeImagePng(const std::string& path, const ImageRgb& img) {
+    cv::Mat out(img.height, img.width, CV_8UC3);
+    auto enc = [](float v) {
+        return static_cast<uint8_t>(std::lround(255.f * linearToSrgb(clamp(v, 0.f, 1.f))));
+    };
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const Rgb c = img.at(x, y);
+            out.at<cv::Vec3b>(y, x) = cv::Vec3b(enc(c.b), enc(c.g), enc(c.r));
+        }
+    if (!cv::imwrite(path, out)) throw std::runtime_error(path + ": cannot write the PNG");
+}
+
 }  // namespace imphoton::io

@@ -23,5 +23,7 @@ Mask readMask(const std::string& path);
 /// L/(1+L) on luminance with hue kept, sRGB encoding. Only for looking at; the numbers are
 /// in the EXR.
 void writePreviewPng(const std::string& path, const Film& film);
+/// A linear [0, 1] image as an 8-bit sRGB PNG (e.g. an LCD picture). Throws on I/O errors.
+void writeImagePng(const std::string& path, const ImageRgb& img);
 
 }  // namespace imphoton::io

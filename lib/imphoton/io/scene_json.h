@@ -2,9 +2,11 @@
 // The scene file (DESIGN.md "Scene file"): strict JSON. Every key is checked; unknown keys,
 // wrong types and invalid values are InputErrors of the form "FILE: key.path: what is wrong".
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "imphoton/hud/hud_build.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/scene/description.h"
 
@@ -20,6 +22,8 @@ struct SceneFile {
     std::vector<std::string> warnings;
     /// What the "environment" block produced (sun position, sky type, illuminances), or empty.
     std::string environmentSummary;
+    /// The head-up display built from a "hud" block (its optics, materials and picture).
+    std::optional<hud::HudBuild> hud;
 };
 
 /// Reads and validates a scene file. Relative paths inside it (meshes, textures, envmaps)

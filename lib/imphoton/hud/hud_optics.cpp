@@ -1,0 +1,353 @@
+#include "imphoton/hud/hud_optics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <tuple>
+#include <vector>
+
+#include "imphoton/core/error.h"
+
+namespace imphoton::hud {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string fmt(double v) {
+    std::ostringstream s;
+    s.precision(3);
+    s << std::fixed << v;
+    return s.str();
+}
+
+[[noreturn]] void fail(const std::string& key, const std::string& msg) {
+    throw InputError("hud." + key + ": " + msg);
+}
+
+Vec3d reflect(Vec3d d, Vec3d n) {
+    return d - n * (2 * dot(d, n));
+}
+
+// Ray–plane; nullopt when parallel or behind.
+std::optional<double> hitPlane(Vec3d o, Vec3d d, Vec3d p, Vec3d n) {
+    const double dn = dot(d, n);
+    if (std::abs(dn) < 1e-12) return std::nullopt;
+    const double t = dot(p - o, n) / dn;
+    if (!(t > 1e-9)) return std::nullopt;
+    return t;
+}
+
+// The concave surface: the intersection of the ray with the sphere (K, R) nearest to the
+// mirror's vertex side (the cap around `vertex`).
+std::optional<double> hitCap(Vec3d o, Vec3d d, Vec3d K, double R, Vec3d vertex) {
+    const Vec3d f = o - K;
+    const double b = dot(f, d), c = dot(f, f) - R * R;
+    const double disc = b * b - c;
+    if (disc < 0) return std::nullopt;
+    const double s = std::sqrt(disc);
+    std::optional<double> best;
+    double bestDist = 0;
+    for (double t : {-b - s, -b + s}) {
+        if (!(t > 1e-9)) continue;
+        const double dist = length(o + d * t - vertex);
+        if (!best || dist < bestDist) best = t, bestDist = dist;
+    }
+    return best;
+}
+
+// Local coordinates of a point in a rectangle's frame.
+void localUv(const Rect& r, Vec3d p, double* u, double* v) {
+    *u = dot(p - r.centre, r.axisU);
+    *v = dot(p - r.centre, r.axisV);
+}
+
+// Sizes a rectangle (centre and axes fixed) to hold the points, with a margin.
+void fitRect(Rect* r, const std::vector<Vec3d>& pts, double relMargin, double absMargin) {
+    double hu = 0, hv = 0;
+    for (const Vec3d& p : pts) {
+        double u, v;
+        localUv(*r, p, &u, &v);
+        hu = std::max(hu, std::abs(u));
+        hv = std::max(hv, std::abs(v));
+    }
+    r->halfU = hu * (1 + relMargin) + absMargin;
+    r->halfV = hv * (1 + relMargin) + absMargin;
+}
+
+}  // namespace
+
+double fresnelUnpolarised(double cosI, double n) {
+    cosI = std::clamp(std::abs(cosI), 0.0, 1.0);
+    const double sinT2 = (1 - cosI * cosI) / (n * n);
+    if (sinT2 >= 1) return 1;
+    const double cosT = std::sqrt(1 - sinT2);
+    const double rs = (cosI - n * cosT) / (cosI + n * cosT);
+    const double rp = (n * cosI - cosT) / (n * cosI + cosT);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+double chainFactor(const HudParams& p, double cosI) {
+    double w;
+    if (p.windshieldModel == "coated") {
+        w = p.combinerReflectance;
+    } else {
+        const double R = fresnelUnpolarised(cosI, p.windshieldIor);
+        w = R + (1 - R) * (1 - R) * R;
+    }
+    return p.concaveReflectance * p.foldReflectance * w;
+}
+
+Vec3d viewDirection(const HudOptics& o, double rightDeg, double upDeg) {
+    // Tangent-plane offsets around the look-down ray: a pinhole view of the virtual image.
+    const Vec3d right{1, 0, 0};
+    const Vec3d up = normalize(cross(right, o.viewDir));
+    return normalize(o.viewDir + right * std::tan(rightDeg * kDeg) + up * std::tan(upDeg * kDeg));
+}
+
+std::optional<ChainTrace> traceChain(const HudOptics& o, Vec3d origin, Vec3d dir) {
+    ChainTrace c;
+    auto tw = hitPlane(origin, dir, o.windshieldPoint, o.windshieldNormal);
+    if (!tw) return std::nullopt;
+    c.onWindshield = origin + dir * *tw;
+    c.cosWindshield = std::abs(dot(dir, o.windshieldNormal));
+    const Vec3d d1 = reflect(dir, o.windshieldNormal);
+    auto tc =
+        hitCap(c.onWindshield, d1, o.centreOfCurvature, o.radiusOfCurvature, o.concave.centre);
+    if (!tc) return std::nullopt;
+    c.onConcave = c.onWindshield + d1 * *tc;
+    const Vec3d nc = normalize(o.centreOfCurvature - c.onConcave);
+    const Vec3d d2 = reflect(d1, nc);
+    auto tf = hitPlane(c.onConcave, d2, o.fold.centre, o.fold.normal());
+    if (!tf) return std::nullopt;
+    c.onFold = c.onConcave + d2 * *tf;
+    const Vec3d d3 = reflect(d2, o.fold.normal());
+    auto tp = hitPlane(c.onFold, d3, o.pgu.centre, o.pgu.normal());
+    if (!tp) return std::nullopt;
+    c.onPgu = c.onFold + d3 * *tp;
+    return c;
+}
+
+HudOptics designOptics(const HudParams& p) {
+    HudOptics o;
+    // --- parameter ranges -------------------------------------------------------------
+    if (!(p.virtualImageDistance > 0)) fail("virtual_image.distance", "must be > 0");
+    if (!(p.imageFovHDeg > 0 && p.imageFovHDeg < 40 && p.imageFovVDeg > 0 && p.imageFovVDeg < 20))
+        fail("virtual_image.fov_deg", "must be [horizontal, vertical] in (0, 40) x (0, 20)");
+    if (!(p.lookDownDeg > -10 && p.lookDownDeg < 20))
+        fail("virtual_image.look_down_deg", "must be in (-10, 20)");
+    if (!(p.rakeDeg > 10 && p.rakeDeg < 80)) fail("windshield.rake_deg", "must be in (10, 80)");
+    if (!(p.windshieldDistance > 0.2)) fail("windshield.distance", "must be > 0.2 m");
+    if (!(p.windshieldThickness > 0 && p.windshieldThickness < 0.05))
+        fail("windshield.thickness", "must be in (0, 0.05) m");
+    if (!(p.windshieldIor > 1 && p.windshieldIor < 3)) fail("windshield.ior", "must be in (1, 3)");
+    if (p.windshieldModel != "slab" && p.windshieldModel != "coated")
+        fail("windshield.model", "must be 'slab' or 'coated', got '" + p.windshieldModel + "'");
+    if (p.combinerReflectance < 0 || p.combinerTransmittance < 0 ||
+        p.combinerReflectance + p.combinerTransmittance > 1)
+        fail("windshield.reflectance", "reflectance and transmittance must be >= 0 with sum <= 1");
+    for (auto [key, v] : {std::pair{"optics.concave_distance", p.concaveDistance},
+                          std::pair{"optics.fold_distance", p.foldDistance},
+                          std::pair{"optics.pgu_distance", p.pguDistance}})
+        if (!(v > 0.01)) fail(key, "must be > 0.01 m");
+    for (auto [key, v] : {std::pair{"optics.concave_reflectance", p.concaveReflectance},
+                          std::pair{"optics.fold_reflectance", p.foldReflectance},
+                          std::pair{"pgu.reflectance", p.pguReflectance},
+                          std::pair{"car.dashboard_reflectance", p.dashboardReflectance},
+                          std::pair{"car.headliner_reflectance", p.headlinerReflectance},
+                          std::pair{"car.body_reflectance", p.bodyReflectance}})
+        if (!(v >= 0 && v <= 1)) fail(key, "must be in [0, 1]");
+    if (!(p.ledLuminance >= 0)) fail("pgu.led_luminance", "must not be negative");
+    if (!(p.contrastRatio >= 1)) fail("pgu.contrast_ratio", "must be >= 1");
+    if (!(p.viewFovDeg > 0 && p.viewFovDeg < 170)) fail("view.fov_deg", "must be in (0, 170)");
+    if (p.viewWidth < 8 || p.viewHeight < 8) fail("view.width", "the view must be >= 8 x 8 px");
+    if (!(p.eyeboxWidth > 0 && p.eyeboxHeight > 0)) fail("eye.eyebox", "must be > 0");
+    if (std::abs(p.eyeOffsetX) > p.eyeboxWidth / 2 + 1e-12 ||
+        std::abs(p.eyeOffsetZ) > p.eyeboxHeight / 2 + 1e-12)
+        fail("eye.offset", "(" + fmt(p.eyeOffsetX) + ", " + fmt(p.eyeOffsetZ) +
+                               ") m lies outside the eyebox of " + fmt(p.eyeboxWidth) + " x " +
+                               fmt(p.eyeboxHeight) + " m");
+
+    // --- the car and the eye in it ----------------------------------------------------
+    o.eyeCentre = p.eyePosition;
+    o.eye = p.eyePosition + Vec3d{p.eyeOffsetX, 0, p.eyeOffsetZ};
+    o.carCentreX = p.eyePosition.x + p.driverOffset;
+    if (!(p.dashboardHeight > 0.4)) fail("car.dashboard_height", "must be > 0.4 m");
+    if (!(p.roofHeight > p.dashboardHeight + 0.2))
+        fail("car.roof_height", "must be at least 0.2 m above the dashboard");
+    if (!(p.cabinWidth > 0.8)) fail("car.cabin_width", "must be > 0.8 m");
+    if (!(p.hoodLength >= 0)) fail("car.hood_length", "must not be negative");
+    if (std::abs(p.driverOffset) > p.cabinWidth / 2 - 0.2)
+        fail("car.driver_offset", "puts the driver less than 0.2 m from the car's side");
+    const Vec3d eye = o.eyeCentre;
+    if (eye.z > p.roofHeight - 0.05 || eye.z < p.dashboardHeight + 0.05)
+        fail("eye.position", "the eye (z = " + fmt(eye.z) +
+                                 " m) must be inside the car: between the dashboard top (" +
+                                 fmt(p.dashboardHeight) + " m) and the roof (" + fmt(p.roofHeight) +
+                                 " m), 5 cm clear of both");
+
+    // --- windshield --------------------------------------------------------------------
+    const double delta = p.lookDownDeg * kDeg, beta = p.rakeDeg * kDeg;
+    o.viewDir = {0, std::cos(delta), -std::sin(delta)};
+    o.windshieldNormal = {0, std::sin(beta), std::cos(beta)};
+    const double cosI = dot(o.viewDir, o.windshieldNormal);
+    if (!(cosI > 0.17))
+        fail("windshield.rake_deg", "the look-down ray meets the windshield at more than 80°");
+    o.incidenceDeg = std::acos(cosI) / kDeg;
+    o.windshieldPoint = eye + o.viewDir * p.windshieldDistance;
+    const Vec3d r1 = reflect(o.viewDir, o.windshieldNormal);
+    if (!(r1.z < -0.1))
+        fail("windshield.rake_deg", "the windshield reflects the view up, not into the dashboard");
+    // The inner surface in the YZ plane: z - W.z = -(y - W.y) tan(beta) (it rises rearwards).
+    const double tanB = std::tan(beta);
+    o.windshieldBottomY = o.windshieldPoint.y + (o.windshieldPoint.z - p.dashboardHeight) / tanB;
+    o.windshieldTopY = o.windshieldPoint.y - (p.roofHeight - o.windshieldPoint.z) / tanB;
+    if (o.windshieldPoint.z <= p.dashboardHeight)
+        fail("windshield.distance", "the look-down ray reaches the windshield below the dashboard");
+    if (o.windshieldTopY < eye.y + 0.1)
+        fail("car.roof_height", "the windshield meets the roof behind the driver's eye");
+    o.hoodFrontY = o.windshieldBottomY + p.hoodLength;
+    o.dashboardRearY = eye.y + 0.45;
+    if (o.dashboardRearY > o.windshieldBottomY - 0.15)
+        fail("windshield.distance", "leaves less than 15 cm of dashboard in front of the driver");
+
+    // --- mirrors and LCD along the unfolded axis ------------------------------------------
+    const double e2 = p.foldBeamElevationDeg * kDeg, e3 = p.pguBeamElevationDeg * kDeg;
+    const Vec3d d2{0, -std::cos(e2), std::sin(e2)};  // concave -> fold: rearwards
+    const Vec3d d3{0, std::cos(e3), std::sin(e3)};   // fold -> LCD: forwards
+    o.concave.centre = o.windshieldPoint + r1 * p.concaveDistance;
+    const Vec3d n2 = normalize(d2 - r1);
+    if (length(d2 - r1) < 1e-6)
+        fail("optics.fold_beam_elevation_deg", "sends the beam straight back to the windshield");
+    o.fold.centre = o.concave.centre + d2 * p.foldDistance;
+    if (length(d3 - d2) < 1e-6)
+        fail("optics.pgu_beam_elevation_deg", "makes the fold mirror a pass-through");
+    const Vec3d n1 = normalize(d3 - d2);
+    o.pgu.centre = o.fold.centre + d3 * p.pguDistance;
+
+    o.objectDistance = p.foldDistance + p.pguDistance;
+    o.imageDistance = p.virtualImageDistance - p.windshieldDistance - p.concaveDistance;
+    if (!(o.imageDistance > o.objectDistance * 1.05))
+        fail("virtual_image.distance",
+             fmt(p.virtualImageDistance) +
+                 " m is too short for this layout: it must exceed "
+                 "the unfolded path eye - windshield - concave mirror "
+                 "- fold mirror - LCD (" +
+                 fmt(p.windshieldDistance + p.concaveDistance + o.objectDistance * 1.05) +
+                 " m) for a magnified virtual image");
+    o.focalLength = o.objectDistance * o.imageDistance / (o.imageDistance - o.objectDistance);
+    o.radiusOfCurvature = 2 * o.focalLength;
+    o.magnification = o.imageDistance / o.objectDistance;
+    o.centreOfCurvature = o.concave.centre + n2 * o.radiusOfCurvature;
+    if (p.virtualImageDistance * std::cos(delta) <= o.hoodFrontY - eye.y)
+        fail("virtual_image.distance", fmt(p.virtualImageDistance) +
+                                           " m puts the virtual image inside the car: the hood "
+                                           "ends " +
+                                           fmt(o.hoodFrontY - eye.y) + " m ahead of the eye");
+
+    const Vec3d xAxis{1, 0, 0};
+    o.concave.axisU = xAxis;
+    o.concave.axisV = normalize(cross(n2, xAxis));
+    o.fold.axisU = xAxis;
+    o.fold.axisV = normalize(cross(n1, xAxis));
+    // LCD: a provisional frame facing the fold mirror, replaced by the traced image axes.
+    o.pgu.axisU = xAxis;
+    o.pgu.axisV = normalize(cross(d3 * -1.0, xAxis));
+
+    // --- LCD: the field of view traced from the eyebox centre --------------------------
+    const double hh = p.imageFovHDeg / 2, hv = p.imageFovVDeg / 2;
+    auto onPgu = [&](double a, double b) {
+        auto c = traceChain(o, eye, viewDirection(o, a, b));
+        if (!c) fail("optics", "the field of view cannot be traced to the LCD");
+        return c->onPgu;
+    };
+    const Vec3d pc = onPgu(0, 0), pr = onPgu(hh, 0), pu = onPgu(0, hv);
+    const Vec3d np = d3 * -1.0;
+    auto inPlane = [&](Vec3d v) { return v - np * dot(v, np); };
+    const Vec3d u = normalize(inPlane(pr - pc));
+    const Vec3d v = normalize(inPlane(pu - pc) - u * dot(inPlane(pu - pc), u));
+    o.pgu.centre = pc;
+    o.pgu.axisU = u;
+    o.pgu.axisV = v;
+    o.pguMirrored = dot(cross(u, v), np) < 0;
+    fitRect(&o.pgu, {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv)}, 0, 0);
+
+    // --- apertures from the eyebox over the field of view ------------------------------
+    std::vector<Vec3d> onConcave, onFold, onDash;
+    for (int ex = -1; ex <= 1; ++ex)
+        for (int ez = -1; ez <= 1; ++ez)
+            for (int a = -1; a <= 1; ++a)
+                for (int b = -1; b <= 1; ++b) {
+                    const Vec3d e = eye + Vec3d{ex * p.eyeboxWidth / 2, 0, ez * p.eyeboxHeight / 2};
+                    // Aim each eye position at the same virtual image point.
+                    const Vec3d target =
+                        eye + viewDirection(o, a * hh, b * hv) * p.virtualImageDistance;
+                    auto c = traceChain(o, e, normalize(target - e));
+                    if (!c) fail("optics", "a ray from the eyebox misses the mirrors' surfaces");
+                    onConcave.push_back(c->onConcave);
+                    onFold.push_back(c->onFold);
+                    // Where the windshield-to-mirror leg crosses the dashboard top.
+                    const Vec3d leg = c->onConcave - c->onWindshield;
+                    const double t = (p.dashboardHeight - c->onWindshield.z) / leg.z;
+                    onDash.push_back(c->onWindshield + leg * t);
+                }
+    fitRect(&o.concave, onConcave, 0.1, 0.005);
+    fitRect(&o.fold, onFold, 0.1, 0.005);
+    o.dashOpening.centre = o.concave.centre;  // placeholder, set below
+    {
+        double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+        for (const Vec3d& q : onDash)
+            x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
+            y1 = std::max(y1, q.y);
+        const double m = 0.01;
+        o.dashOpening.centre = {(x0 + x1) / 2, (y0 + y1) / 2, p.dashboardHeight};
+        o.dashOpening.axisU = xAxis;
+        o.dashOpening.axisV = {0, 1, 0};
+        o.dashOpening.halfU = (x1 - x0) / 2 + m;
+        o.dashOpening.halfV = (y1 - y0) / 2 + m;
+        if (o.dashOpening.centre.y + o.dashOpening.halfV >= o.windshieldBottomY ||
+            o.dashOpening.centre.y - o.dashOpening.halfV <= o.dashboardRearY)
+            fail("optics",
+                 "the beam does not pass through the dashboard top between the "
+                 "driver and the windshield");
+    }
+
+    // --- everything inside the dashboard ------------------------------------------------
+    double lowest = 1e9;
+    auto corners = [](const Rect& r) {
+        std::vector<Vec3d> c;
+        for (int i = 0; i < 4; ++i)
+            c.push_back(r.centre + r.axisU * ((i & 1) ? r.halfU : -r.halfU) +
+                        r.axisV * ((i & 2) ? r.halfV : -r.halfV));
+        return c;
+    };
+    struct Part {
+        const char* key;
+        const char* name;
+        const Rect* rect;
+    };
+    for (const Part& part : {Part{"optics.concave_distance", "concave mirror", &o.concave},
+                             Part{"optics.fold_distance", "fold mirror", &o.fold},
+                             Part{"optics.pgu_distance", "LCD", &o.pgu}}) {
+        const char* key = part.key;
+        const char* name = part.name;
+        const Rect* rect = part.rect;
+        for (const Vec3d& q : corners(*rect)) {
+            lowest = std::min(lowest, q.z);
+            if (q.z > p.dashboardHeight - 0.005)
+                fail(key, std::string("the ") + name + " reaches above the dashboard top (z = " +
+                              fmt(q.z) + " m > " + fmt(p.dashboardHeight) + " m)");
+            if (q.y > o.windshieldBottomY - 0.005 || q.y < o.dashboardRearY + 0.005)
+                fail(key, std::string("the ") + name + " reaches outside the dashboard (y = " +
+                              fmt(q.y) + " m, the dashboard spans " + fmt(o.dashboardRearY) +
+                              " .. " + fmt(o.windshieldBottomY) + " m)");
+        }
+    }
+    o.dashboardFloorZ = lowest - 0.03;
+    if (o.dashboardFloorZ < 0.3)
+        fail("optics", "the optics reach below 0.33 m: deeper than a dashboard");
+    return o;
+}
+
+}  // namespace imphoton::hud

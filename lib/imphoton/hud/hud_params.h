@@ -1,0 +1,71 @@
+#pragma once
+// Parameters of the parametric head-up-display model (the scene file's "hud" block; keys in
+// brackets). Vehicle frame: X right, Y forward, Z up, metres, origin on the road below the
+// eyebox centre — the frame of an "environment" block with "vehicle_heading_deg".
+// Defaults are a conventional windshield HUD (REFERENCE.md §5.2): virtual image 2.5 m ahead,
+// 6° x 2.5°, 4.5° look-down, windshield raked 30° (about 64° incidence), LCD 1000:1.
+#include <string>
+
+#include "imphoton/core/vec.h"
+
+namespace imphoton::hud {
+
+struct HudParams {
+    // The driver: eyebox centre ["eye.position"], the eye's offset in the eyebox
+    // (lateral, vertical) ["eye.offset"], and the eyebox size ["eye.eyebox"].
+    Vec3d eyePosition{0, 0, 1.2};
+    double eyeOffsetX = 0, eyeOffsetZ = 0;
+    double eyeboxWidth = 0.13, eyeboxHeight = 0.05;
+
+    // The view from the eye ["view.fov_deg" vertical, "view.width", "view.height"].
+    double viewFovDeg = 10;
+    int viewWidth = 240, viewHeight = 120;
+
+    // The virtual image ["virtual_image.distance" from the eye, "look_down_deg",
+    // "fov_deg": [horizontal, vertical]].
+    double virtualImageDistance = 2.5;
+    double lookDownDeg = 4.5;
+    double imageFovHDeg = 6, imageFovVDeg = 2.5;
+
+    // The windshield ["windshield.model": "slab" (thick glass, two surfaces: the ghost image
+    // where it physically is) or "coated" (one thin partial reflector, no ghost), "rake_deg"
+    // from horizontal, "distance" from the eye along the look-down ray, "thickness", "ior",
+    // "reflectance"/"transmittance" of the coated model].
+    std::string windshieldModel = "slab";
+    double rakeDeg = 30;
+    double windshieldDistance = 0.85;
+    double windshieldThickness = 0.00496;
+    double windshieldIor = 1.52;
+    double combinerReflectance = 0.2, combinerTransmittance = 0.72;
+
+    // Projection optics, unfolded from the windshield back to the LCD ["optics.*"]:
+    // windshield -> concave mirror ("concave_distance"), concave -> fold mirror
+    // ("fold_distance", beam elevation "fold_beam_elevation_deg", heading backwards),
+    // fold mirror -> LCD ("pgu_distance", elevation "pgu_beam_elevation_deg", heading
+    // forwards); mirror reflectances ("concave_reflectance", "fold_reflectance").
+    double concaveDistance = 0.32, foldDistance = 0.16, pguDistance = 0.10;
+    double foldBeamElevationDeg = -15, pguBeamElevationDeg = -60;
+    double concaveReflectance = 0.9, foldReflectance = 0.9;
+
+    // The picture generation unit (LCD) ["pgu.*"]: full-white luminance of the backlit
+    // panel "led_luminance" (cd/m²), "contrast_ratio" (black level = 1 / ratio), the symbol
+    // picture ("symbols": built-in "speed-arrow", or "image": a file), the panel's diffuse
+    // "reflectance" (what sunlight focused on it sends back).
+    double ledLuminance = 10000;
+    double contrastRatio = 1000;
+    std::string symbols = "speed-arrow";
+    std::string imagePath;  ///< resolved path, empty = built-in symbols
+    double pguReflectance = 0.04;
+
+    // The car around the driver ["car.*"]: dashboard top height, cabin width, roof height,
+    // hood length, the driver's lateral offset from the car's centre line (left-hand drive:
+    // the car's centre is to the right), reflectances of dashboard and headliner.
+    double dashboardHeight = 0.98;
+    double cabinWidth = 1.45;
+    double roofHeight = 1.45;
+    double hoodLength = 1.1;
+    double driverOffset = 0.37;
+    double dashboardReflectance = 0.06, headlinerReflectance = 0.35, bodyReflectance = 0.3;
+};
+
+}  // namespace imphoton::hud

@@ -1,0 +1,96 @@
+#include "imphoton/io/hud_json.h"
+
+namespace imphoton::io::detail {
+
+namespace {
+
+// [a, b] with both finite.
+std::pair<double, double> pair2(Node& n, const std::string& key, std::pair<double, double> def) {
+    if (!n.has(key)) return def;
+    const json& v = n.get(key);
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+        n.failAt(n.keyPath(key), "must be an array of 2 numbers");
+    const double a = v[0].get<double>(), b = v[1].get<double>();
+    if (!std::isfinite(a) || !std::isfinite(b)) n.failAt(n.keyPath(key), "must be finite");
+    return {a, b};
+}
+
+}  // namespace
+
+hud::HudParams parseHudBlock(Node n,
+                             const std::function<std::string(const std::string&)>& resolve) {
+    hud::HudParams p;
+    if (n.has("eye")) {
+        Node e = n.child("eye");
+        p.eyePosition = e.vec3("position", p.eyePosition);
+        std::tie(p.eyeOffsetX, p.eyeOffsetZ) = pair2(e, "offset", {p.eyeOffsetX, p.eyeOffsetZ});
+        std::tie(p.eyeboxWidth, p.eyeboxHeight) =
+            pair2(e, "eyebox", {p.eyeboxWidth, p.eyeboxHeight});
+        e.finish();
+    }
+    if (n.has("view")) {
+        Node v = n.child("view");
+        p.viewFovDeg = v.number("fov_deg", p.viewFovDeg);
+        p.viewWidth = v.integer("width", p.viewWidth);
+        p.viewHeight = v.integer("height", p.viewHeight);
+        v.finish();
+    }
+    if (n.has("virtual_image")) {
+        Node v = n.child("virtual_image");
+        p.virtualImageDistance = v.number("distance", p.virtualImageDistance);
+        p.lookDownDeg = v.number("look_down_deg", p.lookDownDeg);
+        std::tie(p.imageFovHDeg, p.imageFovVDeg) =
+            pair2(v, "fov_deg", {p.imageFovHDeg, p.imageFovVDeg});
+        v.finish();
+    }
+    if (n.has("windshield")) {
+        Node w = n.child("windshield");
+        p.windshieldModel = w.string("model", p.windshieldModel);
+        p.rakeDeg = w.number("rake_deg", p.rakeDeg);
+        p.windshieldDistance = w.number("distance", p.windshieldDistance);
+        p.windshieldThickness = w.number("thickness", p.windshieldThickness);
+        p.windshieldIor = w.number("ior", p.windshieldIor);
+        p.combinerReflectance = w.number("reflectance", p.combinerReflectance);
+        p.combinerTransmittance = w.number("transmittance", p.combinerTransmittance);
+        w.finish();
+    }
+    if (n.has("optics")) {
+        Node o = n.child("optics");
+        p.concaveDistance = o.number("concave_distance", p.concaveDistance);
+        p.foldDistance = o.number("fold_distance", p.foldDistance);
+        p.pguDistance = o.number("pgu_distance", p.pguDistance);
+        p.foldBeamElevationDeg = o.number("fold_beam_elevation_deg", p.foldBeamElevationDeg);
+        p.pguBeamElevationDeg = o.number("pgu_beam_elevation_deg", p.pguBeamElevationDeg);
+        p.concaveReflectance = o.number("concave_reflectance", p.concaveReflectance);
+        p.foldReflectance = o.number("fold_reflectance", p.foldReflectance);
+        o.finish();
+    }
+    if (n.has("pgu")) {
+        Node g = n.child("pgu");
+        p.ledLuminance = g.number("led_luminance", p.ledLuminance);
+        p.contrastRatio = g.number("contrast_ratio", p.contrastRatio);
+        p.symbols = g.string("symbols", p.symbols);
+        if (g.has("image")) {
+            if (g.has("symbols")) g.fail("give 'symbols' or 'image', not both");
+            p.imagePath = resolve(g.string("image"));
+        }
+        p.pguReflectance = g.number("reflectance", p.pguReflectance);
+        g.finish();
+    }
+    if (n.has("car")) {
+        Node c = n.child("car");
+        p.dashboardHeight = c.number("dashboard_height", p.dashboardHeight);
+        p.cabinWidth = c.number("cabin_width", p.cabinWidth);
+        p.roofHeight = c.number("roof_height", p.roofHeight);
+        p.hoodLength = c.number("hood_length", p.hoodLength);
+        p.driverOffset = c.number("driver_offset", p.driverOffset);
+        p.dashboardReflectance = c.number("dashboard_reflectance", p.dashboardReflectance);
+        p.headlinerReflectance = c.number("headliner_reflectance", p.headlinerReflectance);
+        p.bodyReflectance = c.number("body_reflectance", p.bodyReflectance);
+        c.finish();
+    }
+    n.finish();
+    return p;
+}
+
+}  // namespace imphoton::io::detail

@@ -10,6 +10,8 @@ add_executable(imphoton
   imphoton/validate_command.cpp
   imphoton/hud_command.cpp
   imphoton/progress.cpp
+  imphoton/interrupt.cpp
+  imphoton/study_command.cpp
   imphoton/cli_support.cpp)
 target_link_libraries(imphoton PRIVATE imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 nlohmann_json::nlohmann_json imphoton_warnings)
 if (IMPHOTON_VTK)

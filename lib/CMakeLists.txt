@@ -56,10 +56,11 @@ add_library(imphoton_hud STATIC
   imphoton/hud/hud_optics.cpp
   imphoton/hud/hud_build.cpp
   imphoton/hud/symbols.cpp
-  imphoton/hud/hud_regions.cpp)
+  imphoton/hud/hud_regions.cpp
+  imphoton/hud/hud_metrics.cpp)
 add_library(imphoton::hud ALIAS imphoton_hud)
 target_include_directories(imphoton_hud PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_hud PUBLIC imphoton_core PRIVATE ${OpenCV_LIBS} imphoton_warnings)
+target_link_libraries(imphoton_hud PUBLIC imphoton_core imphoton_analysis PRIVATE ${OpenCV_LIBS} imphoton_warnings)
 target_include_directories(imphoton_hud PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -67,6 +68,8 @@ set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(imphoton_io STATIC
   imphoton/io/scene_json.cpp
   imphoton/io/hud_json.cpp
+  imphoton/io/study.cpp
+  imphoton/io/study_report.cpp
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp

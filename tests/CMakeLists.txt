@@ -77,6 +77,12 @@ target_include_directories(imphoton_method_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(imphoton_method_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS method)
 
+# The parametric HUD: optics, bad parameters, rendered symbol and spot.
+add_executable(imphoton_hud_tests hud/hud_test.cpp)
+target_link_libraries(imphoton_hud_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_hud_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(imphoton_hud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hud)
+
 add_test(NAME cli.interrupt_writes_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh $<TARGET_FILE:imphoton>
           ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json ${CMAKE_CURRENT_BINARY_DIR}/cli/interrupted)

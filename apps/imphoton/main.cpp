@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     const auto runReport = imphoton::cli::addReportCommand(app);
     const auto runValidate = imphoton::cli::addValidateCommand(app);
     const auto runHud = imphoton::cli::addHudCommand(app);
+    const auto runStudy = imphoton::cli::addStudyCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("report")) return runReport();
         if (app.got_subcommand("validate")) return runValidate();
         if (app.got_subcommand("hud")) return runHud();
+        if (app.got_subcommand("study")) return runStudy();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

@@ -1,8 +1,5 @@
 // imphoton render SCENE.json: render a scene to an EXR (R, G, B, Y in cd/m², Y.stderr),
 // a PNG preview beside it and a JSON convergence log.
-#include <unistd.h>
-
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +10,7 @@
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
+#include "interrupt.h"
 #include "progress.h"
 
 namespace imphoton::cli {
@@ -33,29 +31,6 @@ struct RenderOptions {
     bool quiet = false;
     double checkpointS = 60;
 };
-
-InterruptFlags* g_interrupt = nullptr;
-volatile std::sig_atomic_t g_sigints = 0;
-
-// First Ctrl-C: finish the running phase, then write. Second: drop the running phase and
-// write what is complete. Third: the default action (terminate).
-extern "C" void onSigint(int) {
-    g_sigints = g_sigints + 1;
-    if (!g_interrupt) return;
-    if (g_sigints == 1) {
-        g_interrupt->stop = true;
-        const char msg[] =
-            "\nimphoton: interrupt: finishing this phase, then writing (Ctrl-C again to stop "
-            "now)\n";
-        [[maybe_unused]] auto n = write(2, msg, sizeof msg - 1);
-    } else if (g_sigints == 2) {
-        g_interrupt->stop = true;
-        g_interrupt->abort = true;
-    } else {
-        std::signal(SIGINT, SIG_DFL);
-        std::raise(SIGINT);
-    }
-}
 
 std::string replaceExtension(const std::string& path, const std::string& ext) {
     std::filesystem::path p(path);
@@ -143,9 +118,7 @@ int run(const RenderOptions& o) {
         io::writeConvergenceLog(log, r, s, lc);
     };
     InterruptFlags flags;
-    g_interrupt = &flags;
-    std::signal(SIGINT, onSigint);
-    std::signal(SIGTERM, onSigint);
+    auto guard = std::make_unique<InterruptGuard>(&flags);
     Progress progress(!o.quiet);
     double lastCheckpoint = 0;
     RenderResult r =
@@ -157,9 +130,7 @@ int run(const RenderOptions& o) {
             }
         });
     progress.finish();
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-    g_interrupt = nullptr;
+    guard.reset();
 
     if (r.phases.empty()) {
         std::fprintf(stderr,

@@ -259,7 +259,10 @@ HudOptics designOptics(const HudParams& p) {
     const double hh = p.imageFovHDeg / 2, hv = p.imageFovVDeg / 2;
     auto onPgu = [&](double a, double b) {
         auto c = traceChain(o, eye, viewDirection(o, a, b));
-        if (!c) fail("optics", "the field of view cannot be traced to the LCD");
+        if (!c)
+            fail("optics",
+                 "the field of view cannot be traced from the eye through the concave and fold "
+                 "mirrors to the LCD: the parts do not face each other");
         return c->onPgu;
     };
     const Vec3d pc = onPgu(0, 0), pr = onPgu(hh, 0), pu = onPgu(0, hv);
@@ -284,7 +287,11 @@ HudOptics designOptics(const HudParams& p) {
                     const Vec3d target =
                         eye + viewDirection(o, a * hh, b * hv) * p.virtualImageDistance;
                     auto c = traceChain(o, e, normalize(target - e));
-                    if (!c) fail("optics", "a ray from the eyebox misses the mirrors' surfaces");
+                    if (!c)
+                        fail("optics",
+                             "rays from the eyebox cannot be traced through the concave and fold "
+                             "mirrors: "
+                             "the parts do not face each other");
                     onConcave.push_back(c->onConcave);
                     onFold.push_back(c->onFold);
                     // Where the windshield-to-mirror leg crosses the dashboard top.

@@ -1,6 +1,7 @@
 #pragma once
 // From files to the analysis library's plain inputs: an EXR with its header and PNG masks.
 #include <string>
+#include <vector>
 
 #include "imphoton/analysis/contrast.h"
 #include "imphoton/io/exr.h"
@@ -17,6 +18,9 @@ double centralPixelAngle(const ExrLuminance& e, const std::string& image, std::s
 /// Image and masks as a ContrastInput (masks must have the image's size).
 analysis::ContrastInput contrastInput(const ExrLuminance& e, const Mask& target,
                                       const Mask& background, double pixelAngle);
+
+/// Base64 of bytes (for images inlined in HTML reports).
+std::string base64(const std::vector<unsigned char>& in);
 
 /// Escapes &, <, > and " for HTML and SVG text.
 std::string escapeMarkup(const std::string& s);

@@ -1,0 +1,175 @@
+#include "imphoton/io/study_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "imphoton/analysis/false_color.h"
+#include "imphoton/io/analysis_input.h"
+
+namespace imphoton::io {
+
+namespace {
+
+using json = nlohmann::json;
+
+json opt(const std::optional<double>& v) {
+    return v && std::isfinite(*v) ? json(*v) : json(nullptr);
+}
+
+std::string num(double v, int p = 3) {
+    if (!std::isfinite(v)) return "–";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", p, v);
+    return b;
+}
+std::string num(const std::optional<double>& v, int p = 3) {
+    return v ? num(*v, p) : "–";
+}
+
+std::string ledRange(const hud::HudMetrics& m) {
+    const std::string lo = m.ledMinForSymbol ? num(*m.ledMinForSymbol) : "never";
+    const std::string hi = m.ledMaxForSpot ? num(*m.ledMaxForSpot) : "any";
+    if (!m.ledMinForSymbol) return "none (the symbol fails at any LED luminance)";
+    if (m.ledMaxForSpot && *m.ledMaxForSpot <= *m.ledMinForSymbol)
+        return "none: the symbol needs ≥ " + lo + " cd/m², the spot shows from " + hi + " cd/m²";
+    return lo + " … " + (m.ledMaxForSpot ? hi : "∞") + " cd/m²";
+}
+
+}  // namespace
+
+std::string studySummaryJson(const Study& study, const std::vector<StudyResult>& results) {
+    json list = json::array();
+    for (const StudyResult& r : results) {
+        const hud::HudMetrics& m = r.metrics;
+        list.push_back({
+            {"name", r.name},
+            {"image", r.image},
+            {"false_color", r.falseColor},
+            {"fisheye_image", r.fisheyeImage},
+            {"method", r.method},
+            {"environment", r.environment},
+            {"led_luminance_cd_m2", r.ledLuminance},
+            {"black_level", r.blackLevel},
+            {"background_luminance_cd_m2", m.background.mean},
+            {"background_luminance_stderr_cd_m2", m.background.standardError},
+            {"symbol_luminance_cd_m2", m.symbol.mean},
+            {"symbol_luminance_stderr_cd_m2", m.symbol.standardError},
+            {"spot_luminance_cd_m2", m.spot.mean},
+            {"spot_luminance_stderr_cd_m2", m.spot.standardError},
+            {"symbol_luminance_from_optics_cd_m2", m.symbolPerLed * r.ledLuminance},
+            {"spot_luminance_from_optics_cd_m2", m.spotPerLed * r.ledLuminance},
+            {"veiling_luminance_cd_m2", m.veilingCdM2},
+            {"symbol_contrast_ratio", opt(m.symbolContrastRatio)},
+            {"spot_contrast_ratio", opt(m.spotContrastRatio)},
+            {"symbol_visibility_level", m.symbolVl},
+            {"spot_visibility_level", m.spotVl},
+            {"symbol_passes", m.symbolPasses},
+            {"spot_noticed", m.spotNoticed},
+            {"led_min_for_symbol_cd_m2", opt(m.ledMinForSymbol)},
+            {"led_max_for_unnoticed_spot_cd_m2", opt(m.ledMaxForSpot)},
+            {"dgp", r.dgp},
+            {"eye_illuminance_lx", r.evLx},
+            {"render_time_s", r.timeS},
+            {"estimated_error", r.estimatedError},
+            {"pixels",
+             {{"symbol", m.symbol.pixels},
+              {"spot", m.spot.pixels},
+              {"background", m.background.pixels}}},
+        });
+    }
+    json j = {{"study", study.path},
+              {"base_scene", study.basePath},
+              {"observer",
+               {{"age", study.observer.ageYears},
+                {"exposure_s", study.observer.exposureS},
+                {"k", study.observer.k}}},
+              {"criteria",
+               {{"symbol_min_contrast_ratio", study.criteria.symbolMinContrastRatio},
+                {"symbol_min_vl", study.criteria.symbolMinVl},
+                {"spot_max_vl", study.criteria.spotMaxVl}}},
+              {"conditions", list}};
+    return j.dump(2) + "\n";
+}
+
+std::vector<std::string> studyFindings(const Study& study,
+                                       const std::vector<StudyResult>& results) {
+    std::vector<std::string> out;
+    const hud::Criteria& c = study.criteria;
+    for (const StudyResult& r : results) {
+        const hud::HudMetrics& m = r.metrics;
+        std::ostringstream s;
+        s << r.name << ": the spot is " << (m.spotNoticed ? "noticeable" : "not noticeable")
+          << " (VL " << num(m.spotVl) << (m.spotNoticed ? " ≥ " : " < ") << num(c.spotMaxVl) << ", "
+          << num(m.spot.mean) << " against " << num(m.background.mean) << " cd/m²); the symbol "
+          << (m.symbolPasses ? "passes" : "fails") << " (CR " << num(m.symbolContrastRatio)
+          << ", VL " << num(m.symbolVl) << "; needs CR ≥ " << num(c.symbolMinContrastRatio)
+          << " and VL ≥ " << num(c.symbolMinVl)
+          << "). LED luminance satisfying both: " << ledRange(m) << ".";
+        out.push_back(s.str());
+    }
+    return out;
+}
+
+std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& results) {
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>HUD study: "
+      << escapeMarkup(study.path)
+      << "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1300px}"
+         "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px "
+         "6px;text-align:right}th{background:#eee}td:first-child{text-align:left}"
+         ".grid{display:flex;flex-wrap:wrap;gap:12px}.cond{width:400px}"
+         ".cond img{width:100%;image-rendering:pixelated}.bad{color:#b00}.good{color:#060}"
+         "</style></head><body>\n";
+    h << "<h1>HUD study</h1>\n<p>Study <code>" << escapeMarkup(study.path)
+      << "</code> on the base scene <code>" << escapeMarkup(study.basePath)
+      << "</code>. The driver's view through the windshield, false colour in cd/m² (log "
+         "scale). Symbol = the LCD's lit pixels seen through the optics; spot = its black "
+         "pixels, lit by the backlight through the panel's finite contrast; background = the "
+         "world around the spot. Observer: age "
+      << num(study.observer.ageYears) << ", exposure " << num(study.observer.exposureS) << " s, k "
+      << num(study.observer.k)
+      << " (Adrian's visibility model). Criteria: the symbol passes with CR ≥ "
+      << num(study.criteria.symbolMinContrastRatio) << " and VL ≥ "
+      << num(study.criteria.symbolMinVl) << "; the spot is noticed with VL ≥ "
+      << num(study.criteria.spotMaxVl) << ".</p>\n<div class=\"grid\">\n";
+    for (const StudyResult& r : results) {
+        analysis::FalseColorOptions fc;
+        h << "<div class=\"cond\"><h3>" << escapeMarkup(r.name) << "</h3>";
+        if (!r.view.Y.empty())
+            h << "<img alt=\"" << escapeMarkup(r.name) << "\" src=\"data:image/png;base64,"
+              << base64(analysis::falseColorPng(r.view, fc)) << "\">";
+        h << "<p>LED " << num(r.ledLuminance) << " cd/m² · symbol " << num(r.metrics.symbol.mean)
+          << " · spot " << num(r.metrics.spot.mean) << " · background "
+          << num(r.metrics.background.mean) << " cd/m²</p></div>\n";
+    }
+    h << "</div>\n<h2>Numbers</h2>\n<table><tr><th>condition</th><th>LED cd/m²</th>"
+         "<th>background cd/m²</th><th>symbol cd/m²</th><th>spot cd/m²</th><th>symbol "
+         "CR</th><th>symbol VL</th><th>spot CR</th><th>spot VL</th><th>DGP</th><th>LED "
+         "range cd/m²</th><th>render s</th><th>est. error</th></tr>\n";
+    for (const StudyResult& r : results) {
+        const hud::HudMetrics& m = r.metrics;
+        auto withSe = [](const hud::RegionLuminance& x) {
+            return num(x.mean) + " ± " + num(x.standardError, 2);
+        };
+        h << "<tr><td>" << escapeMarkup(r.name) << "</td><td>" << num(r.ledLuminance) << "</td><td>"
+          << withSe(m.background) << "</td><td>" << withSe(m.symbol) << "</td><td>"
+          << withSe(m.spot) << "</td><td>" << num(m.symbolContrastRatio) << "</td><td class=\""
+          << (m.symbolPasses ? "good" : "bad") << "\">" << num(m.symbolVl) << "</td><td>"
+          << num(m.spotContrastRatio) << "</td><td class=\"" << (m.spotNoticed ? "bad" : "good")
+          << "\">" << num(m.spotVl) << "</td><td>" << num(r.dgp) << "</td><td>"
+          << escapeMarkup(ledRange(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
+          << num(100 * r.estimatedError, 2) << " %</td></tr>\n";
+    }
+    h << "</table>\n<h2>What the study shows</h2>\n<ul>\n";
+    for (const std::string& f : studyFindings(study, results))
+        h << "<li>" << escapeMarkup(f) << "</li>\n";
+    h << "</ul>\n<p>The LED range follows from linearity: each region's luminance is "
+         "a·L<sub>LED</sub> + b, a from the optics (mirror reflectances × windshield "
+         "reflection, per pixel), b what the render shows beyond it (the world, the veiling "
+         "reflections, sunlight on the LCD).</p>\n</body></html>\n";
+    return h.str();
+}
+
+}  // namespace imphoton::io

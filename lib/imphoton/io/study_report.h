@@ -1,0 +1,29 @@
+#pragma once
+// What a HUD study writes beside its images: summary.json (one entry per condition) and one
+// HTML page with the false-colour views side by side, the table of luminances, contrasts and
+// visibility levels, and what the numbers say.
+#include <string>
+#include <vector>
+
+#include "imphoton/analysis/glare.h"
+#include "imphoton/io/study.h"
+
+namespace imphoton::io {
+
+struct StudyResult {
+    std::string name;
+    std::string image, falseColor, fisheyeImage;  ///< file names in the output folder
+    std::string method, environment;
+    double ledLuminance = 0, blackLevel = 0;
+    double timeS = 0, estimatedError = 0;
+    double dgp = 0, evLx = 0;
+    hud::HudMetrics metrics;
+    analysis::LuminanceImage view;  ///< for the report's picture
+};
+
+std::string studySummaryJson(const Study& study, const std::vector<StudyResult>& results);
+/// One sentence per condition: noticed or not, passes or not, the LED range.
+std::vector<std::string> studyFindings(const Study& study, const std::vector<StudyResult>& results);
+std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& results);
+
+}  // namespace imphoton::io

@@ -1,0 +1,238 @@
+// The parametric HUD: its optics design (mirror equation, the traced chain), impossible
+// parameters (exact messages), and rendered physics — the symbol's luminance is the LED
+// luminance times the optics' factor (mirror reflectances x windshield reflection), the
+// spot is the black level of it, both linear in the LED luminance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "imphoton/core/error.h"
+#include "imphoton/hud/hud_metrics.h"
+#include "imphoton/hud/hud_regions.h"
+#include "imphoton/io/scene_json.h"
+#include "imphoton/render/renderer.h"
+#include "support/stats.h"
+
+using namespace imphoton;
+
+namespace {
+
+// The HUD alone (environment channel off) with a picture and LED luminance.
+std::string hudScene(const std::string& pgu, const std::string& extraHud = "",
+                     const std::string& view = R"({"fov_deg": 10, "width": 120, "height": 60})") {
+    return R"({"hud": {"view": )" + view + R"(, "pgu": )" + pgu + extraHud +
+           R"(}, "render": {"method": "pt", "seed": 3}})";
+}
+
+io::SceneFile load(const std::string& text) {
+    return io::parseScene(text, "hud.json", ".", {});
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        io::SceneFile sf = load(text);
+        auto scene = Scene::build(sf.scene);
+        try {
+            hud::verifyHud(*scene, *sf.hud);
+        } catch (const InputError& e) {
+            return std::string("hud.json: ") + e.what();  // as the commands report it
+        }
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+Film renderHud(const io::SceneFile& sf, int phases) {
+    auto scene = Scene::build(sf.scene);
+    RenderSettings s = sf.render;
+    s.phases = phases;
+    s.samplesPerPhase = 8;
+    return render(*scene, s).film;
+}
+
+}  // namespace
+
+TEST(HudOptics, MirrorEquationAndCentralRay) {
+    hud::HudParams p;
+    const hud::HudOptics o = hud::designOptics(p);
+    // 1/s_o - 1/s_i = 1/f with s_o = fold + LCD distance, s_i = VID - windshield - concave.
+    const double so = p.foldDistance + p.pguDistance;
+    const double si = p.virtualImageDistance - p.windshieldDistance - p.concaveDistance;
+    EXPECT_NEAR(1 / so - 1 / si, 1 / o.focalLength, 1e-12);
+    EXPECT_NEAR(o.radiusOfCurvature, 2 * o.focalLength, 1e-12);
+    EXPECT_NEAR(o.magnification, si / so, 1e-12);
+    // The central ray reaches each part at its centre, and the windshield at 90 - (rake - look
+    // down) degrees.
+    auto c = hud::traceChain(o, o.eyeCentre, o.viewDir);
+    ASSERT_TRUE(c.has_value());
+    EXPECT_LT(length(c->onConcave - o.concave.centre), 1e-9);
+    EXPECT_LT(length(c->onFold - o.fold.centre), 1e-9);
+    EXPECT_LT(length(c->onPgu - o.pgu.centre), 1e-9);
+    EXPECT_NEAR(o.incidenceDeg, 90 - (p.rakeDeg - p.lookDownDeg), 1e-9);
+    // The LCD is sized from the traced field of view: the eye-centre rays to the corners of
+    // the virtual image land on its corners.
+    for (int a : {-1, 1})
+        for (int b : {-1, 1}) {
+            auto k = hud::traceChain(
+                o, o.eyeCentre,
+                hud::viewDirection(o, a * p.imageFovHDeg / 2, b * p.imageFovVDeg / 2));
+            ASSERT_TRUE(k.has_value());
+            const Vec3d d = k->onPgu - o.pgu.centre;
+            EXPECT_LE(std::abs(dot(d, o.pgu.axisU)), o.pgu.halfU * (1 + 1e-9));
+            EXPECT_LE(std::abs(dot(d, o.pgu.axisV)), o.pgu.halfV * (1 + 1e-9));
+        }
+}
+
+TEST(HudOptics, FresnelOfTheWindshield) {
+    // REFERENCE.md §5.2, n = 1.52: 4.26 % at normal incidence, 9.25 % at 60°, 12.40 % at 65°.
+    EXPECT_NEAR(hud::fresnelUnpolarised(1.0, 1.52), 0.0426, 5e-5);
+    EXPECT_NEAR(hud::fresnelUnpolarised(std::cos(60 * M_PI / 180), 1.52), 0.0925, 5e-5);
+    EXPECT_NEAR(hud::fresnelUnpolarised(std::cos(65 * M_PI / 180), 1.52), 0.1240, 5e-5);
+}
+
+TEST(HudParameters, ImpossibleOnesAreClearErrors) {
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})", R"(, "eye": {"position": [0, 0, 1.6]})")),
+        "hud.json: hud.eye.position: the eye (z = 1.600 m) must be inside the car: between "
+        "the dashboard top (0.980 m) and the roof (1.450 m), 5 cm clear of both");
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})", R"(, "virtual_image": {"distance": 2.0})")),
+        "hud.json: hud.virtual_image.distance: 2.000 m puts the virtual image inside the "
+        "car: the hood ends 2.213 m ahead of the eye");
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})", R"(, "virtual_image": {"distance": 1.3})")),
+        "hud.json: hud.virtual_image.distance: 1.300 m is too short for this layout: it "
+        "must exceed the unfolded path eye - windshield - concave mirror - fold mirror - "
+        "LCD (1.443 m) for a magnified virtual image");
+    EXPECT_EQ(errorOf(hudScene(R"({"led_luminance": 100})",
+                               R"(, "optics": {"pgu_beam_elevation_deg": 10})")),
+              "hud.json: hud.optics: the beam from the eyebox to the LCD is cut between the "
+              "concave mirror and the fold mirror by 'hud.lcd': the mirrors, the LCD or the "
+              "dashboard opening are in each other's way");
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})", R"(, "optics": {"fold_distance": 0.08})")),
+        "hud.json: hud.optics: the beam from the eyebox to the LCD is cut between the fold "
+        "mirror and the LCD by 'hud.housing': the mirrors, the LCD or the dashboard "
+        "opening are in each other's way");
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})", R"(, "optics": {"concave_distance": 0.2})")),
+        "hud.json: hud.optics.concave_distance: the concave mirror reaches above the "
+        "dashboard top (z = 1.026 m > 0.980 m)");
+    EXPECT_EQ(errorOf(hudScene(R"({"contrast_ratio": 0.5})")),
+              "hud.json: hud.pgu.contrast_ratio: must be >= 1");
+    EXPECT_EQ(errorOf(hudScene(R"({"symbols": "smiley"})")),
+              "hud.json: unknown symbols 'smiley' (expected speed-arrow, full-white or "
+              "full-black)");
+    EXPECT_EQ(errorOf(hudScene(R"({"led": 5})")), "hud.json: hud.pgu.led: unknown key");
+    EXPECT_EQ(errorOf(R"({"hud": {}, "camera": {"position": [0, 0, 1]}})"),
+              "hud.json: camera: not allowed with a 'hud' block (the driver's eye is the camera; "
+              "set hud.view and hud.eye instead)");
+}
+
+// The symbol as rendered equals the LED luminance times the optics' factor, per pixel
+// (mirror reflectances x the windshield's inner-surface Fresnel reflection plus its ghost).
+TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
+    const io::SceneFile sf = load(hudScene(R"({"led_luminance": 5000, "symbols": "full-white"})"));
+    auto scene = Scene::build(sf.scene);
+    hud::verifyHud(*scene, *sf.hud);
+    const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
+    ASSERT_GT(reg.symbolPixels, 500);
+    const Film film = renderHud(sf, 12);
+    double expected = 0;
+    int n = 0;
+    for (size_t i = 0; i < reg.symbol.size(); ++i)
+        if (reg.symbol[i]) expected += 5000.0 * reg.chainFactor[i], ++n;
+    expected /= n;
+    const auto got = test::regionMean(film, [&](int x, int y) {
+        return reg.symbol[static_cast<size_t>(y) * reg.width + x] != 0;
+    });
+    // The issue's criterion (5 %) and the render's own error (4 SE).
+    EXPECT_NEAR(got.mean, expected, 0.05 * expected);
+    EXPECT_NEAR(got.mean, expected, 4 * got.stdErr + 1e-3 * expected);
+    // The factor itself: 0.9 x 0.9 x (R + (1 - R)² R) at about 64.5° incidence.
+    const double R = hud::fresnelUnpolarised(std::cos(64.5 * M_PI / 180), 1.52);
+    EXPECT_NEAR(expected / 5000, 0.81 * (R + (1 - R) * (1 - R) * R), 0.01);
+}
+
+// The coated combiner has no ghost: its factor is exactly R_concave R_fold R_coating.
+TEST(HudRender, CoatedCombinerFactor) {
+    const io::SceneFile sf = load(hudScene(
+        R"({"led_luminance": 1000, "symbols": "full-white"})",
+        R"(, "windshield": {"model": "coated", "reflectance": 0.25, "transmittance": 0.7})"));
+    auto scene = Scene::build(sf.scene);
+    const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
+    const Film film = renderHud(sf, 8);
+    const auto got = test::regionMean(film, [&](int x, int y) {
+        return reg.symbol[static_cast<size_t>(y) * reg.width + x] != 0;
+    });
+    const double expected = 1000 * 0.9 * 0.9 * 0.25;
+    EXPECT_NEAR(got.mean, expected, 4 * got.stdErr + 1e-3 * expected);
+}
+
+// The spot is the black level of the LED luminance through the same optics, and both scale
+// with the LED luminance: halving the contrast ratio doubles the spot, not the symbol.
+TEST(HudRender, SpotScalesWithLedAndBlackLevel) {
+    auto spotAndSymbol = [](const std::string& pgu) {
+        // 5 arcmin pixels: the symbols' strokes keep an interior.
+        const io::SceneFile sf =
+            load(hudScene(pgu, "", R"({"fov_deg": 8, "width": 200, "height": 96})"));
+        auto scene = Scene::build(sf.scene);
+        const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
+        const Film film = renderHud(sf, 8);
+        auto mean = [&](const std::vector<uint8_t>& m) {
+            return test::regionMean(
+                film, [&](int x, int y) { return m[static_cast<size_t>(y) * reg.width + x] != 0; });
+        };
+        return std::pair{mean(reg.spot), mean(reg.symbol)};
+    };
+    const auto [spot1, sym1] = spotAndSymbol(R"({"led_luminance": 10000, "contrast_ratio": 1000})");
+    const auto [spot2, sym2] = spotAndSymbol(R"({"led_luminance": 10000, "contrast_ratio": 500})");
+    const auto [spot3, sym3] = spotAndSymbol(R"({"led_luminance": 2500, "contrast_ratio": 1000})");
+    ASSERT_GT(spot1.pixels, 400u);
+    ASSERT_GT(sym1.pixels, 30u);
+    // Spot / symbol = black level (1/1000), both seen through the same optics.
+    EXPECT_NEAR(spot1.mean / sym1.mean, 1e-3,
+                4e-3 * std::hypot(spot1.stdErr / spot1.mean, sym1.stdErr / sym1.mean) + 3e-5);
+    auto ratioSe = [](const test::RegionEstimate& a, const test::RegionEstimate& b) {
+        return a.mean / b.mean * std::hypot(a.stdErr / a.mean, b.stdErr / b.mean);
+    };
+    EXPECT_NEAR(spot2.mean / spot1.mean, 2.0, 4 * ratioSe(spot2, spot1));
+    EXPECT_NEAR(sym2.mean / sym1.mean, 1.0, 4 * ratioSe(sym2, sym1));
+    EXPECT_NEAR(spot3.mean / spot1.mean, 0.25, 4 * ratioSe(spot3, spot1));
+    EXPECT_NEAR(sym3.mean / sym1.mean, 0.25, 4 * ratioSe(sym3, sym1));
+}
+
+// The metrics' LED range follows from linearity: at the LED luminance where the spot starts
+// to be noticed, its visibility level is the criterion.
+TEST(HudMetrics, LedRangeIsConsistentWithVisibility) {
+    hud::HudRegions reg;
+    reg.width = 4;
+    reg.height = 1;
+    reg.symbol = {1, 0, 0, 0};
+    reg.spot = {0, 1, 0, 0};
+    reg.background = {0, 0, 1, 1};
+    reg.chainFactor = {0.1f, 0.1f, 0, 0};
+    reg.symbolArcmin = 60;
+    reg.spotArcmin = 200;
+    hud::HudParams p;
+    p.ledLuminance = 100;
+    p.contrastRatio = 1000;
+    // World 1 cd/m² everywhere; symbol +10, spot +0.01 from the LED.
+    const std::vector<float> Y = {11.f, 1.01f, 1.f, 1.f}, se(4, 0.f);
+    const hud::HudMetrics m = hud::measureHud(Y, se, reg, p, 0, {}, {});
+    EXPECT_NEAR(m.symbolPerLed, 0.1, 1e-7);
+    EXPECT_NEAR(m.spotPerLed, 1e-4, 1e-10);
+    EXPECT_NEAR(*m.symbolContrastRatio, 11 / 1.01, 1e-5);
+    EXPECT_NEAR(*m.spotContrastRatio, 1.01, 1e-6);
+    ASSERT_TRUE(m.ledMaxForSpot.has_value());
+    hud::HudParams q = p;
+    q.ledLuminance = *m.ledMaxForSpot;
+    const double inc = 1e-4 * q.ledLuminance;
+    const std::vector<float> Y2 = {static_cast<float>(1 + 0.1 * q.ledLuminance),
+                                   static_cast<float>(1 + inc), 1.f, 1.f};
+    const hud::HudMetrics m2 = hud::measureHud(Y2, se, reg, q, 0, {}, {});
+    EXPECT_NEAR(m2.spotVl, 1.0, 1e-3);
+    ASSERT_TRUE(m.ledMinForSymbol.has_value());
+    EXPECT_LT(*m.ledMinForSymbol, *m.ledMaxForSpot);
+}

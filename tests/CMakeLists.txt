@@ -170,3 +170,17 @@ add_test(NAME cli.validate_short
   COMMAND imphoton validate --time 1 --method pt --method cpim --case "point source" --case "uniform sky"
           --case "plate" --case "reflectance 0.5" --json ${CMAKE_CURRENT_BINARY_DIR}/cli/validation.json)
 set_tests_properties(cli.validate_short PROPERTIES PASS_REGULAR_EXPRESSION "^.*8 passed, 0 failed" LABELS validate)
+
+# imphoton study: two night conditions end to end, and a bad override.
+add_test(NAME cli.study_night
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:imphoton>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_night_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/study)
+set_tests_properties(cli.study_night PROPERTIES PASS_REGULAR_EXPRESSION "study test passed" LABELS cli TIMEOUT 120)
+add_test(NAME cli.study_bad_override
+  COMMAND imphoton study ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_bad_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/bad_study)
+set_tests_properties(cli.study_bad_override PROPERTIES
+  PASS_REGULAR_EXPRESSION "hud_bad_study.json: conditions\\[0\\].set.\"objects\\[99\\].material\": index 99 is past the end \\(11 elements\\)"
+  LABELS cli)
+add_test(NAME cli.hud_describe COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json)
+set_tests_properties(cli.hud_describe PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"magnification\": 5.11.*\"verified\": true.*\"incidence_deg\": 64.5" LABELS cli)

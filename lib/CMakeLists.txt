@@ -70,6 +70,7 @@ add_library(imphoton_io STATIC
   imphoton/io/hud_json.cpp
   imphoton/io/study.cpp
   imphoton/io/study_report.cpp
+  imphoton/io/text_file.cpp
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "commands.h"
 #include "imphoton/analysis/false_color.h"
@@ -15,6 +14,7 @@
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/study_report.h"
+#include "imphoton/io/text_file.h"
 #include "interrupt.h"
 #include "progress.h"
 
@@ -42,16 +42,6 @@ std::string slug(const std::string& s) {
     }
     while (!o.empty() && o.back() == '-') o.pop_back();
     return o.empty() ? "condition" : o.substr(0, 48);
-}
-
-void writeText(const fs::path& p, const std::string& text) {
-    const fs::path tmp = p.string() + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary);
-        if (!f) throw std::runtime_error(p.string() + ": cannot write");
-        f << text;
-    }
-    fs::rename(tmp, p);
 }
 
 analysis::LuminanceImage luminance(const Film& f) {
@@ -165,8 +155,10 @@ int run(const StudyOptions& o) {
         io::writeConvergenceLog((out / (stem + ".log.json")).string(), r, s, lc);
         results.push_back(std::move(res));
 
-        writeText(out / "summary.json", io::studySummaryJson(st, results));
-        writeText(out / "report.html", io::studyReportHtml(st, results));
+        io::writeTextFileAtomically((out / "summary.json").string(),
+                                    io::studySummaryJson(st, results), "study summary");
+        io::writeTextFileAtomically((out / "report.html").string(),
+                                    io::studyReportHtml(st, results), "study report");
         if (!o.quiet)
             std::fprintf(stderr, "imphoton: study: %s\n",
                          io::studyFindings(st, {results.back()}).front().c_str());

@@ -1,11 +1,11 @@
 #include "imphoton/io/convergence_log.h"
 
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "imphoton/core/error.h"
+#include "imphoton/io/text_file.h"
 
 namespace imphoton::io {
 
@@ -72,13 +72,7 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
 
 void writeConvergenceLog(const std::string& path, const RenderResult& r, const RenderSettings& s,
                          const LogContext& ctx) {
-    const std::string tmp = path + ".partial";
-    {
-        std::ofstream f(tmp);
-        if (!f) throw std::runtime_error(path + ": cannot write the convergence log");
-        f << convergenceLogJson(r, s, ctx) << "\n";
-    }
-    std::filesystem::rename(tmp, path);
+    writeTextFileAtomically(path, convergenceLogJson(r, s, ctx) + "\n", "convergence log");
 }
 
 LogSeries readConvergenceLog(const std::string& path) {

@@ -18,6 +18,19 @@ namespace imphoton::io::detail {
 
 using json = nlohmann::json;
 
+/// Parses JSON text; a syntax error is "LABEL: invalid JSON: ... at line L, column C" (without
+/// nlohmann's "[json.exception.parse_error.101] " prefix).
+inline json parseJsonText(const std::string& text, const std::string& label) {
+    try {
+        return json::parse(text);
+    } catch (const json::exception& e) {
+        const std::string what = e.what();
+        const auto p = what.find("] ");
+        throw InputError(label +
+                         ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
+    }
+}
+
 inline std::string typeName(const json& j) {
     return j.is_null() ? "null" : j.type_name();
 }

@@ -2,12 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
-#include <sstream>
 
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_build.h"
@@ -15,6 +13,7 @@
 #include "imphoton/io/hud_json.h"
 #include "imphoton/io/json_node.h"
 #include "imphoton/io/png.h"
+#include "imphoton/io/text_file.h"
 #include "imphoton/sky/cie_sky.h"
 #include "imphoton/sky/daylight.h"
 #include "imphoton/sky/site_frame.h"
@@ -479,16 +478,7 @@ RenderSettings parseRender(Node n) {
 
 SceneFile parseScene(const std::string& text, const std::string& label, const std::string& baseDir,
                      const MeshLoader& meshLoader) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::exception& e) {
-        // Drop nlohmann's "[json.exception.parse_error.101] " prefix; keep line and column.
-        std::string what = e.what();
-        const auto p = what.find("] ");
-        throw InputError(label +
-                         ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
-    }
+    const json j = detail::parseJsonText(text, label);
     SceneFile out;
     Ctx ctx{label, baseDir, &meshLoader, &out.warnings, {}};
     Node root(j, "", &ctx.label);
@@ -565,12 +555,9 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
 }
 
 SceneFile loadSceneFile(const std::string& path, const MeshLoader& meshLoader) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError(path + ": cannot open the scene file");
-    std::stringstream ss;
-    ss << f.rdbuf();
+    const std::string text = readTextFile(path, "scene file");
     const fs::path base = fs::path(path).parent_path();
-    return parseScene(ss.str(), path, base.empty() ? "." : base.string(), meshLoader);
+    return parseScene(text, path, base.empty() ? "." : base.string(), meshLoader);
 }
 
 }  // namespace imphoton::io

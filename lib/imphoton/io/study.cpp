@@ -1,10 +1,9 @@
 #include "imphoton/io/study.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "imphoton/io/json_node.h"
+#include "imphoton/io/text_file.h"
 
 namespace imphoton::io {
 
@@ -12,26 +11,8 @@ namespace {
 
 using detail::json;
 using detail::Node;
+using detail::parseJsonText;
 namespace fs = std::filesystem;
-
-std::string readText(const std::string& path, const std::string& what) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError(path + ": cannot open the " + what);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-}
-
-json parseJson(const std::string& text, const std::string& label) {
-    try {
-        return json::parse(text);
-    } catch (const json::exception& e) {
-        std::string what = e.what();
-        const auto p = what.find("] ");
-        throw InputError(label +
-                         ": invalid JSON: " + (p != std::string::npos ? what.substr(p + 2) : what));
-    }
-}
 
 // Splits "a.b[2].c" into keys and indices; throws std::invalid_argument on bad syntax.
 struct Step {
@@ -107,9 +88,9 @@ void setPath(json& root, const std::string& path, const json& value) {
 
 std::string applyOverride(const std::string& jsonText, const std::string& path,
                           const std::string& valueJson) {
-    json j = parseJson(jsonText, "override base");
+    json j = parseJsonText(jsonText, "override base");
     try {
-        setPath(j, path, parseJson(valueJson, "override value"));
+        setPath(j, path, parseJsonText(valueJson, "override value"));
     } catch (const std::invalid_argument& e) {
         throw InputError("override '" + path + "': " + e.what());
     }
@@ -119,7 +100,7 @@ std::string applyOverride(const std::string& jsonText, const std::string& path,
 Study loadStudy(const std::string& path) {
     Study st;
     st.path = path;
-    const json j = parseJson(readText(path, "study file"), path);
+    const json j = parseJsonText(readTextFile(path, "study file"), path);
     Node root(j, "", &st.path);
     const fs::path dir = fs::path(path).parent_path();
     const fs::path base(root.string("base"));
@@ -159,7 +140,7 @@ Study loadStudy(const std::string& path) {
     const json& conds = root.get("conditions");
     if (!conds.is_array() || conds.empty())
         root.failAt("conditions", "must be a non-empty array of {\"name\", \"set\"}");
-    const json baseJson = parseJson(readText(st.basePath, "base scene"), st.basePath);
+    const json baseJson = parseJsonText(readTextFile(st.basePath, "base scene"), st.basePath);
     for (size_t i = 0; i < conds.size(); ++i) {
         const std::string where = "conditions[" + std::to_string(i) + "]";
         Node c(conds[i], where, &st.path);

@@ -89,25 +89,7 @@ int run(const RenderOptions& o) {
     // Writes the EXR, the preview and the log (each atomically): at the end, and every
     // --checkpoint seconds during the render so that a killed run loses little.
     auto writeOutputs = [&](const RenderResult& r) {
-        io::ExrAttributes attrs;
-        attrs.strings["imphoton:units"] = "cd/m^2";
-        attrs.strings["imphoton:method"] = r.method;
-        attrs.strings["imphoton:scene"] = o.scene;
-        attrs.strings["imphoton:projection"] =
-            cam.type() == CameraType::Perspective
-                ? "perspective"
-                : (cam.projection() == FisheyeProjection::Equidistant ? "equidistant"
-                                                                      : "equisolid");
-        attrs.strings["imphoton:stop_reason"] = r.stopReason;
-        attrs.numbers["imphoton:fov_deg"] = cam.fovDeg();
-        attrs.numbers["imphoton:phases"] = r.phases.size();
-        attrs.numbers["imphoton:spp"] = r.phases.back().samplesPerPixel;
-        attrs.numbers["imphoton:seed"] = static_cast<double>(s.seed);
-        attrs.numbers["imphoton:time_s"] = r.totalTimeS;
-        attrs.numbers["imphoton:estimated_error"] =
-            std::isfinite(r.phases.back().estimatedError) ? r.phases.back().estimatedError : -1.0;
-        attrs.numbers["imphoton:dropped_samples"] = static_cast<double>(r.droppedSamples);
-        io::writeFilmExr(out, r.film, attrs);
+        io::writeFilmExr(out, r.film, io::renderAttributes(r, s, cam, o.scene));
         io::writePreviewPng(png, r.film);
         io::LogContext lc{o.scene,
                           out,

@@ -101,9 +101,9 @@ int run(const StudyOptions& o) {
         fish.camera.fovDeg = 180;
         fish.camera.width = fish.camera.height = st.fisheyeSize;
         auto fishScene = Scene::build(fish);
-        RenderSettings fs_ = s;
-        fs_.timeS = timeS * st.glareTimeFraction;
-        RenderResult fr = render(*fishScene, fs_, &flags);
+        RenderSettings fishSettings = s;
+        fishSettings.timeS = timeS * st.glareTimeFraction;
+        RenderResult fr = render(*fishScene, fishSettings, &flags);
         if (fr.phases.empty()) break;
         analysis::GlareOptions go;
         go.projection = analysis::Projection::Equidistant;
@@ -132,19 +132,10 @@ int run(const StudyOptions& o) {
         res.metrics = hud::measureHud(res.view.Y, se, regions, sf.hud->params,
                                       glare.veilingLuminanceCdM2, st.observer, st.criteria);
 
-        io::ExrAttributes attrs;
-        attrs.strings["imphoton:units"] = "cd/m^2";
-        attrs.strings["imphoton:method"] = r.method;
-        attrs.strings["imphoton:scene"] = c.label;
-        attrs.strings["imphoton:projection"] = "perspective";
-        attrs.numbers["imphoton:fov_deg"] = scene->camera().fovDeg();
-        attrs.numbers["imphoton:time_s"] = r.totalTimeS;
-        attrs.numbers["imphoton:estimated_error"] = res.estimatedError;
-        io::writeFilmExr((out / res.image).string(), r.film, attrs);
-        attrs.strings["imphoton:projection"] = "equidistant";
-        attrs.numbers["imphoton:fov_deg"] = 180;
-        attrs.numbers["imphoton:time_s"] = fr.totalTimeS;
-        io::writeFilmExr((out / res.fisheyeImage).string(), fr.film, attrs);
+        io::writeFilmExr((out / res.image).string(), r.film,
+                         io::renderAttributes(r, s, scene->camera(), c.label));
+        io::writeFilmExr((out / res.fisheyeImage).string(), fr.film,
+                         io::renderAttributes(fr, fishSettings, fishScene->camera(), c.label));
         analysis::writeFalseColorPng((out / res.falseColor).string(), res.view, {});
         io::LogContext lc{c.label,
                           (out / res.image).string(),

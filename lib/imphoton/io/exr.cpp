@@ -8,11 +8,34 @@
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "imphoton/core/error.h"
 
 namespace imphoton::io {
+
+ExrAttributes renderAttributes(const RenderResult& r, const RenderSettings& s, const Camera& cam,
+                               const std::string& scene) {
+    ExrAttributes attrs;
+    attrs.strings["imphoton:units"] = "cd/m^2";
+    attrs.strings["imphoton:method"] = r.method;
+    attrs.strings["imphoton:scene"] = scene;
+    attrs.strings["imphoton:projection"] =
+        cam.type() == CameraType::Perspective
+            ? "perspective"
+            : (cam.projection() == FisheyeProjection::Equidistant ? "equidistant" : "equisolid");
+    attrs.strings["imphoton:stop_reason"] = r.stopReason;
+    attrs.numbers["imphoton:fov_deg"] = cam.fovDeg();
+    attrs.numbers["imphoton:phases"] = static_cast<double>(r.phases.size());
+    attrs.numbers["imphoton:spp"] = r.phases.empty() ? 0 : r.phases.back().samplesPerPixel;
+    attrs.numbers["imphoton:seed"] = static_cast<double>(s.seed);
+    attrs.numbers["imphoton:time_s"] = r.totalTimeS;
+    const double err = r.phases.empty() ? -1.0 : r.phases.back().estimatedError;
+    attrs.numbers["imphoton:estimated_error"] = std::isfinite(err) ? err : -1.0;
+    attrs.numbers["imphoton:dropped_samples"] = static_cast<double>(r.droppedSamples);
+    return attrs;
+}
 
 void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes& attrs) {
     const int w = film.width(), h = film.height();

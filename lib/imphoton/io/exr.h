@@ -6,6 +6,8 @@
 
 #include "imphoton/core/image.h"
 #include "imphoton/render/film.h"
+#include "imphoton/render/renderer.h"
+#include "imphoton/scene/camera.h"
 
 namespace imphoton::io {
 
@@ -14,6 +16,12 @@ struct ExrAttributes {
     std::map<std::string, std::string> strings;
     std::map<std::string, double> numbers;
 };
+
+/// The header of a rendered image: units, method, scene, the camera's projection and field
+/// of view, stop reason, phases, samples per pixel, seed, render time, estimated error (-1
+/// when unknown) and dropped samples.
+ExrAttributes renderAttributes(const RenderResult& r, const RenderSettings& s, const Camera& cam,
+                               const std::string& scene);
 
 /// Writes R, G, B, Y (cd/m²) and Y.stderr as 32-bit float channels (half floats end at
 /// 65504, far below the sun's 1.6e9 cd/m²). Throws std::runtime_error on I/O failure.

@@ -2,7 +2,9 @@
 // positions and sizes, the concave mirror's radius, the magnification, the LCD, the windshield
 // incidence and the optics' luminance factor — after checking the built optics (the beam from
 // the whole eyebox reaches the LCD, no mirror cuts another). Optionally writes the LCD picture.
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "commands.h"
 #include "imphoton/core/error.h"
@@ -39,7 +41,7 @@ int run(const HudOptions& o) {
     }
     const hud::HudParams& p = sf.hud->params;
     const hud::HudOptics& op = sf.hud->optics;
-    const double cosI = std::cos(op.incidenceDeg * 3.14159265358979323846 / 180.0);
+    const double cosI = std::cos(op.incidenceDeg * std::numbers::pi / 180.0);
     nlohmann::json j = {
         {"scene", o.scene},
         {"eye", vec(op.eye)},
@@ -51,7 +53,7 @@ int run(const HudOptions& o) {
          {{"model", p.windshieldModel},
           {"point", vec(op.windshieldPoint)},
           {"incidence_deg", op.incidenceDeg},
-          {"reflectance_inner_surface", hud::fresnelUnpolarised(cosI, p.windshieldIor)}}},
+          {"reflectance_inner_surface", hud::surfaceReflectance(p, cosI)}}},
         {"concave_mirror",
          {{"aperture", rect(op.concave)},
           {"radius_of_curvature_m", op.radiusOfCurvature},

@@ -10,6 +10,7 @@
 #include "imphoton/hud/hud_metrics.h"
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/scene_json.h"
+#include "imphoton/materials/fresnel.h"
 #include "imphoton/render/renderer.h"
 #include "support/stats.h"
 
@@ -85,10 +86,12 @@ TEST(HudOptics, MirrorEquationAndCentralRay) {
 }
 
 TEST(HudOptics, FresnelOfTheWindshield) {
+    // The renderer's Fresnel (materials/fresnel.h), which the windshield and the HUD's optics
+    // factor both use.
     // REFERENCE.md §5.2, n = 1.52: 4.26 % at normal incidence, 9.25 % at 60°, 12.40 % at 65°.
-    EXPECT_NEAR(hud::fresnelUnpolarised(1.0, 1.52), 0.0426, 5e-5);
-    EXPECT_NEAR(hud::fresnelUnpolarised(std::cos(60 * M_PI / 180), 1.52), 0.0925, 5e-5);
-    EXPECT_NEAR(hud::fresnelUnpolarised(std::cos(65 * M_PI / 180), 1.52), 0.1240, 5e-5);
+    EXPECT_NEAR(fresnelDielectric(1.f, 1.52f), 0.0426, 5e-5);
+    EXPECT_NEAR(fresnelDielectric(std::cos(60 * kPi / 180), 1.52f), 0.0925, 5e-5);
+    EXPECT_NEAR(fresnelDielectric(std::cos(65 * kPi / 180), 1.52f), 0.1240, 5e-5);
 }
 
 TEST(HudParameters, ImpossibleOnesAreClearErrors) {
@@ -151,7 +154,7 @@ TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
     EXPECT_NEAR(got.mean, expected, 0.05 * expected);
     EXPECT_NEAR(got.mean, expected, 4 * got.stdErr + 1e-3 * expected);
     // The factor itself: 0.9 x 0.9 x (R + (1 - R)² R) at about 64.5° incidence.
-    const double R = hud::fresnelUnpolarised(std::cos(64.5 * M_PI / 180), 1.52);
+    const double R = fresnelDielectric(std::cos(64.5f * kPi / 180), 1.52f);
     EXPECT_NEAR(expected / 5000, 0.81 * (R + (1 - R) * (1 - R) * R), 0.01);
 }
 

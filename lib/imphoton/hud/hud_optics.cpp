@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "imphoton/core/error.h"
+#include "imphoton/materials/fresnel.h"
 
 namespace imphoton::hud {
 
@@ -78,14 +79,9 @@ void fitRect(Rect* r, const std::vector<Vec3d>& pts, double relMargin, double ab
 
 }  // namespace
 
-double fresnelUnpolarised(double cosI, double n) {
-    cosI = std::clamp(std::abs(cosI), 0.0, 1.0);
-    const double sinT2 = (1 - cosI * cosI) / (n * n);
-    if (sinT2 >= 1) return 1;
-    const double cosT = std::sqrt(1 - sinT2);
-    const double rs = (cosI - n * cosT) / (cosI + n * cosT);
-    const double rp = (n * cosI - cosT) / (n * cosI + cosT);
-    return 0.5 * (rs * rs + rp * rp);
+double surfaceReflectance(const HudParams& p, double cosI) {
+    return fresnelDielectric(static_cast<float>(std::abs(cosI)),
+                             static_cast<float>(p.windshieldIor));
 }
 
 double chainFactor(const HudParams& p, double cosI) {
@@ -93,7 +89,7 @@ double chainFactor(const HudParams& p, double cosI) {
     if (p.windshieldModel == "coated") {
         w = p.combinerReflectance;
     } else {
-        const double R = fresnelUnpolarised(cosI, p.windshieldIor);
+        const double R = surfaceReflectance(p, cosI);
         w = R + (1 - R) * (1 - R) * R;
     }
     return p.concaveReflectance * p.foldReflectance * w;

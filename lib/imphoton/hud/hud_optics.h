@@ -57,8 +57,9 @@ std::optional<ChainTrace> traceChain(const HudOptics& o, Vec3d origin, Vec3d dir
 /// from the look-down ray.
 Vec3d viewDirection(const HudOptics& o, double rightDeg, double upDeg);
 
-/// Unpolarised Fresnel reflectance of one air–glass surface.
-double fresnelUnpolarised(double cosI, double n);
+/// Reflectance of one air–glass surface of the windshield (the renderer's unpolarised Fresnel,
+/// materials/fresnel.h) for an incidence cosine.
+double surfaceReflectance(const HudParams& p, double cosI);
 
 /// The luminance factor of the chain for a view ray with windshield incidence cosine cosI:
 /// concave R x fold R x windshield reflection, where the slab's reflection is the inner

@@ -35,9 +35,9 @@ int run(const HudOptions& o) {
     // The description is printed also when the check fails: it shows where the parts are.
     std::string problem;
     try {
-        hud::verifyHud(*scene, *sf.hud);
+        hud::verifyHud(*scene, *sf.hud, o.scene);
     } catch (const InputError& e) {
-        problem = o.scene + ": " + e.what();
+        problem = e.what();
     }
     const hud::HudParams& p = sf.hud->params;
     const hud::HudOptics& op = sf.hud->optics;

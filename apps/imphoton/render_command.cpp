@@ -65,13 +65,7 @@ int run(const RenderOptions& o) {
 
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
-    if (sf.hud) {
-        try {
-            hud::verifyHud(*scene, *sf.hud);
-        } catch (const InputError& e) {
-            throw InputError(o.scene + ": " + e.what());
-        }
-    }
+    if (sf.hud) hud::verifyHud(*scene, *sf.hud, o.scene);
     for (const auto& w : sf.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
     if (!sf.environmentSummary.empty() && !o.quiet)
         std::fprintf(stderr, "imphoton: environment: %s\n", sf.environmentSummary.c_str());

@@ -68,11 +68,7 @@ int run(const StudyOptions& o) {
         io::SceneFile sf = io::parseScene(c.sceneText, c.label, st.baseDir, meshLoader());
         if (!sf.hud) throw InputError(c.label + ": the scene has no 'hud' block");
         auto scene = Scene::build(sf.scene);
-        try {
-            hud::verifyHud(*scene, *sf.hud);
-        } catch (const InputError& e) {
-            throw InputError(c.label + ": " + e.what());
-        }
+        hud::verifyHud(*scene, *sf.hud, c.label);
         const hud::HudRegions regions = hud::traceRegions(*scene, *sf.hud);
         if (!o.quiet)
             std::fprintf(stderr, "imphoton: study: [%zu/%zu] %s%s%s\n", ci + 1,

@@ -33,11 +33,7 @@ std::string errorOf(const std::string& text) {
     try {
         io::SceneFile sf = load(text);
         auto scene = Scene::build(sf.scene);
-        try {
-            hud::verifyHud(*scene, *sf.hud);
-        } catch (const InputError& e) {
-            return std::string("hud.json: ") + e.what();  // as the commands report it
-        }
+        hud::verifyHud(*scene, *sf.hud, "hud.json");
     } catch (const InputError& e) {
         return e.what();
     }
@@ -138,7 +134,7 @@ TEST(HudParameters, ImpossibleOnesAreClearErrors) {
 TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
     const io::SceneFile sf = load(hudScene(R"({"led_luminance": 5000, "symbols": "full-white"})"));
     auto scene = Scene::build(sf.scene);
-    hud::verifyHud(*scene, *sf.hud);
+    hud::verifyHud(*scene, *sf.hud, "hud.json");
     const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
     ASSERT_GT(reg.symbolPixels, 500);
     const Film film = renderHud(sf, 12);

@@ -129,7 +129,7 @@ HudRegions traceRegions(const Scene& scene, const HudBuild& hud, int sub) {
     return r;
 }
 
-void verifyHud(const Scene& scene, const HudBuild& hud) {
+void verifyHud(const Scene& scene, const HudBuild& hud, const std::string& label) {
     const HudParams& p = hud.params;
     const HudOptics& o = hud.optics;
     const Vec3d origin = scene.origin();
@@ -159,12 +159,12 @@ void verifyHud(const Scene& scene, const HudBuild& hud) {
                     std::string by = c.blockedBy == UINT32_MAX
                                          ? "nothing (the ray escapes)"
                                          : "'" + scene.material(c.blockedBy).name + "'";
-                    throw InputError(
-                        "hud.optics: the beam from the eyebox to the LCD is cut "
-                        "between " +
-                        std::string(stageName[c.stage]) + " by " + by +
-                        ": the mirrors, the LCD or the dashboard opening are in "
-                        "each other's way");
+                    throw InputError(label +
+                                     ": hud.optics: the beam from the eyebox to the LCD is cut "
+                                     "between " +
+                                     std::string(stageName[c.stage]) + " by " + by +
+                                     ": the mirrors, the LCD or the dashboard opening are in "
+                                     "each other's way");
                 }
     // The outlines of the mirrors and the LCD must not pierce another optical part.
     auto outline = [](const Rect& r, int perSide) {
@@ -191,7 +191,7 @@ void verifyHud(const Scene& scene, const HudBuild& hud) {
             if (!scene.intersect(ray, &h) || h.materialId == own) continue;
             if (h.materialId == hud.concaveMaterial || h.materialId == hud.foldMaterial ||
                 h.materialId == hud.pguMaterial || h.materialId == hud.windshieldMaterial)
-                throw InputError("hud.optics: the " + name + " intersects '" +
+                throw InputError(label + ": hud.optics: the " + name + " intersects '" +
                                  scene.material(h.materialId).name + "'");
         }
     };

@@ -7,6 +7,7 @@
 // beam from every eyebox position reaches the LCD over the whole field of view, and no mirror
 // or LCD edge passes through another optical part.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "imphoton/hud/hud_build.h"
@@ -27,7 +28,8 @@ struct HudRegions {
 
 HudRegions traceRegions(const Scene& scene, const HudBuild& hud, int sub = 4);
 
-/// Throws InputError("hud.optics: ...") when the built optics do not work as designed.
-void verifyHud(const Scene& scene, const HudBuild& hud);
+/// Throws InputError("LABEL: hud.optics: ...") when the built optics do not work as designed;
+/// `label` names the scene's source (its file).
+void verifyHud(const Scene& scene, const HudBuild& hud, const std::string& label);
 
 }  // namespace imphoton::hud

@@ -91,35 +91,35 @@ HudMetrics measureHud(const std::vector<float>& Y, const std::vector<float>& std
     const double bSym = m.symbol.mean - m.symbolPerLed * led0;
     const double bSpot = m.spot.mean - m.spotPerLed * led0;
     const double lBg = m.background.mean + veilingCdM2;
-    // Symbol: seen against its surround, the spot (both measured at the rendered LED
-    // luminance; modelled as a * L_LED + b elsewhere).
+    // Symbol: seen against its surround, the spot. The model a * L_LED + b reproduces the
+    // measured means at the rendered LED luminance by construction.
     auto symbolAt = [&](double led) { return m.symbolPerLed * led + bSym + veilingCdM2; };
     auto spotAt = [&](double led) { return m.spotPerLed * led + bSpot + veilingCdM2; };
+    auto symbolCrAt = [&](double led) {
+        const double lp = spotAt(led);
+        return lp > 0 ? symbolAt(led) / lp : kInfinity;
+    };
+    auto symbolVlAt = [&](double led) {
+        return vl(symbolAt(led), spotAt(led), regions.symbolArcmin, observer);
+    };
     // Spot: its increment over the world behind it is the backlight's leak through the black
     // pixels, a_spot * L_LED, seen against the world around it. (Comparing the spot region
     // with the ring directly would measure the world's own non-uniformity instead.)
-    auto spotIncrement = [&](double led) { return m.spotPerLed * led; };
     auto spotVlAt = [&](double led) {
-        return vl(lBg + spotIncrement(led), lBg, regions.spotArcmin, observer);
+        return vl(lBg + m.spotPerLed * led, lBg, regions.spotArcmin, observer);
     };
-    {
-        const double ls = m.symbol.mean + veilingCdM2, lp = m.spot.mean + veilingCdM2;
-        if (lp > 0) m.symbolContrastRatio = ls / lp;
-        if (lBg > 0) m.spotContrastRatio = (lBg + spotIncrement(led0)) / lBg;
-        m.symbolVl = vl(ls, lp, regions.symbolArcmin, observer);
-        m.spotVl = spotVlAt(led0);
-    }
-    m.symbolPasses = m.symbolContrastRatio.value_or(kInfinity) >= criteria.symbolMinContrastRatio &&
-                     m.symbolVl >= criteria.symbolMinVl;
-    m.spotNoticed = m.spotVl >= criteria.spotMaxVl;
-
     auto symbolOk = [&](double led) {
-        const double ls = symbolAt(led), lp = spotAt(led);
-        const double cr = lp > 0 ? ls / lp : kInfinity;
-        return cr >= criteria.symbolMinContrastRatio &&
-               vl(ls, lp, regions.symbolArcmin, observer) >= criteria.symbolMinVl;
+        return symbolCrAt(led) >= criteria.symbolMinContrastRatio &&
+               symbolVlAt(led) >= criteria.symbolMinVl;
     };
     auto spotSeen = [&](double led) { return spotVlAt(led) >= criteria.spotMaxVl; };
+
+    if (spotAt(led0) > 0) m.symbolContrastRatio = symbolCrAt(led0);
+    if (lBg > 0) m.spotContrastRatio = (lBg + m.spotPerLed * led0) / lBg;
+    m.symbolVl = symbolVlAt(led0);
+    m.spotVl = spotVlAt(led0);
+    m.symbolPasses = symbolOk(led0);
+    m.spotNoticed = spotSeen(led0);
     m.ledMinForSymbol = firstTrue(1e-3, 1e7, symbolOk);
     m.ledMaxForSpot = firstTrue(1e-3, 1e7, spotSeen);
     return m;

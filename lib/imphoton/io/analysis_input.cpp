@@ -1,6 +1,7 @@
 #include "imphoton/io/analysis_input.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "imphoton/core/error.h"
@@ -55,6 +56,13 @@ std::string base64(const std::vector<unsigned char>& in) {
         out += t[v >> 18], out += t[(v >> 12) & 63], out += t[(v >> 6) & 63], out += '=';
     }
     return out;
+}
+
+std::string formatNumber(double v, int digits) {
+    if (!std::isfinite(v)) return "–";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
 }
 
 std::string escapeMarkup(const std::string& s) {

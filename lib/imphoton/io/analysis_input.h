@@ -19,6 +19,9 @@ double centralPixelAngle(const ExrLuminance& e, const std::string& image, std::s
 analysis::ContrastInput contrastInput(const ExrLuminance& e, const Mask& target,
                                       const Mask& background, double pixelAngle);
 
+/// A number for a report's text with `digits` significant digits; "–" when not finite.
+std::string formatNumber(double v, int digits);
+
 /// Base64 of bytes (for images inlined in HTML reports).
 std::string base64(const std::vector<unsigned char>& in);
 

@@ -25,10 +25,7 @@ std::string esc(const std::string& s) {
 }
 
 std::string num(double v, int p = 4) {
-    if (!std::isfinite(v)) return "–";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", p, v);
-    return b;
+    return formatNumber(v, p);
 }
 
 }  // namespace

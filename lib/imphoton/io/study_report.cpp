@@ -19,10 +19,7 @@ json opt(const std::optional<double>& v) {
 }
 
 std::string num(double v, int p = 3) {
-    if (!std::isfinite(v)) return "–";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", p, v);
-    return b;
+    return formatNumber(v, p);
 }
 std::string num(const std::optional<double>& v, int p = 3) {
     return v ? num(*v, p) : "–";

@@ -297,7 +297,6 @@ HudOptics designOptics(const HudParams& p) {
                 }
     fitRect(&o.concave, onConcave, 0.1, 0.005);
     fitRect(&o.fold, onFold, 0.1, 0.005);
-    o.dashOpening.centre = o.concave.centre;  // placeholder, set below
     {
         double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
         for (const Vec3d& q : onDash)

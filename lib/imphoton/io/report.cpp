@@ -1,7 +1,6 @@
 #include "imphoton/io/report.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <sstream>

@@ -1,7 +1,6 @@
 #include "imphoton/io/study_report.h"
 
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 

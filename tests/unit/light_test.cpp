@@ -110,6 +110,57 @@ TEST(AreaLight, RectangleIlluminanceMatchesConfigurationFactor) {
     EXPECT_EQ(illuminance(light, {0.3f, 0.2f, 1.f}, {0, 0, -1}, 1000), 0.0);
 }
 
+TEST(AreaLight, SphereIsSampledOverItsVisibleCap) {
+    // A Lambertian sphere of luminance L and radius r at distance d: E = pi L r²/d² cos(beta)
+    // on a receiver tilted by beta while the whole cap stays above its horizon. Cone sampling
+    // draws only visible points, so on a receiver facing the centre each sample's estimate
+    // L cos(theta) / pdf varies by less than 1 - cos(theta_max).
+    const Sphere sphere{{0.2f, -0.1f, 1.f}, 0.05f};
+    const double L = 38000;
+    Material m = Material::emitter(Rgb(static_cast<float>(L)));
+    AreaLight light(&sphere, &m);
+    for (const double d : {0.06, 0.5, 5.0, 500.0}) {  // 500 m: the small-angle branch
+        const Vec3 axis = normalize(Vec3(0.3f, 0.5f, -0.8f));
+        const Vec3 p = sphere.center - axis * static_cast<float>(d);
+        const double sin2 = sqr(sphere.radius) / (d * d);
+        const double eRef = std::numbers::pi * L * sin2;
+        Pcg32 r(7, 3);
+        double sum = 0, sum2 = 0;
+        const int n = 20000;
+        for (int i = 0; i < n; ++i) {
+            const auto ls = light.sampleLi(p, {r.uniform(), r.uniform()});
+            ASSERT_TRUE(ls) << "d = " << d;
+            // On the sphere and facing p, i.e. on the cap p sees.
+            EXPECT_NEAR(length(ls->pLight - sphere.center), sphere.radius, 1e-5f);
+            EXPECT_GT(dot(ls->nLight, -ls->wi), 0.f);
+            EXPECT_NEAR(light.pdfLi(p, ls->pLight, ls->nLight), ls->pdf, 1e-4f * ls->pdf);
+            const double e = double{ls->L.luminance()} * dot(axis, ls->wi) / ls->pdf;
+            sum += e;
+            sum2 += e * e;
+        }
+        const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+        EXPECT_NEAR(mean, eRef, 4 * sd / std::sqrt(n) + 1e-4 * eRef) << "d = " << d;
+        EXPECT_LT(sd, (1 - std::sqrt(1 - sin2)) * eRef + 1e-6 * eRef) << "d = " << d;
+        if (d >= 0.5) {
+            // Tilted by 40°: cos(beta) law (the cap stays above the horizon).
+            const Vec3 t = normalize(cross(axis, Vec3(0, 0, 1)));
+            const float beta = 40.f * kPi / 180.f;
+            const Vec3 n = axis * std::cos(beta) + t * std::sin(beta);
+            EXPECT_NEAR(illuminance(light, p, n, 40000), eRef * std::cos(beta), 2e-3 * eRef)
+                << "d = " << d;
+        }
+    }
+    // From inside, area sampling: a one-sided lamp shows its back (dark); a two-sided shell
+    // around the receiver gives E = pi L.
+    const Vec3 inside = sphere.center + Vec3(0.01f, 0, 0);
+    EXPECT_EQ(illuminance(light, inside, {0, 0, 1}, 1000), 0.0);
+    Material m2 = m;
+    m2.twoSided = true;
+    AreaLight shell(&sphere, &m2);
+    EXPECT_NEAR(illuminance(shell, inside, {0, 0, 1}, 200000), std::numbers::pi * L,
+                0.01 * std::numbers::pi * L);
+}
+
 TEST(PointLight, InverseSquareLaw) {
     PointLight p{{0, 0, 2}, Rgb(100.f)};
     auto ls = p.sampleLi({0, 0, 0}, {});

@@ -1,8 +1,31 @@
 #include "imphoton/lights/area.h"
 
+#include "imphoton/core/frame.h"
 #include "imphoton/core/sampling.h"
 
 namespace imphoton {
+
+namespace {
+// The cone of directions from p that meet the sphere: 1 - cos(theta_max) and sin²(theta_max).
+// Below sin² = 6.85e-4 (1.5°) 1 - cos is taken from its Taylor series, which float
+// cancellation would otherwise lose (a 5 cm lamp 100 m away must not get pdf 0 or inf).
+struct SphereCone {
+    float sin2Max = 0, oneMinusCosMax = 0;
+    bool outside = false;
+};
+SphereCone sphereCone(const Sphere& s, Vec3 p) {
+    SphereCone c;
+    const float d2 = lengthSquared(p - s.center);
+    const float r2 = s.radius * s.radius;
+    // Within a relative 1e-4 of the surface the cone degenerates; area sampling is exact there.
+    if (!(d2 > r2 * 1.0002f)) return c;
+    c.outside = true;
+    c.sin2Max = r2 / d2;
+    c.oneMinusCosMax = c.sin2Max < 6.8523e-4f ? 0.5f * c.sin2Max * (1.f + 0.25f * c.sin2Max)
+                                              : 1.f - std::sqrt(1.f - c.sin2Max);
+    return c;
+}
+}  // namespace
 
 AreaLight::AreaLight(const TriangleMesh* mesh, const Material* material)
     : m_mesh(mesh), m_material(material) {
@@ -65,32 +88,75 @@ std::optional<AreaLight::SurfacePoint> AreaLight::samplePoint(Vec2 u) const {
 }
 
 std::optional<LightSample> AreaLight::sampleLi(Vec3 p, Vec2 u) const {
+    if (m_sphere) {
+        // Seen from outside, a sphere is sampled over the cone it subtends (pbrt's method):
+        // uniform in solid angle, every sample on the visible cap. Area sampling would put
+        // half the samples on the far side, occluded by the lamp itself, and leave direct
+        // light from a small round lamp with a relative deviation near 1 per sample.
+        const SphereCone c = sphereCone(*m_sphere, p);
+        if (c.outside) return sampleSphereCone(p, u, c.sin2Max, c.oneMinusCosMax);
+    }
     const auto sp = samplePoint(u);
     if (!sp) return std::nullopt;
-    const Vec3 pl = sp->p, nl = sp->n, err = sp->err;
-    const Vec2 uv = sp->uv;
-    const Vec3 d = pl - p;
+    const Vec3 d = sp->p - p;
     const float d2 = lengthSquared(d);
     if (d2 == 0.f) return std::nullopt;
     const float dist = std::sqrt(d2);
     const Vec3 wi = d / dist;
-    const float cosL = dot(nl, -wi);
-    const Rgb L = m_material->emission(uv, cosL);
-    if (L.isBlack() || cosL == 0.f) return std::nullopt;
+    const float cosL = dot(sp->n, -wi);
+    if (cosL == 0.f) return std::nullopt;
+    return makeSample(*sp, wi, dist, d2 / (std::fabs(cosL) * m_area));
+}
+
+std::optional<LightSample> AreaLight::sampleSphereCone(Vec3 p, Vec2 u, float sin2Max,
+                                                       float oneMinusCosMax) const {
+    // theta: angle at p from the axis toward the centre; alpha: angle at the centre from
+    // the axis back toward p, to the sampled point.
+    const float sin2Theta =
+        sin2Max < 6.8523e-4f ? sin2Max * u.x : 1.f - sqr(1.f - u.x * oneMinusCosMax);
+    const float cosTheta = std::sqrt(std::max(0.f, 1.f - sin2Theta));
+    const float sinMax = std::sqrt(sin2Max);
+    const float cosAlpha = std::clamp(
+        sin2Theta / sinMax + cosTheta * std::sqrt(std::max(0.f, 1.f - sin2Theta / sin2Max)), -1.f,
+        1.f);
+    const float sinAlpha = std::sqrt(std::max(0.f, 1.f - cosAlpha * cosAlpha));
+    const float phi = 2.f * kPi * u.y;
+    const Vec3 axis = normalize(m_sphere->center - p);
+    const Frame f = Frame::fromNormal(axis);
+    SurfacePoint sp;
+    sp.n = -f.toWorld({sinAlpha * std::cos(phi), sinAlpha * std::sin(phi), cosAlpha});
+    sp.p = m_sphere->center + sp.n * m_sphere->radius;
+    sp.err = abs(sp.p) * gammaBound(5);
+    if (m_material->texture)
+        sp.uv = {std::atan2(sp.n.y, sp.n.x) / (2.f * kPi) + 0.5f, safeAcos(sp.n.z) / kPi};
+    const Vec3 d = sp.p - p;
+    const float dist = length(d);
+    if (!(dist > 0.f)) return std::nullopt;
+    return makeSample(sp, d / dist, dist, uniformConePdf(oneMinusCosMax));
+}
+
+std::optional<LightSample> AreaLight::makeSample(const SurfacePoint& sp, Vec3 wi, float dist,
+                                                 float pdf) const {
+    const Rgb L = m_material->emission(sp.uv, dot(sp.n, -wi));
+    if (L.isBlack() || !std::isfinite(pdf) || !(pdf > 0.f)) return std::nullopt;
     LightSample s;
     s.L = L;
     s.wi = wi;
     s.dist = dist;
-    s.pdf = d2 / (std::fabs(cosL) * m_area);
+    s.pdf = pdf;
     s.onSurface = true;
-    s.pLight = pl;
-    s.nLight = nl;
-    s.errLight = err;
-    if (!std::isfinite(s.pdf)) return std::nullopt;
+    s.pLight = sp.p;
+    s.nLight = sp.n;
+    s.errLight = sp.err;
     return s;
 }
 
 float AreaLight::pdfLi(Vec3 p, Vec3 pl, Vec3 nl) const {
+    if (m_sphere) {
+        // Any point a ray from p reaches first lies in the cone sampleLi draws from.
+        const SphereCone c = sphereCone(*m_sphere, p);
+        if (c.outside) return uniformConePdf(c.oneMinusCosMax);
+    }
     const Vec3 d = pl - p;
     const float d2 = lengthSquared(d);
     const float c = std::fabs(dot(nl, d)) / std::sqrt(d2);

@@ -1,8 +1,10 @@
 #pragma once
 // An emissive object (every triangle of an emitter mesh, or an emitter sphere) as one light.
-// Points are sampled uniformly by area, which for a uniform luminance is sampling by power;
-// objects are chosen by power in light_sampler.h. Emission is Lambertian: luminance L
-// (cd/m², optionally textured) on the side the normal faces, or both with "two_sided".
+// Emitted points are sampled uniformly by area, which for a uniform luminance is sampling by
+// power; objects are chosen by power in light_selector.h. For next-event estimation a sphere
+// seen from outside is sampled uniformly over the cone it subtends (sampleLi, pdfLi). Emission is
+// Lambertian: luminance L (cd/m², optionally textured) on the side the normal faces, or both with
+// "two_sided".
 #include "imphoton/core/distribution.h"
 #include "imphoton/geometry/mesh.h"
 #include "imphoton/lights/light_sample.h"
@@ -31,6 +33,10 @@ class AreaLight {
     const Material& material() const { return *m_material; }
 
   private:
+    std::optional<LightSample> sampleSphereCone(Vec3 p, Vec2 u, float sin2Max,
+                                                float oneMinusCosMax) const;
+    std::optional<LightSample> makeSample(const SurfacePoint& sp, Vec3 wi, float dist,
+                                          float pdf) const;
     /// Vertex k in double: the exact copy when the mesh has one, else the float vertex.
     Vec3d vertexD(uint32_t k) const {
         return m_mesh->positionsD.empty() ? toDouble(m_mesh->positions[k]) : m_mesh->positionsD[k];

@@ -12,7 +12,8 @@ add_executable(imphoton_unit_tests
   unit/light_test.cpp
   unit/film_test.cpp
   unit/camera_material_test.cpp
-  unit/maps_test.cpp)
+  unit/maps_test.cpp
+  unit/light_path_balance_test.cpp)
 target_link_libraries(imphoton_unit_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -72,7 +73,8 @@ add_dependencies(imphoton_cli_tests imphoton)
 gtest_discover_tests(imphoton_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # pt, pm and cpim against the committed path-traced references.
-add_executable(imphoton_method_tests scenes/method_agreement_test.cpp scenes/environment_test.cpp)
+add_executable(imphoton_method_tests scenes/method_agreement_test.cpp scenes/environment_test.cpp
+  scenes/light_balance_test.cpp)
 target_link_libraries(imphoton_method_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_method_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -9,7 +9,7 @@ using namespace imphoton;
 
 namespace {
 PhaseImage constant(int w, int h, float v) {
-    PhaseImage p{w, h, std::vector<Rgb>(static_cast<size_t>(w) * h, Rgb(v))};
+    PhaseImage p{w, h, std::vector<Rgb>(static_cast<size_t>(w) * h, Rgb(v)), {}};
     return p;
 }
 }  // namespace

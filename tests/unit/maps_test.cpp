@@ -24,10 +24,13 @@ TEST(PhotonMap, FindsExactlyThePhotonsWithinTheRadius) {
     }
     map.build(0.05f);
     for (int q = 0; q < 300; ++q) {
-        const Vec3 c{4.f * (r.uniform() - 0.5f), 4.f * (r.uniform() - 0.5f), 4.f * (r.uniform() - 0.5f)};
+        const Vec3 c{4.f * (r.uniform() - 0.5f), 4.f * (r.uniform() - 0.5f),
+                     4.f * (r.uniform() - 0.5f)};
         const float rad = q % 2 ? 0.02f : 0.4f;  // smaller and much larger than the cell
         std::vector<int> found, expected;
-        map.forEachWithin(c, rad, [&](Vec3, const Photon& ph) { found.push_back(static_cast<int>(ph.flux.r)); });
+        map.forEachWithin(c, rad, [&](uint32_t, const Photon& ph) {
+            found.push_back(static_cast<int>(ph.flux.r));
+        });
         for (int i = 0; i < static_cast<int>(pts.size()); ++i)
             if (lengthSquared(pts[i] - c) < rad * rad) expected.push_back(i);
         std::sort(found.begin(), found.end());
@@ -53,7 +56,8 @@ TEST(ImphotonMap, FindsExactlyTheSpheresContainingThePoint) {
         std::vector<uint32_t> found, expected;
         map.forEachContaining(p, [&](uint32_t i) { found.push_back(map.record(i).pixel); });
         for (uint32_t i = 0; i < spheres.size(); ++i)
-            if (lengthSquared(spheres[i].first - p) < spheres[i].second * spheres[i].second) expected.push_back(i);
+            if (lengthSquared(spheres[i].first - p) < spheres[i].second * spheres[i].second)
+                expected.push_back(i);
         std::sort(found.begin(), found.end());
         EXPECT_EQ(found, expected) << "query " << q;
     }

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <type_traits>
 #include <vector>
 
 #include "imphoton/core/rng.h"
@@ -21,8 +22,14 @@ struct CameraRow {
     uint64_t rays = 0, dropped = 0, paths = 0;
 };
 
-/// Calls sample(ray, rng, row, pixel) -> Rgb for every camera sample and writes the pixel
-/// means into `out`. Returns false when the phase was aborted.
+/// What reaches the film: finite and non-negative (anything else is dropped and counted).
+inline bool isValidSample(const Rgb& L) {
+    return L.isFinite() && L.r >= 0.f && L.g >= 0.f && L.b >= 0.f;
+}
+
+/// Calls sample(ray, rng, row, pixel) -> Rgb — or sample(ray, rng, row, pixel, s) with the
+/// sample's index s in the pixel, if it takes one — for every camera sample and writes the
+/// pixel means into `out`. Returns false when the phase was aborted.
 template <class Row, class Sample>
 bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
                    std::vector<Row>& rows, Sample&& sample) {
@@ -53,8 +60,13 @@ bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
                         cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
                     ++row.paths;
                     if (!ray) continue;
-                    const Rgb L = sample(*ray, rng, row, pix);
-                    if (!L.isFinite() || L.r < 0.f || L.g < 0.f || L.b < 0.f) {
+                    Rgb L;
+                    if constexpr (std::is_invocable_v<Sample&, const Ray&, Pcg32&, Row&, size_t,
+                                                      int>)
+                        L = sample(*ray, rng, row, pix, s);
+                    else
+                        L = sample(*ray, rng, row, pix);
+                    if (!isValidSample(L)) {
                         ++row.dropped;
                         if constexpr (requires { row.rollback(); }) row.rollback();
                         continue;

@@ -72,6 +72,17 @@ bool storeHere(const Material& m, int diffuseIndex, int mergeDepth) {
     return true;
 }
 
+// An imphoton's pixel field carries the parity of its camera sample in the top bit (images
+// have fewer than 2^28 pixels): the variance split of PhaseImage::quarters needs it.
+constexpr uint32_t kSampleParityBit = 1u << 31;
+
+// Light paths are traced in chunks; chunks of even index form one half of the phase's light
+// paths and odd chunks the other (PhaseImage::quarters). At least 16 chunks, so both halves
+// exist at any N_L.
+uint64_t chunkSize(uint64_t nL) {
+    return std::clamp<uint64_t>((nL + 15) / 16, 64, 4096);
+}
+
 uint32_t packUv(Vec2 uv) {
     auto q = [](float f) {
         return static_cast<uint32_t>(std::lround((f - std::floor(f)) * 65535.f));
@@ -101,7 +112,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
 
     // ---- 1. forward rays to the first non-delta event ----------------------------------
     auto t0 = Clock::now();
-    constexpr uint64_t kChunk = 4096;
+    const uint64_t kChunk = chunkSize(nL);
     const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
     std::vector<ForwardChunk> chunks(nChunks);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
@@ -116,11 +127,35 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
 
     // ---- 2. caustic photon map -----------------------------------------------------------
     t0 = Clock::now();
+    // Even chunks first: the caustic photons below causticSplit come from the first half of
+    // the light paths, and the forward states below stateSplit likewise.
     m_caustics.clear();
-    for (const ForwardChunk& c : chunks) {
-        m_caustics.append(c.caustics);
-        st.rays += c.rays;
+    std::vector<const ForwardState*> states;
+    uint32_t causticSplit = 0;
+    size_t stateSplit = 0;
+    double pathsInHalf[2] = {0, 0};
+    for (int half = 0; half < 2; ++half) {
+        for (uint64_t c = static_cast<uint64_t>(half); c < nChunks; c += 2) {
+            m_caustics.append(chunks[c].caustics);
+            for (const ForwardState& fs : chunks[c].states) states.push_back(&fs);
+            st.rays += chunks[c].rays;
+            pathsInHalf[half] += static_cast<double>(std::min(nL, (c + 1) * kChunk) - c * kChunk);
+        }
+        if (half == 0) {
+            causticSplit = static_cast<uint32_t>(m_caustics.size());
+            stateSplit = states.size();
+        }
     }
+    const double forwardRays = static_cast<double>(st.rays);
+    // The quarter images need both halves of the camera samples and of the light paths.
+    const int spp = ctx.samplesPerPixel;
+    const bool split = spp >= 2 && pathsInHalf[0] > 0 && pathsInHalf[1] > 0;
+    const double samplesInHalf[2] = {static_cast<double>((spp + 1) / 2),
+                                     static_cast<double>(spp / 2)};
+    // A half's light terms scaled to a whole: N_L / n_l.
+    const float lightScale[2] = {split ? static_cast<float>(nL / pathsInHalf[0]) : 0.f,
+                                 split ? static_cast<float>(nL / pathsInHalf[1]) : 0.f};
+    std::vector<float> quarterSums(split ? 4 * static_cast<size_t>(w) * h : 0, 0.f);
     const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
     const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
     const float rMax = 0.1f * scene.radius();
@@ -136,6 +171,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     t0 = Clock::now();
     // A dropped sample must not leave an imphoton behind: rollback() undoes what it stored.
     struct RowOut : CameraRow {
+        uint64_t gatherCandidates = 0;
         std::vector<std::pair<Vec3, float>> spheres;
         std::vector<Imphoton> records;
         size_t mark = 0;
@@ -147,10 +183,13 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     std::vector<RowOut> rows;
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     const bool done = runCameraPass(
-        scene, ctx, out, rows, [&](const Ray& cameraRay, Pcg32& rng, RowOut& row, size_t pixel) {
+        scene, ctx, out, rows,
+        [&](const Ray& cameraRay, Pcg32& rng, RowOut& row, size_t pixel, int sample) {
             std::optional<Ray> ray = cameraRay;
             row.mark = row.records.size();
-            Rgb L, beta(1.f);
+            // L: what the camera side finds alone (emission, direct light); Lc[l]: caustic
+            // light from the photons of light-path half l.
+            Rgb L, Lc[2], beta(1.f);
             float pathLength = 0, prevPdf = 0, etaScale = 1.f;
             Vec3 prevP;
             int diffuse = 0;
@@ -179,17 +218,22 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 const bool delta = bsdf.isDelta();
                 if (!delta) {
                     ++diffuse;
-                    if (m_caustics.size())
-                        L += beta *
-                             gatherPhotons(m_caustics, hit, bsdf, wo,
+                    if (m_caustics.size()) {
+                        Rgb parts[2];
+                        gatherPhotonsSplit(m_caustics, hit, bsdf, wo,
                                            radiusAt(ctx.photon.causticRadiusFactor, pathLength),
-                                           static_cast<double>(nL));
+                                           static_cast<double>(nL), causticSplit, parts,
+                                           &row.gatherCandidates);
+                        Lc[0] += beta * parts[0];
+                        Lc[1] += beta * parts[1];
+                    }
                     if (storeHere(mat, diffuse, mergeDepth)) {
                         L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
                                                    TransportMode::Radiance, false, &row.rays);
                         const float r = radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
                         Imphoton rec;
-                        rec.pixel = static_cast<uint32_t>(pixel);
+                        rec.pixel =
+                            static_cast<uint32_t>(pixel) | ((sample & 1) ? kSampleParityBit : 0u);
                         rec.weight = beta * (invSpp / (kPi * r * r));
                         rec.ngOct = encodeOct(normalToward(hit, wo));
                         rec.nsOct = encodeOct(hit.ns);
@@ -224,16 +268,29 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                     }
                 }
             }
-            return L;
+            const Rgb total = L + Lc[0] + Lc[1];
+            if (split && isValidSample(total)) {
+                float* q = &quarterSums[4 * pixel + 2 * static_cast<size_t>(sample & 1)];
+                const float camera = L.luminance();
+                q[0] += camera + lightScale[0] * Lc[0].luminance();
+                q[1] += camera + lightScale[1] * Lc[1].luminance();
+            }
+            return total;
         });
     const bool aborted = !done;
     st.backwardS = secondsSince(t0);
+    // Sums over the camera samples of each half become means.
+    for (size_t i = 0; i < quarterSums.size(); ++i)
+        quarterSums[i] /= static_cast<float>(samplesInHalf[(i >> 1) & 1]);
 
     // ---- 4. imphoton map -------------------------------------------------------------------
     t0 = Clock::now();
     m_imphotons.clear();
+    uint64_t gatherCandidates = 0;
     for (RowOut& ro : rows) {
         st.rays += ro.rays;
+        st.cameraCost += static_cast<double>(ro.rays);
+        gatherCandidates += ro.gatherCandidates;
         st.droppedSamples += ro.dropped;
         for (size_t i = 0; i < ro.records.size(); ++i)
             m_imphotons.add(ro.spheres[i].first, ro.spheres[i].second, ro.records[i]);
@@ -249,17 +306,18 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // same for any number of threads; blocks are processed in waves so that the splat lists
     // stay a few megabytes whatever the phase size.
     t0 = Clock::now();
-    std::vector<std::array<double, 3>> phi(m_imphotons.size(), {0, 0, 0});
-    std::vector<const ForwardState*> states;
-    for (const ForwardChunk& c : chunks)
-        for (const ForwardState& fs : c.states) states.push_back(&fs);
+    double continuationRays = 0;
+    // Per imphoton: the flux RGB it gathered, and the luminance from each light-path half.
+    std::vector<std::array<double, 5>> phi(m_imphotons.size(), {0, 0, 0, 0, 0});
+    uint64_t splatCandidates = 0;
     if (m_imphotons.size() > 0 && !aborted) {
         constexpr size_t kBlock = 512, kWave = 16;
         const size_t nBlocks = (states.size() + kBlock - 1) / kBlock;
         for (size_t wave = 0; wave < nBlocks; wave += kWave) {
             const size_t end = std::min<size_t>(nBlocks, wave + kWave);
+            // Splat entries: imphoton index, with the light-path half in the top bit.
             std::vector<std::vector<std::pair<uint32_t, Rgb>>> splats(end - wave);
-            std::vector<uint64_t> waveRays(end - wave, 0);
+            std::vector<uint64_t> waveRays(end - wave, 0), waveCandidates(end - wave, 0);
             tbb::parallel_for(tbb::blocked_range<size_t>(wave, end, 1), [&](const auto& r) {
                 enableFlushToZero();
                 for (size_t c = r.begin(); c != r.end(); ++c) {
@@ -267,6 +325,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                     for (size_t si = c * kBlock; si < std::min(states.size(), (c + 1) * kBlock);
                          ++si) {
                         const ForwardState& fs = *states[si];
+                        const uint32_t half = si < stateSplit ? 0u : kSampleParityBit;
                         Pcg32 rng = fs.rng;
                         SurfaceHit hit = fs.hit;
                         Vec3 d = fs.d;
@@ -278,20 +337,22 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                             if (depth > 0 && !bsdf.isDelta()) {
                                 const Vec3 win = -d;
                                 const Vec3 ny = normalToward(hit, win);
-                                m_imphotons.forEachContaining(hit.p, [&](uint32_t i) {
-                                    const Imphoton& rec = m_imphotons.record(i);
-                                    const Vec3 ni = decodeOct(rec.ngOct);
-                                    if (dot(ni, ny) < 0.9f) return;
-                                    const Vec3 w = carryDirection(win, ny, ni);
-                                    if (dot(w, ni) <= 0.f) return;
-                                    const Material& mi = scene.material(rec.material);
-                                    const SurfaceBsdf bi{mi.bsdfAt(unpackUv(rec.uv16)),
-                                                         Frame::fromNormal(decodeOct(rec.nsOct))};
-                                    const Rgb f =
-                                        bi.f(decodeOct(rec.woOct), w, TransportMode::Radiance);
-                                    if (f.isBlack()) return;
-                                    out.push_back({i, rec.weight * f * beta});
-                                });
+                                waveCandidates[c - wave] +=
+                                    m_imphotons.forEachContaining(hit.p, [&](uint32_t i) {
+                                        const Imphoton& rec = m_imphotons.record(i);
+                                        const Vec3 ni = decodeOct(rec.ngOct);
+                                        if (dot(ni, ny) < 0.9f) return;
+                                        const Vec3 w = carryDirection(win, ny, ni);
+                                        if (dot(w, ni) <= 0.f) return;
+                                        const Material& mi = scene.material(rec.material);
+                                        const SurfaceBsdf bi{
+                                            mi.bsdfAt(unpackUv(rec.uv16)),
+                                            Frame::fromNormal(decodeOct(rec.nsOct))};
+                                        const Rgb f =
+                                            bi.f(decodeOct(rec.woOct), w, TransportMode::Radiance);
+                                        if (f.isBlack()) return;
+                                        out.push_back({i | half, rec.weight * f * beta});
+                                    });
                             }
                             const auto ray = scatterLightPath(scene, hit, bsdf, d, beta, rng);
                             if (!ray) break;
@@ -304,10 +365,14 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             });
             for (size_t k = 0; k < splats.size(); ++k) {
                 st.rays += waveRays[k];
-                for (const auto& [i, v] : splats[k]) {
-                    phi[i][0] += double{v.r};
-                    phi[i][1] += double{v.g};
-                    phi[i][2] += double{v.b};
+                continuationRays += static_cast<double>(waveRays[k]);
+                splatCandidates += waveCandidates[k];
+                for (const auto& [tagged, v] : splats[k]) {
+                    auto& ph = phi[tagged & ~kSampleParityBit];
+                    ph[0] += double{v.r};
+                    ph[1] += double{v.g};
+                    ph[2] += double{v.b};
+                    ph[3 + (tagged >> 31)] += double{v.luminance()};
                 }
             }
         }
@@ -315,9 +380,23 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     for (uint32_t i = 0; i < phi.size(); ++i) {
         const Rgb c(static_cast<float>(phi[i][0] * invNL), static_cast<float>(phi[i][1] * invNL),
                     static_cast<float>(phi[i][2] * invNL));
-        if (c.isFinite()) out.pixels[m_imphotons.record(i).pixel] += c;
+        if (!c.isFinite()) continue;
+        const uint32_t tagged = m_imphotons.record(i).pixel;
+        const size_t pixel = tagged & ~kSampleParityBit;
+        out.pixels[pixel] += c;
+        if (split) {
+            // Half the camera samples and half the paths: weights spp / n_c and 1 / n_l.
+            const size_t cam = tagged >> 31;
+            const double k = spp / samplesInHalf[cam];
+            for (int l = 0; l < 2; ++l)
+                quarterSums[4 * pixel + 2 * cam + l] +=
+                    static_cast<float>(k * phi[i][3 + l] / pathsInHalf[l]);
+        }
     }
     st.continuationS = secondsSince(t0);
+    st.lightCost = forwardRays + continuationRays +
+                   kMapCandidateCost * static_cast<double>(gatherCandidates + splatCandidates);
+    out.quarters = split && !aborted ? std::move(quarterSums) : std::vector<float>();
     st.aborted = aborted;
     return st;
 }

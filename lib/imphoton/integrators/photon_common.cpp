@@ -26,19 +26,31 @@ std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng) {
     return p;
 }
 
-Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
-                  float r, double lightPaths) {
-    if (!(lightPaths > 0) || map.size() == 0) return {};
+void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
+                        Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
+                        uint64_t* candidates) {
+    byPart[0] = byPart[1] = Rgb();
+    if (!(lightPaths > 0) || map.size() == 0) return;
     const Vec3 n = normalToward(hit, wo);
-    Rgb sum;
-    map.forEachWithin(hit.p, r, [&](Vec3, const Photon& ph) {
+    Rgb sum[2];
+    *candidates += map.forEachWithin(hit.p, r, [&](uint32_t i, const Photon& ph) {
         const Vec3 np = decodeOct(ph.nOct);
         if (dot(np, n) < 0.9f) return;  // the other side of a thin wall, or another face
         const Vec3 wi = carryDirection(decodeOct(ph.wiOct), np, n);
         if (dot(wi, n) <= 0.f) return;
-        sum += bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
+        sum[i >= split] += bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
     });
-    return sum * static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
+    const float norm = static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
+    byPart[0] = sum[0] * norm;
+    byPart[1] = sum[1] * norm;
+}
+
+Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
+                  float r, double lightPaths) {
+    Rgb parts[2];
+    uint64_t candidates = 0;
+    gatherPhotonsSplit(map, hit, bsdf, wo, r, lightPaths, ~0u, parts, &candidates);
+    return parts[0];
 }
 
 std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,

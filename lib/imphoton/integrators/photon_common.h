@@ -52,6 +52,13 @@ inline Photon makePhoton(const SurfaceHit& h, Vec3 d, Rgb beta) {
 Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                   float r, double lightPaths);
 
+/// The same estimate in two parts, from the photons with index below `split` (byPart[0]) and
+/// from the others (byPart[1]); byPart[0] + byPart[1] is gatherPhotons' value. Adds the
+/// candidates it tested to *candidates.
+void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
+                        Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
+                        uint64_t* candidates);
+
 /// Russian roulette for light paths (pbrt-v4 SPPM): survive with the ratio of the new to the
 /// old throughput, capped at 1; returns false when the path ends.
 inline bool photonRoulette(Rgb& beta, const Rgb& betaBefore, Pcg32& rng) {

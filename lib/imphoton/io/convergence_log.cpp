@@ -1,5 +1,6 @@
 #include "imphoton/io/convergence_log.h"
 
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,12 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                             {"backward_s", r.method == "pt" ? p.phaseTimeS : p.stats.backwardS},
                             {"imphoton_build_s", p.stats.imphotonBuildS},
                             {"continuation_s", p.stats.continuationS}}}});
+        if (std::isfinite(p.cameraVariance))
+            phases.back()["light_balance"] = {{"camera_variance", p.cameraVariance},
+                                              {"light_variance", p.lightVariance},
+                                              {"optimal_ratio", finiteOrNull(p.optimalLightRatio)},
+                                              {"camera_cost", p.stats.cameraCost},
+                                              {"light_cost", p.stats.lightCost}};
     }
     j["phases"] = phases;
     return j.dump(2);

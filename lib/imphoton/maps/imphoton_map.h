@@ -38,16 +38,20 @@ class ImphotonMap {
     const Imphoton& record(uint32_t i) const { return m_records[i]; }
     float radius(uint32_t i) const { return m_radii[i]; }
 
-    /// Calls f(index) for every sphere that contains q.
+    /// Calls f(index) for every sphere that contains q; returns the number of candidates
+    /// tested (a cost measure).
     template <class F>
-    void forEachContaining(Vec3 q, F&& f) const {
+    uint32_t forEachContaining(Vec3 q, F&& f) const {
+        uint32_t candidates = 0;
         for (const Level& l : m_levels) {
             l.grid.forEachNear(q, [&](uint32_t j) {
+                ++candidates;
                 const uint32_t i = l.members[j];
                 const float r = m_radii[i];
                 if (lengthSquared(m_centers[i] - q) < r * r) f(i);
             });
         }
+        return candidates;
     }
 
   private:

@@ -45,13 +45,17 @@ class PhotonMap {
                m_grid.bytes();
     }
 
-    /// Calls f(position, photon) for every photon within r of q.
+    /// Calls f(index, photon) for every photon within r of q; returns the number of
+    /// candidates tested (a cost measure).
     template <class F>
-    void forEachWithin(Vec3 q, float r, F&& f) const {
+    uint32_t forEachWithin(Vec3 q, float r, F&& f) const {
         const float r2 = r * r;
+        uint32_t candidates = 0;
         m_grid.forEachInBox(q, r, [&](uint32_t i) {
-            if (lengthSquared(m_positions[i] - q) < r2) f(m_positions[i], m_photons[i]);
+            ++candidates;
+            if (lengthSquared(m_positions[i] - q) < r2) f(i, m_photons[i]);
         });
+        return candidates;
     }
 
   private:

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "imphoton/core/error.h"
+#include "imphoton/render/light_path_balance.h"
 
 namespace imphoton {
 
@@ -164,6 +165,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
 
+    // cpim's light paths per phase, unless the settings fix them.
+    std::optional<LightPathBalance> balance;
+    if (res.method == "cpim" && s.photon.lightPathsPerPhase == 0)
+        balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase);
+
     PhaseImage img;
     for (uint32_t phase = 0;; ++phase) {
         PhaseContext ctx;
@@ -173,6 +179,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         ctx.maxDepth = s.maxDepth;
         ctx.abort = interrupt ? &interrupt->abort : nullptr;
         ctx.photon = s.photon;
+        if (balance) ctx.photon.lightPathsPerPhase = balance->next();
         const double start = elapsed();
         PhaseStats st = integrator->runPhase(scene, ctx, img);
         if (st.aborted) {
@@ -188,6 +195,14 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
         rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
         rec.stats = st;
+        if (balance) {
+            balance->update(img, st, res.film);
+            if (balance->cameraVariance() > 0 || balance->lightVariance() > 0) {
+                rec.cameraVariance = balance->cameraVariance();
+                rec.lightVariance = balance->lightVariance();
+                rec.optimalLightRatio = balance->optimalRatio();
+            }
+        }
         if (s.referenceY) compareWithReference(res.film, *s.referenceY, &rec);
         res.droppedSamples += st.droppedSamples;
         res.truncatedPaths += st.truncatedPaths;

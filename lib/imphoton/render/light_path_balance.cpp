@@ -1,0 +1,67 @@
+#include "imphoton/render/light_path_balance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace imphoton {
+
+LightPathBalance::LightPathBalance(uint64_t cameraSamples)
+    : m_cameraSamples(std::max<uint64_t>(1, cameraSamples)), m_next(m_cameraSamples) {}
+
+void LightPathBalance::update(const PhaseImage& img, const PhaseStats& st, const Film& film) {
+    const size_t n = static_cast<size_t>(img.width) * img.height;
+    if (img.quarters.size() != 4 * n || st.lightPaths == 0) return;
+    const double nE = static_cast<double>(m_cameraSamples);
+    const double nL = static_cast<double>(st.lightPaths);
+    // Relative to the current image, with the floor of Film::relativeError.
+    const double floor = 0.01 * film.meanImageLuminance();
+    double sumC = 0, sumL = 0, sumI = 0;
+    size_t lit = 0;
+    for (size_t i = 0; i < n; ++i) {
+        if (!film.hasView(i) || !(film.meanY(i) > 0)) continue;
+        // Q[c][l] at 2 c + l
+        const double q00 = img.quarters[4 * i], q01 = img.quarters[4 * i + 1],
+                     q10 = img.quarters[4 * i + 2], q11 = img.quarters[4 * i + 3];
+        const double c = 0.5 * (q00 + q01 - q10 - q11);
+        const double l = 0.5 * (q00 - q01 + q10 - q11);
+        const double x = 0.5 * (q00 - q01 - q10 + q11);
+        const double m = std::max(film.meanY(i), floor);
+        const double w = 1.0 / (m * m);
+        sumC += w * c * c;
+        sumL += w * l * l;
+        sumI += w * x * x;
+        ++lit;
+    }
+    if (lit == 0) return;
+    const double inv = 1.0 / (4.0 * static_cast<double>(lit));
+    // A N_E (the camera main effect per sample) and B (the light paths' share) of this phase,
+    // averaged over the last phases: the light side's variance grows as the radii shrink
+    // (r² ~ k^(alpha - 1)), so old phases would hold the estimate back.
+    const double aNow = (sumC - sumI) * inv * nE, bNow = sumL * inv * nL;
+    const double teNow = st.cameraCost, tlNow = st.lightCost / nL;
+    ++m_phases;
+    const double g = 1.0 / std::min(m_phases, kMemory);
+    m_a += g * (aNow - m_a);
+    m_b += g * (bNow - m_b);
+    m_te += g * (teNow - m_te);
+    m_tl += g * (tlNow - m_tl);
+
+    const double A = m_a / nE, B = m_b, tE = m_te, tL = m_tl;
+    double target;
+    if (!(tL > 0) || !(tE > 0)) {
+        target = nL;  // nothing measured on one side: keep
+    } else if (!(B > 0)) {
+        target = 0;  // the light paths add no variance: as few as allowed
+    } else if (!(A > 0)) {
+        target = std::numeric_limits<double>::infinity();  // only the light side is noisy
+    } else {
+        target = std::sqrt(B * tE / (A * tL));
+    }
+    m_ratio = target / nE;
+    const double stepped = std::clamp(target, nL / kMaxStep, nL * kMaxStep);
+    const double bounded = std::clamp(stepped, nE * kMinRatio, nE * kMaxRatio);
+    m_next = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(bounded)));
+}
+
+}  // namespace imphoton

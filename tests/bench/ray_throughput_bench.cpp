@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <chrono>
 #include <memory>
 
 #include "imphoton/core/rng.h"
@@ -45,21 +46,26 @@ Fixture& fixture() {
     return f;
 }
 
+// Every ray of the fixture through bare rtcIntersect1 (no hit point, normal or material).
+void castRawRays(const Fixture& f) {
+    std::atomic<size_t> hits{0};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, f.rays.size(), 4096), [&](const auto& r) {
+        size_t h = 0;
+        RayHit rh;
+        for (size_t i = r.begin(); i != r.end(); ++i)
+            h += f.scene->embree().intersect(f.rays[i], &rh);
+        hits += h;
+    });
+    benchmark::DoNotOptimize(hits.load());
+}
+
 void BM_RawEmbreeIntersect(benchmark::State& state) {
     Fixture& f = fixture();
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
                            static_cast<size_t>(state.range(0)));
     size_t total = 0;
     for (auto _ : state) {
-        std::atomic<size_t> hits{0};
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, f.rays.size(), 4096), [&](const auto& r) {
-            size_t h = 0;
-            RayHit rh;  // bare rtcIntersect1: no hit point, normal or material lookup
-            for (size_t i = r.begin(); i != r.end(); ++i)
-                h += f.scene->embree().intersect(f.rays[i], &rh);
-            hits += h;
-        });
-        benchmark::DoNotOptimize(hits.load());
+        castRawRays(f);
         total += f.rays.size();
     }
     state.counters["rays_per_s"] =
@@ -84,8 +90,47 @@ void BM_PathTracerPhase(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
 }
 
+// Both of the above in alternation, timed separately within every iteration: the ratio of
+// their ray rates is then measured on the same machine state (on a shared virtual machine
+// the separate benchmarks drift by up to 10 % between their runs).
+void BM_PathTracerOverRawEmbree(benchmark::State& state) {
+    Fixture& f = fixture();
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
+                           static_cast<size_t>(state.range(0)));
+    using Clock = std::chrono::steady_clock;
+    PathTracer pt;
+    PhaseImage img;
+    uint64_t ptRays = 0, rawRays = 0;
+    double ptS = 0, rawS = 0;
+    uint32_t phase = 0;
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        castRawRays(f);
+        rawS += std::chrono::duration<double>(Clock::now() - t0).count();
+        rawRays += f.rays.size();
+        t0 = Clock::now();
+        PhaseContext ctx;
+        ctx.phase = phase++;
+        ctx.samplesPerPixel = 4;
+        ptRays += pt.runPhase(*f.scene, ctx, img).rays;
+        ptS += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    state.counters["raw_rays_per_s"] = static_cast<double>(rawRays) / rawS;
+    state.counters["pt_rays_per_s"] = static_cast<double>(ptRays) / ptS;
+    state.counters["ratio"] =
+        (static_cast<double>(ptRays) / ptS) / (static_cast<double>(rawRays) / rawS);
+}
+
 }  // namespace
 
+BENCHMARK(BM_PathTracerOverRawEmbree)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(4)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_RawEmbreeIntersect)
     ->Arg(1)
     ->Arg(2)

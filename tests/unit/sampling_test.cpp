@@ -101,6 +101,25 @@ double integrateOverSphere(Pdf pdf, int n = 400) {
     return s * 4 * std::numbers::pi / (double(n) * n);
 }
 
+TEST(Warps, QuarterPiSinCosMatchesLibm) {
+    float worst = 0;
+    for (int i = -100000; i <= 100000; ++i) {
+        const float x = (kPi / 4.f) * static_cast<float>(i) / 100000.f;
+        float s, c;
+        sinCosQuarterPi(x, &s, &c);
+        worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x))});
+    }
+    EXPECT_LT(worst, 2e-7f);
+    // The disk map built on it: u = (1, 0.75), i.e. (ux, uy) = (1, 0.5), lands at radius 1,
+    // theta = pi/4 * 0.5; (0.25, 1) at radius 1, theta = pi/2 - pi/4 * (-0.5).
+    const Vec2 e = sampleConcentricDisk({0.25f, 1.f});
+    EXPECT_NEAR(e.x, std::cos(kPi / 2 + kPi / 8), 1e-7f);
+    EXPECT_NEAR(e.y, std::sin(kPi / 2 + kPi / 8), 1e-7f);
+    const Vec2 d = sampleConcentricDisk({1.f, 0.75f});
+    EXPECT_NEAR(d.x, std::cos(kPi / 8), 1e-7f);
+    EXPECT_NEAR(d.y, std::sin(kPi / 8), 1e-7f);
+}
+
 TEST(Warps, PdfsIntegrateToOne) {
     EXPECT_NEAR(integrateOverSphere([](Vec3 w) { return double{cosineHemispherePdf(w.z)}; }), 1.0,
                 1e-3);

@@ -35,6 +35,16 @@ inline float sqr(float x) {
     return x * x;
 }
 
+/// sin and cos of x for |x| <= pi/4 by Cephes' minimax polynomials (max. error ~6e-8, the
+/// float rounding of std::sin/std::cos there): several times cheaper than the libm calls,
+/// which the concentric disk map would otherwise make at every diffuse bounce.
+inline void sinCosQuarterPi(float x, float* s, float* c) {
+    const float z = x * x;
+    *s = x + x * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+    *c = 1.f - 0.5f * z +
+         z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+}
+
 /// gamma(n) = n eps / (1 - n eps), the floating-point error bound factor of pbrt (Higham).
 inline constexpr float gammaBound(int n) {
     constexpr float eps = std::numeric_limits<float>::epsilon() * 0.5f;

@@ -9,15 +9,13 @@ namespace imphoton {
 inline Vec2 sampleConcentricDisk(Vec2 u) {
     const float ux = 2.f * u.x - 1.f, uy = 2.f * u.y - 1.f;
     if (ux == 0.f && uy == 0.f) return {0.f, 0.f};
-    float r, theta;
+    float s, c;
     if (std::fabs(ux) > std::fabs(uy)) {
-        r = ux;
-        theta = (kPi / 4.f) * (uy / ux);
-    } else {
-        r = uy;
-        theta = kPi / 2.f - (kPi / 4.f) * (ux / uy);
+        sinCosQuarterPi((kPi / 4.f) * (uy / ux), &s, &c);  // theta = pi/4 uy/ux
+        return {ux * c, ux * s};
     }
-    return {r * std::cos(theta), r * std::sin(theta)};
+    sinCosQuarterPi((kPi / 4.f) * (ux / uy), &s, &c);  // theta = pi/2 - pi/4 ux/uy
+    return {uy * s, uy * c};
 }
 
 /// Cosine-weighted hemisphere around +z; pdf = cos(theta)/pi.

@@ -75,6 +75,8 @@ bool storeHere(const Material& m, int diffuseIndex, int mergeDepth) {
 // An imphoton's pixel field carries the parity of its camera sample in the top bit (images
 // have fewer than 2^28 pixels): the variance split of PhaseImage::quarters needs it.
 constexpr uint32_t kSampleParityBit = 1u << 31;
+// A continuation splat's imphoton index carries the light-path half in the same bit.
+constexpr uint32_t kLightHalfBit = 1u << 31;
 
 // Light paths are traced in chunks; chunks of even index form one half of the phase's light
 // paths and odd chunks the other (PhaseImage::quarters). At least 16 chunks, so both halves
@@ -325,7 +327,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                     for (size_t si = c * kBlock; si < std::min(states.size(), (c + 1) * kBlock);
                          ++si) {
                         const ForwardState& fs = *states[si];
-                        const uint32_t half = si < stateSplit ? 0u : kSampleParityBit;
+                        const uint32_t half = si < stateSplit ? 0u : kLightHalfBit;
                         Pcg32 rng = fs.rng;
                         SurfaceHit hit = fs.hit;
                         Vec3 d = fs.d;
@@ -368,7 +370,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 continuationRays += static_cast<double>(waveRays[k]);
                 splatCandidates += waveCandidates[k];
                 for (const auto& [tagged, v] : splats[k]) {
-                    auto& ph = phi[tagged & ~kSampleParityBit];
+                    auto& ph = phi[tagged & ~kLightHalfBit];
                     ph[0] += double{v.r};
                     ph[1] += double{v.g};
                     ph[2] += double{v.b};

@@ -16,6 +16,7 @@ add_library(imphoton_core STATIC
   imphoton/integrators/photon_common.cpp
   imphoton/integrators/photon_mapper.cpp
   imphoton/integrators/cpim.cpp
+  imphoton/integrators/quarter_split.cpp
   imphoton/maps/hash_grid.cpp
   imphoton/maps/imphoton_map.cpp
   imphoton/render/film.cpp

@@ -152,9 +152,9 @@ Runner addRenderCommand(CLI::App& app) {
          "cpim (caustic photon map + imphoton map, the paper's method)")
         ->check(CLI::IsMember({"auto", "pt", "pm", "cpim"}));
     c->add_option("--light-paths", o->lightPaths,
-                  "pm/cpim: light paths per phase; 0 (the default) = auto: cpim balances them "
+                  "pm/cpim: light paths per phase; 0 (the default) = auto: balanced every phase "
                   "against the camera samples from each side's measured variance and cost "
-                  "(the log's light_balance), pm uses as many as camera samples per phase")
+                  "(the log's light_balance)")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--time", o->timeS, "Wall-time budget in seconds (no new phase starts past it)")
         ->check(CLI::NonNegativeNumber);

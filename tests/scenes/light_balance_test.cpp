@@ -1,12 +1,13 @@
-// cpim's variance split on a real scene (the glass sphere: caustics and indirect light): the
-// quarter images average to the phase image, and the components read off them add up to the
-// phase-to-phase variance the film measures — the balance of light paths rests on both.
+// The photon methods' variance split on a real scene (the glass sphere: caustics and
+// indirect light): the quarter images average to the phase image, and the components read off
+// them add up to the phase-to-phase variance the film measures — the balance of light paths
+// rests on both.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "imphoton/integrators/cpim.h"
+#include "imphoton/integrators/integrator.h"
 #include "imphoton/io/scene_json.h"
 #include "imphoton/render/light_path_balance.h"
 
@@ -31,14 +32,16 @@ PhaseContext context(uint32_t phase, uint64_t lightPaths) {
     return ctx;
 }
 
+class VarianceSplit : public ::testing::TestWithParam<const char*> {};
+
 }  // namespace
 
-TEST(CpimVarianceSplit, QuartersAverageToThePhaseImage) {
+TEST_P(VarianceSplit, QuartersAverageToThePhaseImage) {
     auto scene = glassSphere();
-    Cpim cpim;
+    auto method = makeIntegrator(GetParam());
     PhaseImage img;
     // 16 chunks of 512 paths: both halves hold 4096 light paths, both 2 samples per pixel.
-    cpim.runPhase(*scene, context(0, 8192), img);
+    method->runPhase(*scene, context(0, 8192), img);
     ASSERT_EQ(img.quarters.size(), 4 * img.pixels.size());
     double maxRel = 0;
     for (size_t i = 0; i < img.pixels.size(); ++i) {
@@ -52,15 +55,15 @@ TEST(CpimVarianceSplit, QuartersAverageToThePhaseImage) {
     // One sample per pixel cannot be split: no quarters.
     PhaseContext one = context(1, 8192);
     one.samplesPerPixel = 1;
-    cpim.runPhase(*scene, one, img);
+    method->runPhase(*scene, one, img);
     EXPECT_TRUE(img.quarters.empty());
 }
 
-TEST(CpimVarianceSplit, ComponentsAddUpToTheMeasuredVariance) {
+TEST_P(VarianceSplit, ComponentsAddUpToTheMeasuredVariance) {
     auto scene = glassSphere();
     const Camera& cam = scene->camera();
     const uint64_t nE = static_cast<uint64_t>(cam.width()) * cam.height() * 4;
-    Cpim cpim;
+    auto method = makeIntegrator(GetParam());
     for (const uint64_t nL : {nE / 4, nE}) {
         // The per-phase relative variance the model predicts, A + B / N_L, averaged over the
         // phases (the film's spread includes the early, noisier estimates of the balance too).
@@ -70,7 +73,7 @@ TEST(CpimVarianceSplit, ComponentsAddUpToTheMeasuredVariance) {
         const int phases = 48;
         for (int k = 0; k < phases; ++k) {
             PhaseImage img;
-            PhaseStats st = cpim.runPhase(*scene, context(static_cast<uint32_t>(k), nL), img);
+            PhaseStats st = method->runPhase(*scene, context(static_cast<uint32_t>(k), nL), img);
             f.addPhase(img);
             balance.update(img, st, f);
             if (k >= phases / 2)
@@ -83,3 +86,6 @@ TEST(CpimVarianceSplit, ComponentsAddUpToTheMeasuredVariance) {
         EXPECT_NEAR(predicted, measured, 0.1 * measured) << "N_L = " << nL;
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(PhotonMethods, VarianceSplit, ::testing::Values("pm", "cpim"),
+                         [](const auto& info) { return std::string(info.param); });

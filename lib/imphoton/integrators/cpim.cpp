@@ -11,6 +11,7 @@
 #include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
+#include "imphoton/integrators/quarter_split.h"
 
 namespace imphoton {
 
@@ -78,13 +79,6 @@ constexpr uint32_t kSampleParityBit = 1u << 31;
 // A continuation splat's imphoton index carries the light-path half in the same bit.
 constexpr uint32_t kLightHalfBit = 1u << 31;
 
-// Light paths are traced in chunks; chunks of even index form one half of the phase's light
-// paths and odd chunks the other (PhaseImage::quarters). At least 16 chunks, so both halves
-// exist at any N_L.
-uint64_t chunkSize(uint64_t nL) {
-    return std::clamp<uint64_t>((nL + 15) / 16, 64, 4096);
-}
-
 uint32_t packUv(Vec2 uv) {
     auto q = [](float f) {
         return static_cast<uint32_t>(std::lround((f - std::floor(f)) * 65535.f));
@@ -114,7 +108,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
 
     // ---- 1. forward rays to the first non-delta event ----------------------------------
     auto t0 = Clock::now();
-    const uint64_t kChunk = chunkSize(nL);
+    const uint64_t kChunk = lightChunkSize(nL);
     const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
     std::vector<ForwardChunk> chunks(nChunks);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
@@ -141,7 +135,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             m_caustics.append(chunks[c].caustics);
             for (const ForwardState& fs : chunks[c].states) states.push_back(&fs);
             st.rays += chunks[c].rays;
-            pathsInHalf[half] += static_cast<double>(std::min(nL, (c + 1) * kChunk) - c * kChunk);
+            pathsInHalf[half] += static_cast<double>(pathsInChunk(c, kChunk, nL));
         }
         if (half == 0) {
             causticSplit = static_cast<uint32_t>(m_caustics.size());
@@ -149,15 +143,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         }
     }
     const double forwardRays = static_cast<double>(st.rays);
-    // The quarter images need both halves of the camera samples and of the light paths.
-    const int spp = ctx.samplesPerPixel;
-    const bool split = spp >= 2 && pathsInHalf[0] > 0 && pathsInHalf[1] > 0;
-    const double samplesInHalf[2] = {static_cast<double>((spp + 1) / 2),
-                                     static_cast<double>(spp / 2)};
-    // A half's light terms scaled to a whole: N_L / n_l.
-    const float lightScale[2] = {split ? static_cast<float>(nL / pathsInHalf[0]) : 0.f,
-                                 split ? static_cast<float>(nL / pathsInHalf[1]) : 0.f};
-    std::vector<float> quarterSums(split ? 4 * static_cast<size_t>(w) * h : 0, 0.f);
+    QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
     const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
     const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
     const float rMax = 0.1f * scene.radius();
@@ -271,19 +257,12 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 }
             }
             const Rgb total = L + Lc[0] + Lc[1];
-            if (split && isValidSample(total)) {
-                float* q = &quarterSums[4 * pixel + 2 * static_cast<size_t>(sample & 1)];
-                const float camera = L.luminance();
-                q[0] += camera + lightScale[0] * Lc[0].luminance();
-                q[1] += camera + lightScale[1] * Lc[1].luminance();
-            }
+            if (isValidSample(total)) quarters.addSample(pixel, sample, L, Lc);
             return total;
         });
     const bool aborted = !done;
     st.backwardS = secondsSince(t0);
-    // Sums over the camera samples of each half become means.
-    for (size_t i = 0; i < quarterSums.size(); ++i)
-        quarterSums[i] /= static_cast<float>(samplesInHalf[(i >> 1) & 1]);
+    quarters.finishCameraPass();
 
     // ---- 4. imphoton map -------------------------------------------------------------------
     t0 = Clock::now();
@@ -386,19 +365,13 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         const uint32_t tagged = m_imphotons.record(i).pixel;
         const size_t pixel = tagged & ~kSampleParityBit;
         out.pixels[pixel] += c;
-        if (split) {
-            // Half the camera samples and half the paths: weights spp / n_c and 1 / n_l.
-            const size_t cam = tagged >> 31;
-            const double k = spp / samplesInHalf[cam];
-            for (int l = 0; l < 2; ++l)
-                quarterSums[4 * pixel + 2 * cam + l] +=
-                    static_cast<float>(k * phi[i][3 + l] / pathsInHalf[l]);
-        }
+        for (int l = 0; l < 2; ++l)
+            quarters.addLightTerm(pixel, static_cast<int>(tagged >> 31), l, phi[i][3 + l] * invNL);
     }
     st.continuationS = secondsSince(t0);
     st.lightCost = forwardRays + continuationRays +
                    kMapCandidateCost * static_cast<double>(gatherCandidates + splatCandidates);
-    out.quarters = split && !aborted ? std::move(quarterSums) : std::vector<float>();
+    out.quarters = aborted ? std::vector<float>() : quarters.take();
     st.aborted = aborted;
     return st;
 }

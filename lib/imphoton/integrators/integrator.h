@@ -17,9 +17,9 @@ namespace imphoton {
 /// size times the unfolded path length from the camera times a factor, shrunk from phase to
 /// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
 struct PhotonSettings {
-    /// Light paths per phase. 0 = auto: cpim balances them against the camera samples from
-    /// the measured variance and cost of each side (render/light_path_balance.h); pm uses
-    /// as many as camera samples. The render loop puts each phase's count here.
+    /// Light paths per phase. 0 = auto: the render loop balances them against the camera
+    /// samples from the measured variance and cost of each side (render/light_path_balance.h)
+    /// and puts each phase's count here; an integrator called with 0 uses N_L = N_E.
     uint64_t lightPathsPerPhase = 0;
     float radiusFactor = 2.f;          ///< pm: gather radius in pixel footprints
     float imphotonRadiusFactor = 1.f;  ///< cpim: imphoton radius in pixel footprints
@@ -54,8 +54,9 @@ struct PhaseStats {
     uint64_t imphotons = 0;       ///< cpim: imphotons
     uint64_t mapBytes = 0;        ///< memory of all maps of the phase
     double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, continuationS = 0;
-    /// cpim's work in counted units (rays, plus map candidates at kMapCandidateCost each):
-    /// the camera side's, and the part that grows with the light paths.
+    /// pm's and cpim's work in counted units (rays, plus map candidates at
+    /// kMapCandidateCost each): the camera side's, and the part that grows with the light
+    /// paths.
     double cameraCost = 0, lightCost = 0;
     bool aborted = false;
 };
@@ -64,8 +65,8 @@ struct PhaseStats {
 struct PhaseImage {
     int width = 0, height = 0;
     std::vector<Rgb> pixels;
-    /// cpim with at least 2 samples per pixel: 4 luminances per pixel, Q[c][l] at 2 c + l, the
-    /// image from the camera samples of parity c and the light paths of parity l alone
+    /// pm and cpim with at least 2 samples per pixel: 4 luminances per pixel, Q[c][l] at 2 c + l,
+    /// the image from the camera samples of parity c and the light paths of parity l alone
     /// (render/light_path_balance.h); their mean is the pixel's luminance. Else empty.
     std::vector<float> quarters;
 };

@@ -11,6 +11,7 @@
 #include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
+#include "imphoton/integrators/quarter_split.h"
 
 namespace imphoton {
 
@@ -55,10 +56,11 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     PhaseStats st;
     st.lightPaths = nL;
 
-    // 1. Forward pass: photons from chunks of light paths, appended in chunk order so the
-    //    map (and so the image) does not depend on the thread count.
+    // 1. Forward pass: photons from chunks of light paths, appended in a fixed chunk order
+    //    (even chunks, then odd: the two halves of the variance split) so that the map, and
+    //    so the image, does not depend on the thread count.
     auto t0 = Clock::now();
-    constexpr uint64_t kChunk = 4096;
+    const uint64_t kChunk = lightChunkSize(nL);
     const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
     std::vector<PhotonMap> chunks(nChunks);
     std::vector<uint64_t> chunkRays(nChunks, 0);
@@ -71,11 +73,18 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
             }
     });
     m_map.clear();
-    for (uint64_t c = 0; c < nChunks; ++c) {
-        m_map.append(chunks[c]);
-        st.rays += chunkRays[c];
+    uint32_t split = 0;
+    double pathsInHalf[2] = {0, 0};
+    for (uint64_t half = 0; half < 2; ++half) {
+        for (uint64_t c = half; c < nChunks; c += 2) {
+            m_map.append(chunks[c]);
+            st.rays += chunkRays[c];
+            pathsInHalf[half] += static_cast<double>(pathsInChunk(c, kChunk, nL));
+        }
+        if (half == 0) split = static_cast<uint32_t>(m_map.size());
     }
     chunks.clear();
+    st.lightCost = static_cast<double>(st.rays);
     st.forwardS = secondsSince(t0);
 
     // 2. The map's grid, sized for the typical gather radius of this phase.
@@ -91,11 +100,17 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     // 3. Backward pass: E S* to the first non-delta vertex, direct light there by MIS, the
     //    rest from the photon map.
     t0 = Clock::now();
-    std::vector<CameraRow> rows;
+    struct Row : CameraRow {
+        uint64_t gatherCandidates = 0;
+    };
+    std::vector<Row> rows;
+    QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
     const bool done = runCameraPass(
-        scene, ctx, out, rows, [&](const Ray& cameraRay, Pcg32& rng, CameraRow& row, size_t) {
+        scene, ctx, out, rows,
+        [&](const Ray& cameraRay, Pcg32& rng, Row& row, size_t pixel, int sample) {
             std::optional<Ray> ray = cameraRay;
-            Rgb L, beta(1.f);
+            // L: what the camera side finds alone; Lp[l]: the photons of light-path half l.
+            Rgb L, Lp[2], beta(1.f);
             float pathLength = 0;
             for (int depth = 0; depth < ctx.maxDepth; ++depth) {
                 SurfaceHit hit;
@@ -129,8 +144,12 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                     }
                     const float r =
                         std::min(rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
-                    if (nL > 0)
-                        L += beta * gatherPhotons(m_map, hit, bsdf, wo, r, static_cast<double>(nL));
+                    if (nL > 0) {
+                        gatherPhotonsSplit(m_map, hit, bsdf, wo, r, static_cast<double>(nL), split,
+                                           Lp, &row.gatherCandidates);
+                        Lp[0] *= beta;
+                        Lp[1] *= beta;
+                    }
                     break;
                 }
                 const float uc = rng.uniform();
@@ -140,9 +159,20 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                 beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
                 ray = scene.spawnRay(hit, bs->wi);
             }
-            return L;
+            const Rgb total = L + Lp[0] + Lp[1];
+            if (isValidSample(total)) quarters.addSample(pixel, sample, L, Lp);
+            return total;
         });
-    for (const CameraRow& r : rows) st.rays += r.rays, st.droppedSamples += r.dropped;
+    uint64_t gatherCandidates = 0;
+    for (const Row& r : rows) {
+        st.rays += r.rays;
+        st.cameraCost += static_cast<double>(r.rays);
+        st.droppedSamples += r.dropped;
+        gatherCandidates += r.gatherCandidates;
+    }
+    st.lightCost += kMapCandidateCost * static_cast<double>(gatherCandidates);
+    quarters.finishCameraPass();
+    out.quarters = done ? quarters.take() : std::vector<float>();
     st.paths = cameraSamples;
     st.aborted = !done;
     st.backwardS = secondsSince(t0);

@@ -1,6 +1,7 @@
 #pragma once
-// cpim's "auto" ratio of light paths N_L to camera samples N_E, from the measured variance of
-// each side and its cost — what the paper leaves to the user.
+// The photon methods' "auto" ratio of light paths N_L to camera samples N_E, from the
+// measured variance of each side and its cost — what the paper leaves to the user (cpim), and
+// what the baseline (pm) deserves as well for a fair comparison.
 //
 // Every phase splits its camera samples (by sample parity) and its light paths (by path
 // parity) into halves and reports the luminance of the four quarter images Q[c][l], each an
@@ -8,7 +9,8 @@
 // (PhaseImage::quarters). With the two-factor variance model of a merging estimator,
 //   Var(X) = Va / N_E + Vb / N_L + Vg / (N_E N_L)
 // (camera main effect, light main effect, their interaction: a light path helps a camera
-// sample only where the two meet), the contrasts of the quarters are unbiased for
+// sample only where the two meet; pm's photons gathered at a camera vertex and cpim's
+// caustic photons and imphoton hits alike), the contrasts of the quarters are unbiased for
 //   C = (Q00 + Q01 - Q10 - Q11) / 2:  E[C²] = 4 (Va / N_E + Vg / (N_E N_L))
 //   L = (Q00 - Q01 + Q10 - Q11) / 2:  E[L²] = 4 (Vb / N_L + Vg / (N_E N_L))
 //   I = (Q00 - Q01 - Q10 + Q11) / 2:  E[I²] = 4 Vg / (N_E N_L).

@@ -165,9 +165,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
 
-    // cpim's light paths per phase, unless the settings fix them.
+    // The photon methods' light paths per phase, unless the settings fix them.
     std::optional<LightPathBalance> balance;
-    if (res.method == "cpim" && s.photon.lightPathsPerPhase == 0)
+    if ((res.method == "cpim" || res.method == "pm") && s.photon.lightPathsPerPhase == 0)
         balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase);
 
     PhaseImage img;

@@ -26,7 +26,7 @@ struct RenderSettings {
     /// Phase k of this run draws the random stream of phase phaseOffset + k * phaseStride:
     /// P cooperating processes with offsets 0..P-1 and stride P together render exactly
     /// the phases of one run with P times as many (their films merge with Film::merge).
-    /// Exactly so with fixed light paths per phase; with cpim's auto balance each process
+    /// Exactly so with fixed light paths per phase; with the photon methods' balance each process
     /// balances its own phases (still unbiased, but not the single run's image).
     uint32_t phaseOffset = 0;
     uint32_t phaseStride = 1;
@@ -54,7 +54,7 @@ struct PhaseRecord {
     double referenceError = std::numeric_limits<double>::quiet_NaN();
     double referenceRelMse = std::numeric_limits<double>::quiet_NaN();
     PhaseStats stats;
-    /// cpim with light_paths auto (render/light_path_balance.h), after this phase: the camera
+    /// pm or cpim with light paths auto (render/light_path_balance.h), after this phase: the camera
     /// side's relative variance per camera sample, the light side's per light path, and the
     /// optimal N_L / N_E they give (NaN when not balancing).
     double cameraVariance = std::numeric_limits<double>::quiet_NaN();

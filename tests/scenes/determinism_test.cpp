@@ -77,8 +77,9 @@ class PhaseSplit : public ::testing::TestWithParam<const char*> {};
 // Two cooperating processes (phase offsets 0 and 1, stride 2) render the phases of one run
 // with twice as many; merged, their films are that run's film up to rounding — the
 // property the VTK renderer's MPI split relies on. With a fixed number of light paths: in
-// the photon methods' auto mode each process balances its own phases, so its counts (and the merged
-// image, still an average of unbiased phases) depend on how the phases were split.
+// the photon methods' auto mode each process balances its own phases, so its counts (and
+// the merged image, still an average of unbiased phases) depend on how the phases were
+// split.
 TEST_P(PhaseSplit, MergedHalvesEqualOneRunWithTwiceThePhases) {
     auto scene = Scene::build(box());
     RenderSettings s;

@@ -39,11 +39,13 @@ PhaseImage quarters(double sa, double sb, double sg, uint32_t seed) {
     return img;
 }
 
-PhaseStats costs(uint64_t lightPaths, double cameraCost, double lightCost) {
+PhaseStats costs(uint64_t lightPaths, double cameraCost, double lightCost,
+                 uint64_t lightEvents = 1000000) {
     PhaseStats st;
     st.lightPaths = lightPaths;
     st.cameraCost = cameraCost;
     st.lightCost = lightCost;
+    st.lightEvents = lightEvents;
     return st;
 }
 
@@ -88,6 +90,17 @@ TEST(LightPathBalance, CheapLightPathsAndANoisyLightSideAskForMore) {
         nL = down.next();
     }
     EXPECT_EQ(nL, (nE + 32) / 64);
+}
+
+TEST(LightPathBalance, AFewLightEventsCannotLowerTheLightPaths) {
+    // A light side that found only a handful of contributions reads as silent; it may be
+    // rare-event dominated, so N_L stays (and may still rise).
+    const Film film = filmOfMean();
+    LightPathBalance b(1000);
+    b.update(quarters(0.02, 0.0, 0.0, 50), costs(1000, 1000, 1000, 999), film);
+    EXPECT_EQ(b.next(), 1000u);
+    b.update(quarters(0.02, 0.0, 0.0, 51), costs(1000, 1000, 1000, 1000), film);
+    EXPECT_EQ(b.next(), 500u);
 }
 
 TEST(LightPathBalance, PhasesWithoutQuartersLeaveItAlone) {

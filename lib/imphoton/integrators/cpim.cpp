@@ -159,7 +159,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     t0 = Clock::now();
     // A dropped sample must not leave an imphoton behind: rollback() undoes what it stored.
     struct RowOut : CameraRow {
-        uint64_t gatherCandidates = 0;
+        GatherCounts gathers;
         std::vector<std::pair<Vec3, float>> spheres;
         std::vector<Imphoton> records;
         size_t mark = 0;
@@ -211,7 +211,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                         gatherPhotonsSplit(m_caustics, hit, bsdf, wo,
                                            radiusAt(ctx.photon.causticRadiusFactor, pathLength),
                                            static_cast<double>(nL), causticSplit, parts,
-                                           &row.gatherCandidates);
+                                           &row.gathers);
                         Lc[0] += beta * parts[0];
                         Lc[1] += beta * parts[1];
                     }
@@ -271,7 +271,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     for (RowOut& ro : rows) {
         st.rays += ro.rays;
         st.cameraCost += static_cast<double>(ro.rays);
-        gatherCandidates += ro.gatherCandidates;
+        gatherCandidates += ro.gathers.candidates;
+        st.lightEvents += ro.gathers.accepted;
         st.droppedSamples += ro.dropped;
         for (size_t i = 0; i < ro.records.size(); ++i)
             m_imphotons.add(ro.spheres[i].first, ro.spheres[i].second, ro.records[i]);
@@ -348,6 +349,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 st.rays += waveRays[k];
                 continuationRays += static_cast<double>(waveRays[k]);
                 splatCandidates += waveCandidates[k];
+                st.lightEvents += splats[k].size();
                 for (const auto& [tagged, v] : splats[k]) {
                     auto& ph = phi[tagged & ~kLightHalfBit];
                     ph[0] += double{v.r};

@@ -58,6 +58,9 @@ struct PhaseStats {
     /// kMapCandidateCost each): the camera side's, and the part that grows with the light
     /// paths.
     double cameraCost = 0, lightCost = 0;
+    /// Light-side contributions found (photons gathered, imphoton hits): how much evidence
+    /// the light side's variance estimate rests on.
+    uint64_t lightEvents = 0;
     bool aborted = false;
 };
 

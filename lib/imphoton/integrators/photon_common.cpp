@@ -28,17 +28,18 @@ std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng) {
 
 void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                         Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
-                        uint64_t* candidates) {
+                        GatherCounts* counts) {
     byPart[0] = byPart[1] = Rgb();
     if (!(lightPaths > 0) || map.size() == 0) return;
     const Vec3 n = normalToward(hit, wo);
     Rgb sum[2];
-    *candidates += map.forEachWithin(hit.p, r, [&](uint32_t i, const Photon& ph) {
+    counts->candidates += map.forEachWithin(hit.p, r, [&](uint32_t i, const Photon& ph) {
         const Vec3 np = decodeOct(ph.nOct);
         if (dot(np, n) < 0.9f) return;  // the other side of a thin wall, or another face
         const Vec3 wi = carryDirection(decodeOct(ph.wiOct), np, n);
         if (dot(wi, n) <= 0.f) return;
         sum[i >= split] += bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
+        ++counts->accepted;
     });
     const float norm = static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
     byPart[0] = sum[0] * norm;
@@ -48,8 +49,8 @@ void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const Surfa
 Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                   float r, double lightPaths) {
     Rgb parts[2];
-    uint64_t candidates = 0;
-    gatherPhotonsSplit(map, hit, bsdf, wo, r, lightPaths, ~0u, parts, &candidates);
+    GatherCounts counts;
+    gatherPhotonsSplit(map, hit, bsdf, wo, r, lightPaths, ~0u, parts, &counts);
     return parts[0];
 }
 

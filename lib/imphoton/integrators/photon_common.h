@@ -52,12 +52,17 @@ inline Photon makePhoton(const SurfaceHit& h, Vec3 d, Rgb beta) {
 Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                   float r, double lightPaths);
 
+/// What density estimates did: candidates tested (a cost) and photons that contributed.
+struct GatherCounts {
+    uint64_t candidates = 0, accepted = 0;
+};
+
 /// The same estimate in two parts, from the photons with index below `split` (byPart[0]) and
-/// from the others (byPart[1]); byPart[0] + byPart[1] is gatherPhotons' value. Adds the
-/// candidates it tested to *candidates.
+/// from the others (byPart[1]); byPart[0] + byPart[1] is gatherPhotons' value. Adds to
+/// *counts.
 void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                         Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
-                        uint64_t* candidates);
+                        GatherCounts* counts);
 
 /// Russian roulette for light paths (pbrt-v4 SPPM): survive with the ratio of the new to the
 /// old throughput, capped at 1; returns false when the path ends.

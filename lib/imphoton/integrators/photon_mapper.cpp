@@ -101,7 +101,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     //    rest from the photon map.
     t0 = Clock::now();
     struct Row : CameraRow {
-        uint64_t gatherCandidates = 0;
+        GatherCounts gathers;
     };
     std::vector<Row> rows;
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
@@ -146,7 +146,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                         std::min(rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
                     if (nL > 0) {
                         gatherPhotonsSplit(m_map, hit, bsdf, wo, r, static_cast<double>(nL), split,
-                                           Lp, &row.gatherCandidates);
+                                           Lp, &row.gathers);
                         Lp[0] *= beta;
                         Lp[1] *= beta;
                     }
@@ -163,14 +163,13 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
             if (isValidSample(total)) quarters.addSample(pixel, sample, L, Lp);
             return total;
         });
-    uint64_t gatherCandidates = 0;
     for (const Row& r : rows) {
         st.rays += r.rays;
         st.cameraCost += static_cast<double>(r.rays);
         st.droppedSamples += r.dropped;
-        gatherCandidates += r.gatherCandidates;
+        st.lightCost += kMapCandidateCost * static_cast<double>(r.gathers.candidates);
+        st.lightEvents += r.gathers.accepted;
     }
-    st.lightCost += kMapCandidateCost * static_cast<double>(gatherCandidates);
     quarters.finishCameraPass();
     out.quarters = done ? quarters.take() : std::vector<float>();
     st.paths = cameraSamples;

@@ -72,7 +72,8 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                                               {"light_variance", p.lightVariance},
                                               {"optimal_ratio", finiteOrNull(p.optimalLightRatio)},
                                               {"camera_cost", p.stats.cameraCost},
-                                              {"light_cost", p.stats.lightCost}};
+                                              {"light_cost", p.stats.lightCost},
+                                              {"light_events", p.stats.lightEvents}};
     }
     j["phases"] = phases;
     return j.dump(2);

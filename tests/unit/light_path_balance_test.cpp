@@ -92,15 +92,19 @@ TEST(LightPathBalance, CheapLightPathsAndANoisyLightSideAskForMore) {
     EXPECT_EQ(nL, (nE + 32) / 64);
 }
 
-TEST(LightPathBalance, AFewLightEventsCannotLowerTheLightPaths) {
-    // A light side that found only a handful of contributions reads as silent; it may be
-    // rare-event dominated, so N_L stays (and may still rise).
+TEST(LightPathBalance, AFewLightEventsLeaveTheLightPathsAlone) {
+    // A light side that found only a handful of contributions may be rare-event dominated:
+    // whether it reads as silent or as very noisy, N_L stays.
     const Film film = filmOfMean();
     LightPathBalance b(1000);
     b.update(quarters(0.02, 0.0, 0.0, 50), costs(1000, 1000, 1000, 999), film);
     EXPECT_EQ(b.next(), 1000u);
-    b.update(quarters(0.02, 0.0, 0.0, 51), costs(1000, 1000, 1000, 1000), film);
-    EXPECT_EQ(b.next(), 500u);
+    b.update(quarters(0.001, 0.05, 0.0, 51), costs(1000, 1e6, 1, 999), film);
+    EXPECT_EQ(b.next(), 1000u);
+    // With enough of them it moves (here: the light side silent, down by the step limit).
+    LightPathBalance c(1000);
+    c.update(quarters(0.02, 0.0, 0.0, 52), costs(1000, 1000, 1000, 1000), film);
+    EXPECT_EQ(c.next(), 500u);
 }
 
 TEST(LightPathBalance, PhasesWithoutQuartersLeaveItAlone) {

@@ -60,9 +60,9 @@ void LightPathBalance::update(const PhaseImage& img, const PhaseStats& st, const
     }
     // A light side that found few contributions may be rare-event dominated (light through
     // specular optics to a small target): its sample variance is then mostly ~0 with rare
-    // huge values, and reading ~0 as "no variance" would starve it further. Such a reading
-    // may raise N_L but not lower it.
-    if (st.lightEvents < kMinLightEvents) target = std::max(target, nL);
+    // huge values, which would swing N_L between its bounds (measured on the HUD scene: pm
+    // pinned at 16 N_E, twice the error at 40 s). Such a phase leaves N_L as it is.
+    if (st.lightEvents < kMinLightEvents) target = nL;
     m_ratio = target / nE;
     const double stepped = std::clamp(target, nL / kMaxStep, nL * kMaxStep);
     const double bounded = std::clamp(stepped, nE * kMinRatio, nE * kMaxRatio);

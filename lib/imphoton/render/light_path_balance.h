@@ -53,7 +53,7 @@ class LightPathBalance {
     static constexpr double kMinRatio = 1.0 / 64, kMaxRatio = 16, kMaxStep = 2;
     /// Estimates are running means over about this many of the latest phases.
     static constexpr int kMemory = 8;
-    /// Fewer light-side contributions than this in a phase: N_L is not lowered.
+    /// Fewer light-side contributions than this in a phase: N_L stays.
     static constexpr uint64_t kMinLightEvents = 1000;
 
   private:

@@ -154,7 +154,8 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option("--light-paths", o->lightPaths,
                   "pm/cpim: light paths per phase; 0 (the default) = auto: balanced every phase "
                   "against the camera samples from each side's measured variance and cost "
-                  "(the log's light_balance)")
+                  "(the log's light_balance; needs >= 2 samples per phase, else N_L = camera "
+                  "samples)")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--time", o->timeS, "Wall-time budget in seconds (no new phase starts past it)")
         ->check(CLI::NonNegativeNumber);

@@ -143,6 +143,9 @@ TEST_P(PhotonFurnace, ClosedEmittingEnclosureRho08) {
     s.phases = 32;
     s.samplesPerPhase = 64;
     s.seed = 11;
+    // Light paths fixed at the camera samples, so that 32 phases take a known time.
+    s.photon.lightPathsPerPhase =
+        static_cast<uint64_t>(scene->camera().width()) * scene->camera().height() * 64;
     RegionTracker all([](int, int) { return true; });
     const RenderResult r = render(*scene, s, nullptr, all.callback());
     EXPECT_EQ(r.method, GetParam());

@@ -34,6 +34,9 @@ RegionResult renderRegion(const SceneDescription& d, const char* method, int pha
     s.phases = phases;
     s.samplesPerPhase = spp;
     s.maxDepth = maxDepth;
+    // Light paths fixed at the camera samples: the phase count then sets the test's length
+    // (the balance would give the furnace up to 16 times more of its 1000-bounce paths).
+    s.photon.lightPathsPerPhase = static_cast<uint64_t>(w) * d.camera.height * spp;
     std::vector<double> perPhase;
     double last = 0;
     RegionResult out;

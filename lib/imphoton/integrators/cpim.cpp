@@ -129,19 +129,17 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     std::vector<const ForwardState*> states;
     uint32_t causticSplit = 0;
     size_t stateSplit = 0;
-    double pathsInHalf[2] = {0, 0};
-    for (int half = 0; half < 2; ++half) {
-        for (uint64_t c = static_cast<uint64_t>(half); c < nChunks; c += 2) {
+    const auto pathsInHalf = forEachChunkByHalf(
+        nL, kChunk,
+        [&](uint64_t c) {
             m_caustics.append(chunks[c].caustics);
             for (const ForwardState& fs : chunks[c].states) states.push_back(&fs);
             st.rays += chunks[c].rays;
-            pathsInHalf[half] += static_cast<double>(pathsInChunk(c, kChunk, nL));
-        }
-        if (half == 0) {
+        },
+        [&] {
             causticSplit = static_cast<uint32_t>(m_caustics.size());
             stateSplit = states.size();
-        }
-    }
+        });
     const double forwardRays = static_cast<double>(st.rays);
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
     const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
@@ -256,9 +254,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                     }
                 }
             }
-            const Rgb total = L + Lc[0] + Lc[1];
-            if (isValidSample(total)) quarters.addSample(pixel, sample, L, Lc);
-            return total;
+            return quarters.addSample(pixel, sample, L, Lc);
         });
     const bool aborted = !done;
     st.backwardS = secondsSince(t0);

@@ -74,15 +74,13 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     });
     m_map.clear();
     uint32_t split = 0;
-    double pathsInHalf[2] = {0, 0};
-    for (uint64_t half = 0; half < 2; ++half) {
-        for (uint64_t c = half; c < nChunks; c += 2) {
+    const auto pathsInHalf = forEachChunkByHalf(
+        nL, kChunk,
+        [&](uint64_t c) {
             m_map.append(chunks[c]);
             st.rays += chunkRays[c];
-            pathsInHalf[half] += static_cast<double>(pathsInChunk(c, kChunk, nL));
-        }
-        if (half == 0) split = static_cast<uint32_t>(m_map.size());
-    }
+        },
+        [&] { split = static_cast<uint32_t>(m_map.size()); });
     chunks.clear();
     st.lightCost = static_cast<double>(st.rays);
     st.forwardS = secondsSince(t0);
@@ -159,9 +157,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                 beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
                 ray = scene.spawnRay(hit, bs->wi);
             }
-            const Rgb total = L + Lp[0] + Lp[1];
-            if (isValidSample(total)) quarters.addSample(pixel, sample, L, Lp);
-            return total;
+            return quarters.addSample(pixel, sample, L, Lp);
         });
     for (const Row& r : rows) {
         st.rays += r.rays;

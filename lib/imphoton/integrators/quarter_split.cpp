@@ -1,9 +1,11 @@
 #include "imphoton/integrators/quarter_split.h"
 
+#include "imphoton/integrators/camera_pass.h"
+
 namespace imphoton {
 
 QuarterSplit::QuarterSplit(int width, int height, int samplesPerPixel, uint64_t lightPaths,
-                           const double pathsInHalf[2]) {
+                           const std::array<double, 2>& pathsInHalf) {
     m_active = samplesPerPixel >= 2 && pathsInHalf[0] > 0 && pathsInHalf[1] > 0;
     if (!m_active) return;
     m_spp = samplesPerPixel;
@@ -13,12 +15,14 @@ QuarterSplit::QuarterSplit(int width, int height, int samplesPerPixel, uint64_t 
     m_q.assign(4 * static_cast<size_t>(width) * height, 0.f);
 }
 
-void QuarterSplit::addSample(size_t pixel, int sample, const Rgb& camera, const Rgb light[2]) {
-    if (!m_active) return;
+Rgb QuarterSplit::addSample(size_t pixel, int sample, const Rgb& camera, const Rgb light[2]) {
+    const Rgb total = camera + light[0] + light[1];
+    if (!m_active || !isValidSample(total)) return total;
     float* q = &m_q[4 * pixel + 2 * static_cast<size_t>(sample & 1)];
     const float c = camera.luminance();
     for (int l = 0; l < 2; ++l)
         q[l] += c + static_cast<float>(m_lightScale[l]) * light[l].luminance();
+    return total;
 }
 
 void QuarterSplit::finishCameraPass() {

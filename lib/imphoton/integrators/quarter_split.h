@@ -4,6 +4,7 @@
 // chunks of even index are appended to the maps first). See render/light_path_balance.h for
 // what the quarters are used for.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -16,9 +17,22 @@ namespace imphoton {
 inline uint64_t lightChunkSize(uint64_t nL) {
     return std::clamp<uint64_t>((nL + 15) / 16, 64, 4096);
 }
-/// Light paths in chunk c of a phase with nL paths.
-inline uint64_t pathsInChunk(uint64_t c, uint64_t chunk, uint64_t nL) {
-    return std::min(nL, (c + 1) * chunk) - c * chunk;
+/// Visits the chunks of a phase's nL light paths in the order the maps take them: the even
+/// chunks (the first half of the paths), endOfFirstHalf(), then the odd chunks. Returns the
+/// light paths in each half.
+template <class Visit, class Between>
+std::array<double, 2> forEachChunkByHalf(uint64_t nL, uint64_t chunk, Visit&& visit,
+                                         Between&& endOfFirstHalf) {
+    std::array<double, 2> paths = {0, 0};
+    const uint64_t nChunks = (nL + chunk - 1) / chunk;
+    for (uint64_t half = 0; half < 2; ++half) {
+        for (uint64_t c = half; c < nChunks; c += 2) {
+            visit(c);
+            paths[half] += static_cast<double>(std::min(nL, (c + 1) * chunk) - c * chunk);
+        }
+        if (half == 0) endOfFirstHalf();
+    }
+    return paths;
 }
 
 class QuarterSplit {
@@ -26,13 +40,15 @@ class QuarterSplit {
     /// pathsInHalf: light paths in the even and the odd chunks. Inactive (records nothing)
     /// with fewer than 2 samples per pixel or an empty half.
     QuarterSplit(int width, int height, int samplesPerPixel, uint64_t lightPaths,
-                 const double pathsInHalf[2]);
+                 const std::array<double, 2>& pathsInHalf);
 
     bool active() const { return m_active; }
 
-    /// One valid camera sample: `camera` found by the camera side alone, light[l] from the
-    /// light paths of half l (each with the full estimator's 1 / N_L normalisation).
-    void addSample(size_t pixel, int sample, const Rgb& camera, const Rgb light[2]);
+    /// One camera sample: `camera` found by the camera side alone, light[l] from the light
+    /// paths of half l (each with the full estimator's 1 / N_L normalisation). Returns the
+    /// sample's value, camera + light[0] + light[1]; records it only if it is valid (the
+    /// camera pass drops the others).
+    Rgb addSample(size_t pixel, int sample, const Rgb& camera, const Rgb light[2]);
     /// After the camera pass: the per-sample sums become means over each half's samples.
     void finishCameraPass();
     /// A light-side term found after the camera pass (an imphoton's gathered luminance from

@@ -49,7 +49,13 @@ void LightPathBalance::update(const PhaseImage& img, const PhaseStats& st, const
 
     const double A = m_a / nE, B = m_b, tE = m_te, tL = m_tl;
     double target;
-    if (!(tL > 0) || !(tE > 0)) {
+    if (st.lightEvents < kMinLightEvents) {
+        // A light side that found few contributions may be rare-event dominated (light
+        // through specular optics to a small target): its sample variance is then mostly ~0
+        // with rare huge values, which would swing N_L between its bounds (measured on the
+        // HUD scene: pm pinned at 16 N_E, twice the error at 40 s). Such a phase keeps N_L.
+        target = nL;
+    } else if (!(tL > 0) || !(tE > 0)) {
         target = nL;  // nothing measured on one side: keep
     } else if (!(B > 0)) {
         target = 0;  // the light paths add no variance: as few as allowed
@@ -58,11 +64,6 @@ void LightPathBalance::update(const PhaseImage& img, const PhaseStats& st, const
     } else {
         target = std::sqrt(B * tE / (A * tL));
     }
-    // A light side that found few contributions may be rare-event dominated (light through
-    // specular optics to a small target): its sample variance is then mostly ~0 with rare
-    // huge values, which would swing N_L between its bounds (measured on the HUD scene: pm
-    // pinned at 16 N_E, twice the error at 40 s). Such a phase leaves N_L as it is.
-    if (st.lightEvents < kMinLightEvents) target = nL;
     m_ratio = target / nE;
     const double stepped = std::clamp(target, nL / kMaxStep, nL * kMaxStep);
     const double bounded = std::clamp(stepped, nE * kMinRatio, nE * kMaxRatio);

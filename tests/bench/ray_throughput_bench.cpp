@@ -72,6 +72,14 @@ void BM_RawEmbreeIntersect(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
 }
 
+// One path-tracer phase of 4 samples per pixel; returns the rays it cast.
+uint64_t pathTracerPhase(const Fixture& f, PathTracer& pt, uint32_t phase, PhaseImage& img) {
+    PhaseContext ctx;
+    ctx.phase = phase;
+    ctx.samplesPerPixel = 4;
+    return pt.runPhase(*f.scene, ctx, img).rays;
+}
+
 void BM_PathTracerPhase(benchmark::State& state) {
     Fixture& f = fixture();
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
@@ -80,12 +88,7 @@ void BM_PathTracerPhase(benchmark::State& state) {
     PhaseImage img;
     uint64_t rays = 0;
     uint32_t phase = 0;
-    for (auto _ : state) {
-        PhaseContext ctx;
-        ctx.phase = phase++;
-        ctx.samplesPerPixel = 4;
-        rays += pt.runPhase(*f.scene, ctx, img).rays;
-    }
+    for (auto _ : state) rays += pathTracerPhase(f, pt, phase++, img);
     state.counters["rays_per_s"] =
         benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
 }
@@ -109,10 +112,7 @@ void BM_PathTracerOverRawEmbree(benchmark::State& state) {
         rawS += std::chrono::duration<double>(Clock::now() - t0).count();
         rawRays += f.rays.size();
         t0 = Clock::now();
-        PhaseContext ctx;
-        ctx.phase = phase++;
-        ctx.samplesPerPixel = 4;
-        ptRays += pt.runPhase(*f.scene, ctx, img).rays;
+        ptRays += pathTracerPhase(f, pt, phase++, img);
         ptS += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     state.counters["raw_rays_per_s"] = static_cast<double>(rawRays) / rawS;

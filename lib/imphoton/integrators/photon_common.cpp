@@ -46,14 +46,6 @@ void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const Surfa
     byPart[1] = sum[1] * norm;
 }
 
-Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
-                  float r, double lightPaths) {
-    Rgb parts[2];
-    GatherCounts counts;
-    gatherPhotonsSplit(map, hit, bsdf, wo, r, lightPaths, ~0u, parts, &counts);
-    return parts[0];
-}
-
 std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,
                                     const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng) {
     const float uc = rng.uniform();

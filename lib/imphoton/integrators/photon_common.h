@@ -46,20 +46,16 @@ inline Photon makePhoton(const SurfaceHit& h, Vec3 d, Rgb beta) {
     return Photon{beta, encodeOct(-d), encodeOct(normalToward(h, -d))};
 }
 
-/// Jensen's radiance estimate at camera vertex `hit` (toward wo) from `map` within radius r:
-/// sum of f(wo, w_p) Phi_p / (pi r² N_L) over photons that pass the surface tests (same side
-/// of the surface as wo, normals within ~25°). Not multiplied by the camera throughput.
-Rgb gatherPhotons(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
-                  float r, double lightPaths);
-
 /// What density estimates did: candidates tested (a cost) and photons that contributed.
 struct GatherCounts {
     uint64_t candidates = 0, accepted = 0;
 };
 
-/// The same estimate in two parts, from the photons with index below `split` (byPart[0]) and
-/// from the others (byPart[1]); byPart[0] + byPart[1] is gatherPhotons' value. Adds to
-/// *counts.
+/// Jensen's radiance estimate at camera vertex `hit` (toward wo) from `map` within radius r:
+/// sum of f(wo, w_p) Phi_p / (pi r² N_L) over photons that pass the surface tests (same side
+/// of the surface as wo, normals within ~25°). Not multiplied by the camera throughput. In
+/// two parts, for the variance split: byPart[0] from the photons with index below `split`,
+/// byPart[1] from the others (their sum is the estimate). Adds to *counts.
 void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                         Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
                         GatherCounts* counts);

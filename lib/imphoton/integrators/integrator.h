@@ -39,8 +39,9 @@ struct PhaseContext {
 };
 
 /// The cost of testing one map candidate (a photon near a camera vertex, an imphoton near a
-/// light hit) in units of one ray query, for the counted costs of PhaseStats. Calibrated on
-/// this project's scenes (BENCHMARKS.md "cpim: the forward/backward ratio").
+/// light hit) in units of one ray query, for the counted costs of PhaseStats. Checked against
+/// the timed steps on the glass sphere: counted light/camera cost 0.19 against 0.25 timed
+/// (BENCHMARKS.md "pm and cpim: light paths balanced per phase").
 inline constexpr double kMapCandidateCost = 0.1;
 
 struct PhaseStats {

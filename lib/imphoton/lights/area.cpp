@@ -9,6 +9,7 @@ namespace {
 // The cone of directions from p that meet the sphere: 1 - cos(theta_max) and sin²(theta_max).
 // Below sin² = 6.85e-4 (1.5°) 1 - cos is taken from its Taylor series, which float
 // cancellation would otherwise lose (a 5 cm lamp 100 m away must not get pdf 0 or inf).
+constexpr float kSmallConeSin2 = 6.8523e-4f;  // sin²(1.5°)
 struct SphereCone {
     float sin2Max = 0, oneMinusCosMax = 0;
     bool outside = false;
@@ -21,8 +22,8 @@ SphereCone sphereCone(const Sphere& s, Vec3 p) {
     if (!(d2 > r2 * 1.0002f)) return c;
     c.outside = true;
     c.sin2Max = r2 / d2;
-    c.oneMinusCosMax = c.sin2Max < 6.8523e-4f ? 0.5f * c.sin2Max * (1.f + 0.25f * c.sin2Max)
-                                              : 1.f - std::sqrt(1.f - c.sin2Max);
+    c.oneMinusCosMax = c.sin2Max < kSmallConeSin2 ? 0.5f * c.sin2Max * (1.f + 0.25f * c.sin2Max)
+                                                  : 1.f - std::sqrt(1.f - c.sin2Max);
     return c;
 }
 }  // namespace
@@ -113,7 +114,7 @@ std::optional<LightSample> AreaLight::sampleSphereCone(Vec3 p, Vec2 u, float sin
     // theta: angle at p from the axis toward the centre; alpha: angle at the centre from
     // the axis back toward p, to the sampled point.
     const float sin2Theta =
-        sin2Max < 6.8523e-4f ? sin2Max * u.x : 1.f - sqr(1.f - u.x * oneMinusCosMax);
+        sin2Max < kSmallConeSin2 ? sin2Max * u.x : 1.f - sqr(1.f - u.x * oneMinusCosMax);
     const float cosTheta = std::sqrt(std::max(0.f, 1.f - sin2Theta));
     const float sinMax = std::sqrt(sin2Max);
     const float cosAlpha = std::clamp(

@@ -121,8 +121,40 @@ void BM_PathTracerOverRawEmbree(benchmark::State& state) {
         (static_cast<double>(ptRays) / ptS) / (static_cast<double>(rawRays) / rawS);
 }
 
+// Camera rays alone (4 per pixel, in pixel order), bare Embree: one rtcIntersect1 per ray
+// against one rtcIntersect8 per 8 neighbouring rays, alternated inside every iteration.
+void BM_CameraRaysPacketOverSingle(benchmark::State& state) {
+    Fixture& f = fixture();
+    const Camera& cam = f.scene->camera();
+    std::vector<Ray> rays;
+    Pcg32 rng(2, 1);
+    for (int y = 0; y < cam.height(); ++y)
+        for (int x = 0; x < cam.width(); ++x)
+            for (int s = 0; s < 4; ++s)
+                rays.push_back(*cam.generateRay(x + rng.uniform(), y + rng.uniform()));
+    using Clock = std::chrono::steady_clock;
+    double singleS = 0, packetS = 0;
+    size_t hits = 0;
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        RayHit rh;
+        for (const Ray& r : rays) hits += f.scene->embree().intersect(r, &rh);
+        singleS += std::chrono::duration<double>(Clock::now() - t0).count();
+        t0 = Clock::now();
+        RayHit ph[EmbreeScene::kPacketSize];
+        for (size_t i = 0; i < rays.size(); i += EmbreeScene::kPacketSize) {
+            f.scene->embree().intersectPacket(&rays[i], EmbreeScene::kPacketSize, ph);
+            hits += ph[0].geomId != kInvalidId;
+        }
+        packetS += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    benchmark::DoNotOptimize(hits);
+    state.counters["packet_speedup"] = singleS / packetS;
+}
+
 }  // namespace
 
+BENCHMARK(BM_CameraRaysPacketOverSingle)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2);
 BENCHMARK(BM_PathTracerOverRawEmbree)
     ->Arg(1)
     ->Arg(2)

@@ -200,6 +200,44 @@ bool EmbreeScene::intersect(const Ray& ray, RayHit* out) const {
     return true;
 }
 
+void EmbreeScene::intersectPacket(const Ray* rays, int n, RayHit* hits) const {
+    static_assert(kPacketSize == 8, "the packet is an RTCRayHit8");
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(32) int valid[kPacketSize];
+    alignas(32) RTCRayHit8 rh;
+    for (int i = 0; i < kPacketSize; ++i) {
+        const bool on = i < n;
+        valid[i] = on ? -1 : 0;
+        const Ray& r = rays[on ? i : 0];
+        rh.ray.org_x[i] = r.o.x;
+        rh.ray.org_y[i] = r.o.y;
+        rh.ray.org_z[i] = r.o.z;
+        rh.ray.dir_x[i] = r.d.x;
+        rh.ray.dir_y[i] = r.d.y;
+        rh.ray.dir_z[i] = r.d.z;
+        rh.ray.tnear[i] = 0.f;
+        rh.ray.tfar[i] = r.tMax;
+        rh.ray.time[i] = 0.f;
+        rh.ray.mask[i] = 0xffffffffu;
+        rh.ray.id[i] = static_cast<unsigned>(i);
+        rh.ray.flags[i] = 0;
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, m_impl->scene, &ctx, &rh);
+    for (int i = 0; i < n; ++i) {
+        hits[i].geomId = rh.hit.geomID[i];
+        if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+        hits[i].t = rh.ray.tfar[i];
+        hits[i].primId = rh.hit.primID[i];
+        hits[i].u = rh.hit.u[i];
+        hits[i].v = rh.hit.v[i];
+    }
+}
+
 bool EmbreeScene::occluded(const Ray& ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);

@@ -39,6 +39,12 @@ class EmbreeScene {
     bool intersect(const Ray& ray, RayHit* hit) const;
     bool occluded(const Ray& ray) const;
 
+    /// Up to kPacketSize coherent rays (camera rays of neighbouring samples) as one Embree
+    /// packet: traversal is shared while the rays stay together. hits[i] gets kInvalidId as
+    /// geomId for a miss; rays past n are ignored.
+    static constexpr int kPacketSize = 8;
+    void intersectPacket(const Ray* rays, int n, RayHit* hits) const;
+
   private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;

@@ -170,7 +170,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     const bool done = runCameraPass(
         scene, ctx, out, rows,
-        [&](const Ray& cameraRay, Pcg32& rng, RowOut& row, size_t pixel, int sample) {
+        [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng, RowOut& row, size_t pixel,
+            int sample) {
             std::optional<Ray> ray = cameraRay;
             row.mark = row.records.size();
             // L: what the camera side finds alone (emission, direct light); Lc[l]: caustic
@@ -183,7 +184,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             for (int depth = 0; depth < ctx.maxDepth; ++depth) {
                 SurfaceHit hit;
                 ++row.rays;
-                const bool found = scene.intersect(*ray, &hit);
+                const bool found = cameraPathVertex(scene, *ray, depth, firstHit, &hit);
                 // Emission seen by this ray: full weight through the camera's delta
                 // chain, MIS weight right after a non-delta vertex, and nothing after
                 // delta events that follow a non-delta vertex (caustic map's share).

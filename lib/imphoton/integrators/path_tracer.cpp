@@ -5,8 +5,8 @@
 
 namespace imphoton {
 
-Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64_t* rays,
-                   bool* truncated) {
+Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, Pcg32& rng,
+                   int maxDepth, uint64_t* rays, bool* truncated) {
     Rgb L, beta(1.f);
     float etaScale = 1.f;
     bool specularBounce = true;  // the camera ray counts as "delta": no MIS on what it sees
@@ -17,7 +17,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64
     for (int depth = 0;; ++depth) {
         SurfaceHit hit;
         ++*rays;
-        if (!scene.intersect(ray, &hit)) {
+        if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
             L += beta * emissionFound(scene, ray, nullptr, !specularBounce, prevP, prevBsdfPdf);
             break;
         }
@@ -68,10 +68,11 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
         uint64_t truncated = 0;
     };
     std::vector<Row> rows;
-    const bool done =
-        runCameraPass(scene, ctx, out, rows, [&](const Ray& ray, Pcg32& rng, Row& row, size_t) {
+    const bool done = runCameraPass(
+        scene, ctx, out, rows,
+        [&](const Ray& ray, const SurfaceHit* firstHit, Pcg32& rng, Row& row, size_t, int) {
             bool truncated;
-            const Rgb L = Li(scene, ray, rng, ctx.maxDepth, &row.rays, &truncated);
+            const Rgb L = Li(scene, ray, firstHit, rng, ctx.maxDepth, &row.rays, &truncated);
             row.truncated += truncated;
             return L;
         });

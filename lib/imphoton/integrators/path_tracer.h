@@ -19,9 +19,9 @@ class PathTracer final : public Integrator {
     std::string name() const override { return "pt"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 
-    /// Radiance along one camera ray (exposed for tests).
-    static Rgb Li(const Scene& scene, Ray ray, Pcg32& rng, int maxDepth, uint64_t* rays,
-                  bool* truncated);
+    /// Radiance along one camera ray whose first hit is known (nullptr: it escapes).
+    static Rgb Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, Pcg32& rng, int maxDepth,
+                  uint64_t* rays, bool* truncated);
 };
 
 }  // namespace imphoton

@@ -105,7 +105,8 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
     const bool done = runCameraPass(
         scene, ctx, out, rows,
-        [&](const Ray& cameraRay, Pcg32& rng, Row& row, size_t pixel, int sample) {
+        [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng, Row& row, size_t pixel,
+            int sample) {
             std::optional<Ray> ray = cameraRay;
             // L: what the camera side finds alone; Lp[l]: the photons of light-path half l.
             Rgb L, Lp[2], beta(1.f);
@@ -113,7 +114,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
             for (int depth = 0; depth < ctx.maxDepth; ++depth) {
                 SurfaceHit hit;
                 ++row.rays;
-                if (!scene.intersect(*ray, &hit)) {
+                if (!cameraPathVertex(scene, *ray, depth, firstHit, &hit)) {
                     for (uint32_t li : scene.infiniteLights())
                         L += beta * infiniteLe(scene.lights()[li], ray->d);
                     break;

@@ -170,6 +170,16 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         s->m_triangleCount += m.triangles.size();
         s->m_meshes.push_back(std::move(m));
         gi.mesh = &s->m_meshes.back();
+        auto& hitTris = s->m_hitTriangles.emplace_back();
+        hitTris.reserve(gi.mesh->triangles.size());
+        for (size_t i = 0; i < gi.mesh->triangles.size(); ++i) {
+            const auto& t = gi.mesh->triangles[i];
+            hitTris.push_back({gi.mesh->positions[t[0]], gi.mesh->positions[t[1]],
+                               gi.mesh->positions[t[2]], gi.mesh->faceNormals[i]});
+        }
+        gi.triangles = hitTris.data();
+        gi.perVertexAttributes =
+            !gi.mesh->normals.empty() || (gi.textured && !gi.mesh->uvs.empty());
         const uint32_t id = s->m_embree.addMesh(*gi.mesh);
         if (mat.isEmissive()) {
             gi.light = static_cast<int32_t>(s->m_lights.size());
@@ -235,34 +245,47 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
 bool Scene::intersect(const Ray& ray, SurfaceHit* h) const {
     RayHit rh;
     if (!m_embree.intersect(ray, &rh)) return false;
+    reconstructHit(ray, rh, h);
+    return true;
+}
+
+void Scene::intersectPacket(const Ray* rays, int n, SurfaceHit* hits, bool* found) const {
+    RayHit rh[EmbreeScene::kPacketSize];
+    m_embree.intersectPacket(rays, n, rh);
+    for (int i = 0; i < n; ++i) {
+        found[i] = rh[i].geomId != kInvalidId;
+        if (found[i]) reconstructHit(rays[i], rh[i], &hits[i]);
+    }
+}
+
+void Scene::reconstructHit(const Ray& ray, const RayHit& rh, SurfaceHit* h) const {
     const GeomInfo& g = m_geoms[rh.geomId];
     h->t = rh.t;
     h->geomId = rh.geomId;
     h->primId = rh.primId;
     h->materialId = g.material;
     h->lightId = g.light;
-    if (g.mesh) {
-        const auto& tri = g.mesh->triangles[rh.primId];
-        const Vec3 p0 = g.mesh->positions[tri[0]], p1 = g.mesh->positions[tri[1]],
-                   p2 = g.mesh->positions[tri[2]];
+    if (g.triangles) {
+        const HitTriangle& tr = g.triangles[rh.primId];
         const float b1 = rh.u, b2 = rh.v, b0 = 1.f - b1 - b2;
-        h->p = p0 * b0 + p1 * b1 + p2 * b2;
+        h->p = tr.p0 * b0 + tr.p1 * b1 + tr.p2 * b2;
         // pbrt-v4's bound for barycentric interpolation, doubled to cover Embree's own
         // float arithmetic when the next ray is tested against this triangle.
-        h->pError = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * (2.f * gammaBound(7));
-        h->ng = g.mesh->faceNormals[rh.primId];
-        if (!g.mesh->normals.empty()) {
-            const Vec3 n = g.mesh->normals[tri[0]] * b0 + g.mesh->normals[tri[1]] * b1 +
-                           g.mesh->normals[tri[2]] * b2;
-            h->ns = lengthSquared(n) > 0.f ? faceForward(normalize(n), h->ng) : h->ng;
-        } else {
-            h->ns = h->ng;
-        }
-        if (g.textured && !g.mesh->uvs.empty()) {
-            const Vec2 t0 = g.mesh->uvs[tri[0]], t1 = g.mesh->uvs[tri[1]], t2 = g.mesh->uvs[tri[2]];
-            h->uv = {t0.x * b0 + t1.x * b1 + t2.x * b2, t0.y * b0 + t1.y * b1 + t2.y * b2};
-        } else {
-            h->uv = {b1, b2};
+        h->pError = (abs(tr.p0 * b0) + abs(tr.p1 * b1) + abs(tr.p2 * b2)) * (2.f * gammaBound(7));
+        h->ng = h->ns = tr.ng;
+        h->uv = {b1, b2};
+        if (g.perVertexAttributes) {
+            const auto& tri = g.mesh->triangles[rh.primId];
+            if (!g.mesh->normals.empty()) {
+                const Vec3 n = g.mesh->normals[tri[0]] * b0 + g.mesh->normals[tri[1]] * b1 +
+                               g.mesh->normals[tri[2]] * b2;
+                if (lengthSquared(n) > 0.f) h->ns = faceForward(normalize(n), h->ng);
+            }
+            if (g.textured && !g.mesh->uvs.empty()) {
+                const Vec2 t0 = g.mesh->uvs[tri[0]], t1 = g.mesh->uvs[tri[1]],
+                           t2 = g.mesh->uvs[tri[2]];
+                h->uv = {t0.x * b0 + t1.x * b1 + t2.x * b2, t0.y * b0 + t1.y * b1 + t2.y * b2};
+            }
         }
     } else {
         const Sphere& sp = *g.sphere;
@@ -276,14 +299,6 @@ bool Scene::intersect(const Ray& ray, SurfaceHit* h) const {
                                   safeAcos(h->ng.z) / kPi}
                            : Vec2{};
     }
-    return true;
-}
-
-Ray Scene::spawnRay(const SurfaceHit& h, Vec3 w) const {
-    Ray r;
-    r.o = offsetRayOrigin(h.p, h.pError, h.ng, w);
-    r.d = w;
-    return r;
 }
 
 bool Scene::visible(const SurfaceHit& from, const LightSample& ls) const {

@@ -10,6 +10,7 @@
 
 #include "imphoton/core/distribution.h"
 #include "imphoton/geometry/embree_scene.h"
+#include "imphoton/geometry/offset.h"
 #include "imphoton/lights/light.h"
 #include "imphoton/lights/light_selector.h"
 #include "imphoton/scene/description.h"
@@ -38,6 +39,9 @@ class Scene {
                                         SceneBuildReport* report = nullptr);
 
     bool intersect(const Ray& ray, SurfaceHit* hit) const;
+    /// intersect() for up to EmbreeScene::kPacketSize coherent rays at once (camera rays of
+    /// neighbouring samples); found[i] says whether rays[i] hit.
+    void intersectPacket(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
     /// True when nothing blocks the segment from the surface point to the light sample.
     bool visible(const SurfaceHit& from, const LightSample& ls) const;
 
@@ -59,13 +63,26 @@ class Scene {
     const TransportAnalysis& transport() const { return m_transport; }
     /// The bare intersection backend (benchmarks compare against it).
     const EmbreeScene& embree() const { return m_embree; }
-    /// Spawn a ray leaving the hit in direction w, offset off the surface.
-    Ray spawnRay(const SurfaceHit& h, Vec3 w) const;
+    /// Spawn a ray leaving the hit in direction w, offset off the surface. Inline: it runs
+    /// once per path vertex, and a call would return the ray through memory.
+    Ray spawnRay(const SurfaceHit& h, Vec3 w) const {
+        return {offsetRayOrigin(h.p, h.pError, h.ng, w), w};
+    }
 
   private:
     Scene() = default;
+    /// The surface point of an Embree hit: position with its error bound, normals, uv.
+    void reconstructHit(const Ray& ray, const RayHit& rh, SurfaceHit* h) const;
+    /// What a hit on a triangle needs, in one 48-byte record per triangle: the corners and
+    /// the unit face normal without going through the index buffer (ray-vertex work is
+    /// bound by the latency of those dependent loads, not by arithmetic).
+    struct HitTriangle {
+        Vec3 p0, p1, p2, ng;
+    };
     struct GeomInfo {
         const TriangleMesh* mesh = nullptr;
+        const HitTriangle* triangles = nullptr;  // meshes only, by primitive id
+        bool perVertexAttributes = false;  // shading normals or texture coordinates to interpolate
         const Sphere* sphere = nullptr;
         uint32_t material = 0;
         int32_t light = -1;
@@ -75,7 +92,8 @@ class Scene {
     EmbreeScene m_embree;
     std::deque<TriangleMesh> m_meshes;  // deque: stable addresses for Embree and lights
     std::deque<Sphere> m_spheres;
-    std::vector<GeomInfo> m_geoms;  // by Embree geometry id
+    std::deque<std::vector<HitTriangle>> m_hitTriangles;  // one vector per mesh
+    std::vector<GeomInfo> m_geoms;                        // by Embree geometry id
     std::vector<Material> m_materials;
     std::vector<Light> m_lights;
     std::vector<uint32_t> m_infinite;

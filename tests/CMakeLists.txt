@@ -32,6 +32,7 @@ gtest_discover_tests(imphoton_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LAB
 add_executable(imphoton_scene_tests
   scenes/analytic_test.cpp
   scenes/determinism_test.cpp
+  scenes/packet_test.cpp
   scenes/stiff_test.cpp)
 target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

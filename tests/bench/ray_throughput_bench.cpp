@@ -10,6 +10,7 @@
 
 #include "imphoton/core/rng.h"
 #include "imphoton/core/sampling.h"
+#include "imphoton/geometry/offset.h"
 #include "imphoton/integrators/path_tracer.h"
 #include "imphoton/io/scene_json.h"
 
@@ -152,8 +153,52 @@ void BM_CameraRaysPacketOverSingle(benchmark::State& state) {
     state.counters["packet_speedup"] = singleS / packetS;
 }
 
+// Shadow rays from the camera rays' first hits to points on the lamp, in pixel order:
+// rtcOccluded1 per ray against rtcOccluded8 per 8 neighbouring rays.
+void BM_ShadowRaysPacketOverSingle(benchmark::State& state) {
+    Fixture& f = fixture();
+    const Camera& cam = f.scene->camera();
+    std::vector<Ray> rays;
+    Pcg32 rng(3, 1);
+    const Light& lamp = f.scene->lights()[0];
+    for (int y = 0; y < cam.height(); ++y)
+        for (int x = 0; x < cam.width(); ++x)
+            for (int s = 0; s < 4; ++s) {
+                const Ray r = *cam.generateRay(x + rng.uniform(), y + rng.uniform());
+                SurfaceHit h;
+                if (!f.scene->intersect(r, &h)) continue;
+                const auto ls = sampleLight(lamp, h.p, {rng.uniform(), rng.uniform()});
+                if (!ls) continue;
+                Ray sr;
+                sr.o = offsetRayOrigin(h.p, h.pError, h.ng, ls->wi);
+                const Vec3 d = ls->pLight - sr.o;
+                sr.tMax = length(d) * (1.f - 1e-4f);
+                sr.d = d / length(d);
+                rays.push_back(sr);
+            }
+    using Clock = std::chrono::steady_clock;
+    double singleS = 0, packetS = 0;
+    size_t blocked = 0;
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        for (const Ray& r : rays) blocked += f.scene->embree().occluded(r);
+        singleS += std::chrono::duration<double>(Clock::now() - t0).count();
+        t0 = Clock::now();
+        bool b[EmbreeScene::kPacketSize];
+        for (size_t i = 0; i + EmbreeScene::kPacketSize <= rays.size();
+             i += EmbreeScene::kPacketSize) {
+            f.scene->embree().occludedPacket(&rays[i], EmbreeScene::kPacketSize, b);
+            blocked += b[0];
+        }
+        packetS += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    benchmark::DoNotOptimize(blocked);
+    state.counters["packet_speedup"] = singleS / packetS;
+}
+
 }  // namespace
 
+BENCHMARK(BM_ShadowRaysPacketOverSingle)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2);
 BENCHMARK(BM_CameraRaysPacketOverSingle)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2);
 BENCHMARK(BM_PathTracerOverRawEmbree)
     ->Arg(1)

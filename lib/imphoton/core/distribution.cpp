@@ -27,14 +27,23 @@ size_t Distribution1D::sample(float u, float* remapped) const {
         if (remapped) *remapped = u;
         return 0;
     }
-    // First bin whose upper CDF bound exceeds u; empty bins are never chosen.
-    const auto it = std::upper_bound(m_cdf.begin() + 1, m_cdf.end(), static_cast<double>(u));
-    size_t i = static_cast<size_t>(it - m_cdf.begin()) - 1;
+    // First bin whose upper CDF bound exceeds u; empty bins are never chosen. Few bins (the
+    // triangles of a lamp, a handful of lights) are counted without branches: u is random,
+    // so every branch of a search would be mispredicted half the time.
+    const double ud = static_cast<double>(u);
+    size_t i;
+    if (m_pmf.size() <= kCountedBins) {
+        i = 0;
+        for (size_t k = 1; k < m_pmf.size(); ++k) i += ud >= m_cdf[k];
+    } else {
+        const auto it = std::upper_bound(m_cdf.begin() + 1, m_cdf.end(), ud);
+        i = static_cast<size_t>(it - m_cdf.begin()) - 1;
+    }
     i = std::min(i, m_pmf.size() - 1);
     while (m_pmf[i] == 0.f && i > 0) --i;  // only reached through rounding at the top end
     if (remapped) {
         const double width = m_cdf[i + 1] - m_cdf[i];
-        const double r = width > 0 ? (static_cast<double>(u) - m_cdf[i]) / width : 0.5;
+        const double r = width > 0 ? (ud - m_cdf[i]) / width : 0.5;
         *remapped = std::clamp(static_cast<float>(r), 0.f, 0x1.fffffep-1f);
     }
     return i;

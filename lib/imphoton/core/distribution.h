@@ -22,6 +22,7 @@ class Distribution1D {
     size_t sample(float u, float* remapped = nullptr) const;
 
   private:
+    static constexpr size_t kCountedBins = 16;
     std::vector<float> m_pmf;
     std::vector<double>
         m_cdf;  // size n+1, double so that 10^6 bins with 1e9 dynamic range stay exact

@@ -109,6 +109,26 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
+// The n rays of a packet and its valid mask; lanes past n repeat ray 0, masked off.
+void setPacket(RTCRay8& p, int* valid, const Ray* rays, int n) {
+    for (int i = 0; i < EmbreeScene::kPacketSize; ++i) {
+        valid[i] = i < n ? -1 : 0;
+        const Ray& r = rays[i < n ? i : 0];
+        p.org_x[i] = r.o.x;
+        p.org_y[i] = r.o.y;
+        p.org_z[i] = r.o.z;
+        p.dir_x[i] = r.d.x;
+        p.dir_y[i] = r.d.y;
+        p.dir_z[i] = r.d.z;
+        p.tnear[i] = 0.f;
+        p.tfar[i] = r.tMax;
+        p.time[i] = 0.f;
+        p.mask[i] = 0xffffffffu;
+        p.id[i] = static_cast<unsigned>(i);
+        p.flags[i] = 0;
+    }
+}
+
 }  // namespace
 
 struct EmbreeScene::Impl {
@@ -202,27 +222,14 @@ bool EmbreeScene::intersect(const Ray& ray, RayHit* out) const {
 
 void EmbreeScene::intersectPacket(const Ray* rays, int n, RayHit* hits) const {
     static_assert(kPacketSize == 8, "the packet is an RTCRayHit8");
+    if (n <= 0) return;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(32) int valid[kPacketSize];
     alignas(32) RTCRayHit8 rh;
+    setPacket(rh.ray, valid, rays, n);
     for (int i = 0; i < kPacketSize; ++i) {
-        const bool on = i < n;
-        valid[i] = on ? -1 : 0;
-        const Ray& r = rays[on ? i : 0];
-        rh.ray.org_x[i] = r.o.x;
-        rh.ray.org_y[i] = r.o.y;
-        rh.ray.org_z[i] = r.o.z;
-        rh.ray.dir_x[i] = r.d.x;
-        rh.ray.dir_y[i] = r.d.y;
-        rh.ray.dir_z[i] = r.d.z;
-        rh.ray.tnear[i] = 0.f;
-        rh.ray.tfar[i] = r.tMax;
-        rh.ray.time[i] = 0.f;
-        rh.ray.mask[i] = 0xffffffffu;
-        rh.ray.id[i] = static_cast<unsigned>(i);
-        rh.ray.flags[i] = 0;
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
@@ -236,6 +243,18 @@ void EmbreeScene::intersectPacket(const Ray* rays, int n, RayHit* hits) const {
         hits[i].u = rh.hit.u[i];
         hits[i].v = rh.hit.v[i];
     }
+}
+
+void EmbreeScene::occludedPacket(const Ray* rays, int n, bool* blocked) const {
+    if (n <= 0) return;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(32) int valid[kPacketSize];
+    alignas(32) RTCRay8 r8;
+    setPacket(r8, valid, rays, n);
+    rtcOccluded8(valid, m_impl->scene, &ctx, &r8);
+    for (int i = 0; i < n; ++i) blocked[i] = r8.tfar[i] < 0.f;
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {

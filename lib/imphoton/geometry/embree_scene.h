@@ -44,6 +44,8 @@ class EmbreeScene {
     /// geomId for a miss; rays past n are ignored.
     static constexpr int kPacketSize = 8;
     void intersectPacket(const Ray* rays, int n, RayHit* hits) const;
+    /// occluded() for up to kPacketSize coherent rays; blocked[i] receives the answer.
+    void occludedPacket(const Ray* rays, int n, bool* blocked) const;
 
   private:
     struct Impl;

@@ -37,16 +37,28 @@ inline bool cameraPathVertex(const Scene& scene, const Ray& ray, int depth,
     return true;
 }
 
-/// Calls sample(ray, firstHit, rng, row, pixel, s) for every camera sample — firstHit is the
-/// camera ray's first surface (nullptr when it escapes), s the sample's index in its pixel —
-/// and writes the pixel means into `out`. The camera rays of eight neighbouring samples are
-/// intersected as one Embree packet: they are coherent, and the packet traverses the BVH
-/// 2.8 times faster per ray than single rays do (BENCHMARKS.md); every later vertex is
-/// traced one ray at a time. Returns false when the phase was aborted.
-template <class Row, class Sample>
-bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
-                   std::vector<Row>& rows, Sample&& sample) {
-    constexpr int kPacket = EmbreeScene::kPacketSize;
+/// Up to EmbreeScene::kPacketSize neighbouring camera samples of one row, their camera rays
+/// intersected together.
+struct CameraBatch {
+    static constexpr int kSize = EmbreeScene::kPacketSize;
+    int n = 0;  ///< samples with a view (a fisheye's corners have none)
+    Ray rays[kSize];
+    SurfaceHit hits[kSize];
+    bool found[kSize];
+    Pcg32 rngs[kSize];
+    size_t pixel[kSize];
+    int sample[kSize];  ///< index of the sample in its pixel
+    const SurfaceHit* firstHit(int i) const { return found[i] ? &hits[i] : nullptr; }
+};
+
+/// The camera pass in batches: batch(b, row, L) computes L[i] for every sample of b. The
+/// camera rays of a batch are intersected as one Embree packet: they are coherent, and the
+/// packet traverses the BVH 2.8 times faster per ray than single rays do (BENCHMARKS.md).
+/// Writes the pixel means into `out`; returns false when the phase was aborted.
+template <class Row, class Batch>
+bool runCameraBatches(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
+                      std::vector<Row>& rows, Batch&& batch) {
+    constexpr int kSize = CameraBatch::kSize;
     const Camera& cam = scene.camera();
     const int w = cam.width(), h = cam.height(), spp = ctx.samplesPerPixel;
     out.width = w;
@@ -58,6 +70,7 @@ bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
     tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& r) {
         enableFlushToZero();
         std::vector<Rgb> sums(static_cast<size_t>(w));
+        CameraBatch b;
         for (int y = r.begin(); y != r.end(); ++y) {
             if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
                 aborted = true;
@@ -68,37 +81,32 @@ bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
             const size_t rowStart = static_cast<size_t>(y) * w;
             // The row's samples in pixel order, (x, s) flattened to k = x * spp + s.
             const int nSamples = w * spp;
-            for (int k0 = 0; k0 < nSamples; k0 += kPacket) {
-                const int nb = std::min(kPacket, nSamples - k0);
-                Pcg32 rngs[kPacket];
-                Ray rays[kPacket];
-                int sampleOf[kPacket];  // packet slot -> sample in this batch
-                int np = 0;
-                for (int j = 0; j < nb; ++j) {
-                    const int k = k0 + j, x = k / spp, s = k % spp;
-                    rngs[j] = Pcg32::forPath(ctx.seed, ctx.phase,
-                                             (rowStart + x) * static_cast<uint64_t>(spp) + s);
-                    const float jx = rngs[j].uniform(), jy = rngs[j].uniform();
+            for (int k0 = 0; k0 < nSamples; k0 += kSize) {
+                b.n = 0;
+                for (int k = k0; k < std::min(k0 + kSize, nSamples); ++k) {
+                    const int x = k / spp, s = k % spp;
+                    const size_t pix = rowStart + x;
+                    Pcg32 rng =
+                        Pcg32::forPath(ctx.seed, ctx.phase, pix * static_cast<uint64_t>(spp) + s);
+                    const float jx = rng.uniform(), jy = rng.uniform();
                     const auto ray =
                         cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
                     ++row.paths;
                     if (!ray) continue;
-                    rays[np] = *ray;
-                    sampleOf[np++] = j;
+                    b.rays[b.n] = *ray;
+                    b.rngs[b.n] = rng;
+                    b.pixel[b.n] = pix;
+                    b.sample[b.n++] = s;
                 }
-                SurfaceHit hits[kPacket];
-                bool found[kPacket];
-                scene.intersectPacket(rays, np, hits, found);
-                for (int i = 0; i < np; ++i) {
-                    const int k = k0 + sampleOf[i], x = k / spp, s = k % spp;
-                    const Rgb L = sample(rays[i], found[i] ? &hits[i] : nullptr, rngs[sampleOf[i]],
-                                         row, rowStart + x, s);
-                    if (!isValidSample(L)) {
+                scene.intersectPacket(b.rays, b.n, b.hits, b.found);
+                Rgb L[kSize];
+                batch(b, row, L);
+                for (int i = 0; i < b.n; ++i) {
+                    if (!isValidSample(L[i])) {
                         ++row.dropped;
-                        if constexpr (requires { row.rollback(); }) row.rollback();
                         continue;
                     }
-                    sums[static_cast<size_t>(x)] += L;
+                    sums[b.pixel[i] - rowStart] += L[i];
                 }
             }
             for (int x = 0; x < w; ++x)
@@ -106,6 +114,22 @@ bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
         }
     });
     return !aborted;
+}
+
+/// The camera pass one sample at a time: sample(ray, firstHit, rng, row, pixel, s) -> Rgb,
+/// with firstHit the camera ray's first surface (nullptr when it escapes) and s the sample's
+/// index in its pixel; every later vertex is traced one ray at a time. A dropped sample's
+/// row.rollback() runs right after it.
+template <class Row, class Sample>
+bool runCameraPass(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,
+                   std::vector<Row>& rows, Sample&& sample) {
+    return runCameraBatches(scene, ctx, out, rows, [&](CameraBatch& b, Row& row, Rgb* L) {
+        for (int i = 0; i < b.n; ++i) {
+            L[i] = sample(b.rays[i], b.firstHit(i), b.rngs[i], row, b.pixel[i], b.sample[i]);
+            if constexpr (requires { row.rollback(); })
+                if (!isValidSample(L[i])) row.rollback();
+        }
+    });
 }
 
 }  // namespace imphoton

@@ -2,25 +2,39 @@
 
 namespace imphoton {
 
-Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
-                   Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays) {
+PendingDirect prepareDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
+                            Vec3 wo, Pcg32& rng, TransportMode mode, bool misWithBsdf) {
     const float uSel = rng.uniform();
     const Vec2 u{rng.uniform(), rng.uniform()};
-    if (scene.lights().empty()) return {};
+    PendingDirect pd;
+    if (scene.lights().empty()) return pd;
     float pmf;
     const size_t li = scene.directLights().sample(hit.p, uSel, &pmf);
-    if (pmf <= 0.f) return {};
+    if (pmf <= 0.f) return pd;
     const auto ls = sampleLight(scene.lights()[li], hit.p, u);
-    if (!ls || ls->pdf <= 0.f || ls->L.isBlack()) return {};
+    if (!ls || ls->pdf <= 0.f || ls->L.isBlack()) return pd;
     const auto [f, bsdfPdf] = bsdf.evaluate(wo, ls->wi, mode);
-    if (f.isBlack()) return {};
+    if (f.isBlack()) return pd;
     const float cosI = std::fabs(dot(ls->wi, hit.ns));
+    pd.any = true;
+    pd.shadowRay = scene.shadowRay(hit, *ls);
+    if (ls->delta) {
+        pd.contribution = f * ls->L * (cosI / pmf);
+    } else {
+        const float lightPdf = pmf * ls->pdf;
+        const float w = misWithBsdf ? powerHeuristic(lightPdf, bsdfPdf) : 1.f;
+        pd.contribution = f * ls->L * (cosI * w / lightPdf);
+    }
+    return pd;
+}
+
+Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
+                   Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays) {
+    const PendingDirect pd = prepareDirect(scene, hit, bsdf, wo, rng, mode, misWithBsdf);
+    if (!pd.any) return {};
     ++*rays;
-    if (!scene.visible(hit, *ls)) return {};
-    if (ls->delta) return f * ls->L * (cosI / pmf);
-    const float lightPdf = pmf * ls->pdf;
-    const float w = misWithBsdf ? powerHeuristic(lightPdf, bsdfPdf) : 1.f;
-    return f * ls->L * (cosI * w / lightPdf);
+    if (pd.shadowRay && scene.embree().occluded(*pd.shadowRay)) return {};
+    return pd.contribution;
 }
 
 Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,

@@ -14,6 +14,17 @@ namespace imphoton {
 Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                    Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays);
 
+/// estimateDirect in two halves, so that the shadow rays of neighbouring camera paths can be
+/// traced as one packet: prepareDirect draws the same random numbers and does all the work
+/// but the visibility test; the light arrives when `shadowRay` is unblocked (or absent).
+struct PendingDirect {
+    Rgb contribution;              ///< what estimateDirect returns if the light is visible
+    std::optional<Ray> shadowRay;  ///< nullopt: nothing to test
+    bool any = false;              ///< false: no light, whatever the visibility
+};
+PendingDirect prepareDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
+                            Vec3 wo, Pcg32& rng, TransportMode mode, bool misWithBsdf);
+
 /// Emitted radiance that `ray` finds: at `hit` when it reached an emitting surface, or from
 /// the lights at infinity when it escaped (hit == nullptr). With misWeighted, the ray was
 /// BSDF-sampled at prevP with solid-angle pdf bsdfPdf and the result carries the power-heuristic

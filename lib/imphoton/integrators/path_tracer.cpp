@@ -5,8 +5,23 @@
 
 namespace imphoton {
 
-Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, Pcg32& rng,
-                   int maxDepth, uint64_t* rays, bool* truncated) {
+namespace {
+
+// The BSDF at a path vertex from which Li goes on (next-event estimation, then a bounce);
+// nullopt where the path ends: at the depth limit or on an absorber.
+std::optional<SurfaceBsdf> continuingBsdf(const Scene& scene, const SurfaceHit& hit, int depth,
+                                          int maxDepth) {
+    if (depth + 1 >= maxDepth) return std::nullopt;
+    const SurfaceBsdf bsdf{scene.material(hit.materialId).bsdfAt(hit.uv),
+                           Frame::fromNormal(hit.ns)};
+    if (isAbsorber(bsdf.bsdf)) return std::nullopt;
+    return bsdf;
+}
+
+}  // namespace
+
+Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, const Rgb* firstDirect,
+                   Pcg32& rng, int maxDepth, uint64_t* rays, bool* truncated) {
     Rgb L, beta(1.f);
     float etaScale = 1.f;
     bool specularBounce = true;  // the camera ray counts as "delta": no MIS on what it sees
@@ -21,23 +36,20 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, Pcg3
             L += beta * emissionFound(scene, ray, nullptr, !specularBounce, prevP, prevBsdfPdf);
             break;
         }
-        const Material& mat = scene.material(hit.materialId);
         const Vec3 wo = -ray.d;
 
         // Emission seen by this ray.
         if (hit.lightId >= 0)
             L += beta * emissionFound(scene, ray, &hit, !specularBounce, prevP, prevBsdfPdf);
-        if (depth + 1 >= maxDepth) {
-            *truncated = true;
-            break;
-        }
-
-        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-        if (isAbsorber(bsdf.bsdf)) break;
-        const bool delta = bsdf.isDelta();
-        if (!delta)
-            L += beta *
-                 estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true, rays);
+        *truncated = depth + 1 >= maxDepth;
+        const auto cont = continuingBsdf(scene, hit, depth, maxDepth);
+        if (!cont) break;
+        const SurfaceBsdf& bsdf = *cont;
+        if (!bsdf.isDelta())
+            L += beta * (depth == 0 && firstDirect
+                             ? *firstDirect
+                             : estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
+                                              true, rays));
 
         const float uc = rng.uniform();
         const Vec2 u{rng.uniform(), rng.uniform()};
@@ -68,13 +80,42 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
         uint64_t truncated = 0;
     };
     std::vector<Row> rows;
-    const bool done = runCameraPass(
-        scene, ctx, out, rows,
-        [&](const Ray& ray, const SurfaceHit* firstHit, Pcg32& rng, Row& row, size_t, int) {
-            bool truncated;
-            const Rgb L = Li(scene, ray, firstHit, rng, ctx.maxDepth, &row.rays, &truncated);
-            row.truncated += truncated;
-            return L;
+    const bool done =
+        runCameraBatches(scene, ctx, out, rows, [&](CameraBatch& b, Row& row, Rgb* L) {
+            // Direct light at the batch's first vertices, computed ahead of the rest of each path
+            // so that its shadow rays — neighbouring points toward the same lamps, coherent
+            // enough for a 1.9x faster packet (BENCHMARKS.md) — go out together. The random
+            // numbers are drawn in the same order as in Li, so the image is unchanged.
+            constexpr int kSize = CameraBatch::kSize;
+            PendingDirect direct[kSize];
+            bool firstDirect[kSize] = {};
+            Ray shadow[kSize];
+            int shadowOf[kSize], ns = 0;
+            for (int i = 0; i < b.n; ++i) {
+                const SurfaceHit* hit = b.firstHit(i);
+                if (!hit) continue;
+                const auto bsdf = continuingBsdf(scene, *hit, 0, ctx.maxDepth);
+                if (!bsdf || bsdf->isDelta()) continue;
+                firstDirect[i] = true;
+                direct[i] = prepareDirect(scene, *hit, *bsdf, -b.rays[i].d, b.rngs[i],
+                                          TransportMode::Radiance, true);
+                row.rays += direct[i].any;
+                if (direct[i].any && direct[i].shadowRay) {
+                    shadow[ns] = *direct[i].shadowRay;
+                    shadowOf[ns++] = i;
+                }
+            }
+            bool blocked[kSize];
+            scene.embree().occludedPacket(shadow, ns, blocked);
+            for (int k = 0; k < ns; ++k)
+                if (blocked[k]) direct[shadowOf[k]].contribution = Rgb();
+            for (int i = 0; i < b.n; ++i) {
+                const Rgb Ld = direct[i].any ? direct[i].contribution : Rgb();
+                bool truncated;
+                L[i] = Li(scene, b.rays[i], b.firstHit(i), firstDirect[i] ? &Ld : nullptr,
+                          b.rngs[i], ctx.maxDepth, &row.rays, &truncated);
+                row.truncated += truncated;
+            }
         });
     PhaseStats st;
     for (const Row& r : rows) {

@@ -19,9 +19,11 @@ class PathTracer final : public Integrator {
     std::string name() const override { return "pt"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 
-    /// Radiance along one camera ray whose first hit is known (nullptr: it escapes).
-    static Rgb Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, Pcg32& rng, int maxDepth,
-                  uint64_t* rays, bool* truncated);
+    /// Radiance along one camera ray whose first hit is known (nullptr: it escapes). With
+    /// firstDirect, the next-event estimate at that hit has been made already (its random
+    /// numbers drawn from rng) and is not made again.
+    static Rgb Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, const Rgb* firstDirect,
+                  Pcg32& rng, int maxDepth, uint64_t* rays, bool* truncated);
 };
 
 }  // namespace imphoton

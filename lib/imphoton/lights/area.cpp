@@ -37,6 +37,9 @@ AreaLight::AreaLight(const TriangleMesh* mesh, const Material* material)
         const auto& t = mesh->triangles[i];
         const Vec3d a = vertexD(t[0]), b = vertexD(t[1]), c = vertexD(t[2]);
         areas[i] = 0.5 * length(cross(b - a, c - a));
+        const Vec3 n = mesh->faceNormals.empty() ? toFloat(normalize(cross(b - a, c - a)))
+                                                 : mesh->faceNormals[i];
+        m_emitterTriangles.push_back({a, b, c, n});
         total += areas[i];
         centroid = centroid + (a + b + c) * (areas[i] / 3.0);
     }
@@ -56,25 +59,16 @@ std::optional<AreaLight::SurfacePoint> AreaLight::samplePoint(Vec2 u) const {
     if (m_mesh) {
         float ur;
         const size_t ti = m_triangles.sample(u.x, &ur);
-        const auto& t = m_mesh->triangles[ti];
+        const EmitterTriangle& tri = m_emitterTriangles[ti];
         const Vec2 b = sampleUniformTriangle({ur, u.y});
         const float b0 = 1.f - b.x - b.y;
-        const Vec3 p0 = m_mesh->positions[t[0]], p1 = m_mesh->positions[t[1]],
-                   p2 = m_mesh->positions[t[2]];
-        if (!m_mesh->positionsD.empty()) {
-            // In double, rounded once: the point lies on the exact triangle whose area
-            // the pdf uses, within half a float step.
-            const Vec3d q = vertexD(t[0]) * double{b0} + vertexD(t[1]) * double{b.x} +
-                            vertexD(t[2]) * double{b.y};
-            sp.p = toFloat(q);
-            sp.err = abs(sp.p) * gammaBound(2);
-        } else {
-            sp.p = p0 * b0 + p1 * b.x + p2 * b.y;
-            sp.err = (abs(p0 * b0) + abs(p1 * b.x) + abs(p2 * b.y)) * gammaBound(6);
-        }
-        sp.n = m_mesh->faceNormals.empty() ? normalize(cross(p1 - p0, p2 - p0))
-                                           : m_mesh->faceNormals[ti];
+        // In double, rounded once: the point lies on the exact triangle whose area the pdf
+        // uses, within half a float step.
+        sp.p = toFloat(tri.p0 * double{b0} + tri.p1 * double{b.x} + tri.p2 * double{b.y});
+        sp.err = abs(sp.p) * gammaBound(2);
+        sp.n = tri.n;
         if (m_material->texture && !m_mesh->uvs.empty()) {
+            const auto& t = m_mesh->triangles[ti];
             const Vec2 t0 = m_mesh->uvs[t[0]], t1 = m_mesh->uvs[t[1]], t2 = m_mesh->uvs[t[2]];
             sp.uv = {t0.x * b0 + t1.x * b.x + t2.x * b.y, t0.y * b0 + t1.y * b.x + t2.y * b.y};
         }

@@ -41,6 +41,13 @@ class AreaLight {
     Vec3d vertexD(uint32_t k) const {
         return m_mesh->positionsD.empty() ? toDouble(m_mesh->positions[k]) : m_mesh->positionsD[k];
     }
+    /// One record per triangle for next-event estimation, so that a sample reads its
+    /// corners (double, see TriangleMesh::positionsD) and normal without the index buffer.
+    struct EmitterTriangle {
+        Vec3d p0, p1, p2;
+        Vec3 n;
+    };
+    std::vector<EmitterTriangle> m_emitterTriangles;
     const TriangleMesh* m_mesh = nullptr;
     const Sphere* m_sphere = nullptr;
     const Material* m_material;

@@ -301,22 +301,22 @@ void Scene::reconstructHit(const Ray& ray, const RayHit& rh, SurfaceHit* h) cons
     }
 }
 
-bool Scene::visible(const SurfaceHit& from, const LightSample& ls) const {
+std::optional<Ray> Scene::shadowRay(const SurfaceHit& from, const LightSample& ls) const {
     Ray r;
     r.o = offsetRayOrigin(from.p, from.pError, from.ng, ls.wi);
     if (std::isinf(ls.dist)) {
         r.d = ls.wi;
         r.tMax = kInf;
-        return !m_embree.occluded(r);
+        return r;
     }
     const Vec3 target =
         ls.onSurface ? offsetRayOrigin(ls.pLight, ls.errLight, ls.nLight, -ls.wi) : ls.pLight;
     const Vec3 d = target - r.o;
     const float dist = length(d);
-    if (!(dist > 0.f)) return true;
+    if (!(dist > 0.f)) return std::nullopt;
     r.d = d / dist;
     r.tMax = dist * (1.f - 1e-6f);
-    return !m_embree.occluded(r);
+    return r;
 }
 
 }  // namespace imphoton

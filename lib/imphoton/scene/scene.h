@@ -5,6 +5,7 @@
 // the eye — the optics of a HUD — gets the finest precision (ALGORITHMS.md §4.2).
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,13 @@ class Scene {
     /// neighbouring samples); found[i] says whether rays[i] hit.
     void intersectPacket(const Ray* rays, int n, SurfaceHit* hits, bool* found) const;
     /// True when nothing blocks the segment from the surface point to the light sample.
-    bool visible(const SurfaceHit& from, const LightSample& ls) const;
+    bool visible(const SurfaceHit& from, const LightSample& ls) const {
+        const auto r = shadowRay(from, ls);
+        return !r || !m_embree.occluded(*r);
+    }
+    /// The segment visible() tests, offset off both surfaces; nullopt when it is empty
+    /// (nothing can block it).
+    std::optional<Ray> shadowRay(const SurfaceHit& from, const LightSample& ls) const;
 
     const Camera& camera() const { return m_camera; }
     const Material& material(uint32_t id) const { return m_materials[id]; }

@@ -67,52 +67,58 @@ bool runCameraBatches(const Scene& scene, const PhaseContext& ctx, PhaseImage& o
     rows.assign(static_cast<size_t>(h), Row{});
     std::atomic<bool> aborted{false};
     const float invSpp = 1.f / static_cast<float>(spp);
-    tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& r) {
-        enableFlushToZero();
-        std::vector<Rgb> sums(static_cast<size_t>(w));
-        CameraBatch b;
-        for (int y = r.begin(); y != r.end(); ++y) {
-            if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
-                aborted = true;
-                return;
-            }
-            Row& row = rows[static_cast<size_t>(y)];
-            std::fill(sums.begin(), sums.end(), Rgb());
-            const size_t rowStart = static_cast<size_t>(y) * w;
-            // The row's samples in pixel order, (x, s) flattened to k = x * spp + s.
-            const int nSamples = w * spp;
-            for (int k0 = 0; k0 < nSamples; k0 += kSize) {
-                b.n = 0;
-                for (int k = k0; k < std::min(k0 + kSize, nSamples); ++k) {
-                    const int x = k / spp, s = k % spp;
-                    const size_t pix = rowStart + x;
-                    Pcg32 rng =
-                        Pcg32::forPath(ctx.seed, ctx.phase, pix * static_cast<uint64_t>(spp) + s);
-                    const float jx = rng.uniform(), jy = rng.uniform();
-                    const auto ray =
-                        cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-                    ++row.paths;
-                    if (!ray) continue;
-                    b.rays[b.n] = *ray;
-                    b.rngs[b.n] = rng;
-                    b.pixel[b.n] = pix;
-                    b.sample[b.n++] = s;
+    // One task per row (simple_partitioner): a row is ~1000 paths, so task overhead is
+    // nothing, and no thread is left with a long run of rows while the other idles at the
+    // end of the phase.
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, h, 1),
+        [&](const tbb::blocked_range<int>& r) {
+            enableFlushToZero();
+            std::vector<Rgb> sums(static_cast<size_t>(w));
+            CameraBatch b;
+            for (int y = r.begin(); y != r.end(); ++y) {
+                if (ctx.abort && ctx.abort->load(std::memory_order_relaxed)) {
+                    aborted = true;
+                    return;
                 }
-                scene.intersectPacket(b.rays, b.n, b.hits, b.found);
-                Rgb L[kSize];
-                batch(b, row, L);
-                for (int i = 0; i < b.n; ++i) {
-                    if (!isValidSample(L[i])) {
-                        ++row.dropped;
-                        continue;
+                Row& row = rows[static_cast<size_t>(y)];
+                std::fill(sums.begin(), sums.end(), Rgb());
+                const size_t rowStart = static_cast<size_t>(y) * w;
+                // The row's samples in pixel order, (x, s) flattened to k = x * spp + s.
+                const int nSamples = w * spp;
+                for (int k0 = 0; k0 < nSamples; k0 += kSize) {
+                    b.n = 0;
+                    for (int k = k0; k < std::min(k0 + kSize, nSamples); ++k) {
+                        const int x = k / spp, s = k % spp;
+                        const size_t pix = rowStart + x;
+                        Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase,
+                                                   pix * static_cast<uint64_t>(spp) + s);
+                        const float jx = rng.uniform(), jy = rng.uniform();
+                        const auto ray =
+                            cam.generateRay(static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+                        ++row.paths;
+                        if (!ray) continue;
+                        b.rays[b.n] = *ray;
+                        b.rngs[b.n] = rng;
+                        b.pixel[b.n] = pix;
+                        b.sample[b.n++] = s;
                     }
-                    sums[b.pixel[i] - rowStart] += L[i];
+                    scene.intersectPacket(b.rays, b.n, b.hits, b.found);
+                    Rgb L[kSize];
+                    batch(b, row, L);
+                    for (int i = 0; i < b.n; ++i) {
+                        if (!isValidSample(L[i])) {
+                            ++row.dropped;
+                            continue;
+                        }
+                        sums[b.pixel[i] - rowStart] += L[i];
+                    }
                 }
+                for (int x = 0; x < w; ++x)
+                    out.pixels[rowStart + x] = sums[static_cast<size_t>(x)] * invSpp;
             }
-            for (int x = 0; x < w; ++x)
-                out.pixels[rowStart + x] = sums[static_cast<size_t>(x)] * invSpp;
-        }
-    });
+        },
+        tbb::simple_partitioner());
     return !aborted;
 }
 

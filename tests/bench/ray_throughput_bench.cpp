@@ -1,5 +1,6 @@
 // Ray throughput of the path tracer against raw Embree queries on the same scene and the
-// same kind of rays (camera rays plus diffuse bounces), with 1 and 2 threads.
+// same kind of rays (camera rays plus diffuse bounces), with 1 and 2 threads; and bare
+// Embree's packets against its single rays on the coherent rays the camera pass packs.
 // Build with -DIMPHOTON_BENCH=ON; run build-bench/tests/bench/imphoton_bench.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>

@@ -53,7 +53,8 @@ struct CameraBatch {
 
 /// The camera pass in batches: batch(b, row, L) computes L[i] for every sample of b. The
 /// camera rays of a batch are intersected as one Embree packet: they are coherent, and the
-/// packet traverses the BVH 2.8 times faster per ray than single rays do (BENCHMARKS.md).
+/// packet traverses the BVH about three times faster per ray than single rays do
+/// (BENCHMARKS.md).
 /// Writes the pixel means into `out`; returns false when the phase was aborted.
 template <class Row, class Batch>
 bool runCameraBatches(const Scene& scene, const PhaseContext& ctx, PhaseImage& out,

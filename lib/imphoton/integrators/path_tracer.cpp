@@ -81,7 +81,7 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
         runCameraBatches(scene, ctx, out, rows, [&](CameraBatch& b, Row& row, Rgb* L) {
             // Direct light at the batch's first vertices, computed ahead of the rest of each path
             // so that its shadow rays — neighbouring points toward the same lamps, coherent
-            // enough for a 1.9x faster packet (BENCHMARKS.md) — go out together. The random
+            // enough for a packet about twice as fast (BENCHMARKS.md) — go out together. The random
             // numbers are drawn in the same order as in Li, so the image is unchanged.
             constexpr int kSize = CameraBatch::kSize;
             PendingDirect direct[kSize];

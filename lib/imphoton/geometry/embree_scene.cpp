@@ -109,6 +109,14 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
+// Packets are only built from rays that travel together.
+RTCIntersectContext coherentContext() {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    return ctx;
+}
+
 // The n rays of a packet and its valid mask; lanes past n repeat ray 0, masked off.
 void setPacket(RTCRay8& p, int* valid, const Ray* rays, int n) {
     for (int i = 0; i < EmbreeScene::kPacketSize; ++i) {
@@ -223,9 +231,7 @@ bool EmbreeScene::intersect(const Ray& ray, RayHit* out) const {
 void EmbreeScene::intersectPacket(const Ray* rays, int n, RayHit* hits) const {
     static_assert(kPacketSize == 8, "the packet is an RTCRayHit8");
     if (n <= 0) return;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCIntersectContext ctx = coherentContext();
     alignas(32) int valid[kPacketSize];
     alignas(32) RTCRayHit8 rh;
     setPacket(rh.ray, valid, rays, n);
@@ -247,9 +253,7 @@ void EmbreeScene::intersectPacket(const Ray* rays, int n, RayHit* hits) const {
 
 void EmbreeScene::occludedPacket(const Ray* rays, int n, bool* blocked) const {
     if (n <= 0) return;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCIntersectContext ctx = coherentContext();
     alignas(32) int valid[kPacketSize];
     alignas(32) RTCRay8 r8;
     setPacket(r8, valid, rays, n);

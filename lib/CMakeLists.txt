@@ -16,6 +16,8 @@ add_library(imphoton_core STATIC
   imphoton/integrators/photon_common.cpp
   imphoton/integrators/photon_mapper.cpp
   imphoton/integrators/cpim.cpp
+  imphoton/integrators/cpim_camera.cpp
+  imphoton/integrators/first_vertex_filter.cpp
   imphoton/integrators/quarter_split.cpp
   imphoton/maps/hash_grid.cpp
   imphoton/maps/imphoton_map.cpp

@@ -30,7 +30,7 @@ def first_time_below(log, target):
     for p in log["phases"]:
         e = p.get("reference_error")
         if e is not None and e <= target:
-            return p["time_s"], p.get("map_bytes", 0), p["phase"]
+            return p["time_s"], (p.get("map_bytes", 0), p.get("filter_bytes", 0)), p["phase"]
     return None, None, None
 
 
@@ -61,12 +61,14 @@ def main():
                 log = json.load(open(stem + ".log.json"))
                 t, mem, _ = first_time_below(log, a.target)
                 times.append(t if t is not None else float("inf"))
-                mems.append(mem or 0)
+                mems.append(mem or (0, 0))
                 if seed == a.seeds[0]:
                     logs.append(stem + ".log.json")
                     resolved = log["method"]
             med = statistics.median(times)
-            rows.append((scene, method, resolved, med, statistics.median(mems), times))
+            # map bytes and cpim's filter samples, the median of each
+            mem = tuple(statistics.median(m[k] for m in mems) for k in range(2))
+            rows.append((scene, method, resolved, med, mem, times))
         subprocess.run([a.bin, "convergence", *logs, "-o", f"docs/convergence-{scene}.svg",
                         "--title", f"{scene}: mean relative error against the path-traced reference"],
                        check=True, stdout=subprocess.DEVNULL)
@@ -79,12 +81,13 @@ def main():
         log = json.load(open(stem + ".log.json"))
         print(f"- {scene}: auto runs `{log['method']}` ({log.get('method_reason', '')})")
     print()
-    print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | map memory at that point |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | "
+          "map memory at that point | cpim filter samples |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for scene, method, resolved, med, mem, times in rows:
         fmt = lambda t: "not reached" if t == float("inf") else f"{t:.2f}"
         print(f"| {scene} | {method} | {resolved} | {fmt(med)} | {', '.join(fmt(t) for t in times)} | "
-              f"{mem / 1e6:.1f} MB |")
+              f"{mem[0] / 1e6:.1f} MB | {mem[1] / 1e6:.1f} MB |")
 
 
 if __name__ == "__main__":

@@ -71,12 +71,13 @@ TEST_P(MethodAgreement, BlocksMatchThePathTracedReference) {
     s.phases = c.phases;
     s.samplesPerPhase = 4;
     s.seed = 3;
-    // Kernel and boundary bias of the density estimates grows like r² and is not part of
+    // Kernel and boundary bias of the density estimates (and of cpim's filter) grows like r² and is not part of
     // the noise-only error estimate; half-footprint radii keep it well below the noise of
     // these short runs (it then falls further as the radii shrink from phase to phase).
     s.photon.radiusFactor = 0.5f;
     s.photon.causticRadiusFactor = 0.5f;
     s.photon.imphotonRadiusFactor = 0.5f;
+    s.photon.filterRadiusFactor = 0.5f;  // cpim's path-space filter: the same kind of blur
     const RenderResult r = render(*scene, s);
     EXPECT_EQ(r.droppedSamples, 0u);
 

@@ -5,11 +5,12 @@
 
 #include <array>
 #include <chrono>
-#include <optional>
+#include <limits>
 
 #include "imphoton/geometry/embree_scene.h"
 #include "imphoton/integrators/camera_pass.h"
-#include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/cpim_camera.h"
+#include "imphoton/integrators/first_vertex_filter.h"
 #include "imphoton/integrators/photon_common.h"
 #include "imphoton/integrators/quarter_split.h"
 
@@ -64,30 +65,8 @@ void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, bool caust
     }
 }
 
-// Keeps the imphoton for one more bounce on near-specular glossy vertices, where a density
-// estimate would be noisy (the paper's choice "from local illumination conditions").
-bool storeHere(const Material& m, int diffuseIndex, int mergeDepth) {
-    if (diffuseIndex < mergeDepth) return false;
-    if (m.type == MaterialType::Glossy && m.roughness < 0.1f && diffuseIndex < mergeDepth + 2)
-        return false;
-    return true;
-}
-
-// An imphoton's pixel field carries the parity of its camera sample in the top bit (images
-// have fewer than 2^28 pixels): the variance split of PhaseImage::quarters needs it.
-constexpr uint32_t kSampleParityBit = 1u << 31;
-// A continuation splat's imphoton index carries the light-path half in the same bit.
+// A continuation splat's imphoton index carries the light-path half in the top bit.
 constexpr uint32_t kLightHalfBit = 1u << 31;
-
-uint32_t packUv(Vec2 uv) {
-    auto q = [](float f) {
-        return static_cast<uint32_t>(std::lround((f - std::floor(f)) * 65535.f));
-    };
-    return q(uv.x) | (q(uv.y) << 16);
-}
-Vec2 unpackUv(uint32_t p) {
-    return {static_cast<float>(p & 0xffffu) / 65535.f, static_cast<float>(p >> 16) / 65535.f};
-}
 
 }  // namespace
 
@@ -146,117 +125,42 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
     const float rMax = 0.1f * scene.radius();
     const float rMin = 1e-6f * scene.radius();
-    auto radiusAt = [&](float factor, float pathLength) {
-        return std::clamp(factor * pixelAngle * pathLength * scale, rMin, rMax);
-    };
-    m_caustics.build(radiusAt(ctx.photon.causticRadiusFactor, scene.radius()));
+    const RadiusRule radii{pixelAngle, scale, rMin, rMax};
+    m_caustics.build(radii.at(ctx.photon.causticRadiusFactor, scene.radius()));
     st.causticPhotons = m_caustics.size();
     st.mapBuildS = secondsSince(t0);
 
     // ---- 3. backward paths: direct light, caustics, imphotons ----------------------------
     t0 = Clock::now();
-    // A dropped sample must not leave an imphoton behind: rollback() undoes what it stored.
-    struct RowOut : CameraRow {
-        GatherCounts gathers;
-        std::vector<std::pair<Vec3, float>> spheres;
-        std::vector<Imphoton> records;
-        size_t mark = 0;
-        void rollback() {
-            records.resize(mark);
-            spheres.resize(mark);
-        }
-    };
-    std::vector<RowOut> rows;
-    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
-    const bool done = runCameraPass(
-        scene, ctx, out, rows,
-        [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng, RowOut& row, size_t pixel,
-            int sample) {
-            std::optional<Ray> ray = cameraRay;
-            row.mark = row.records.size();
-            // L: what the camera side finds alone (emission, direct light); Lc[l]: caustic
-            // light from the photons of light-path half l.
-            Rgb L, Lc[2], beta(1.f);
-            float pathLength = 0, prevPdf = 0, etaScale = 1.f;
-            Vec3 prevP;
-            int diffuse = 0;
-            bool lastNonDelta = false;
-            for (int depth = 0; depth < ctx.maxDepth; ++depth) {
-                SurfaceHit hit;
-                ++row.rays;
-                const bool found = cameraPathVertex(scene, *ray, depth, firstHit, &hit);
-                // Emission seen by this ray: full weight through the camera's delta
-                // chain, MIS weight right after a non-delta vertex, and nothing after
-                // delta events that follow a non-delta vertex (caustic map's share).
-                const bool countEmission = diffuse == 0 || lastNonDelta;
-                if (!found) {
-                    if (countEmission)
-                        L +=
-                            beta * emissionFound(scene, *ray, nullptr, diffuse > 0, prevP, prevPdf);
-                    break;
-                }
-                pathLength += hit.t;
-                const Material& mat = scene.material(hit.materialId);
-                const Vec3 wo = -ray->d;
-                if (hit.lightId >= 0 && countEmission)
-                    L += beta * emissionFound(scene, *ray, &hit, diffuse > 0, prevP, prevPdf);
-                const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-                if (isAbsorber(bsdf.bsdf)) break;
-                const bool delta = bsdf.isDelta();
-                if (!delta) {
-                    ++diffuse;
-                    if (m_caustics.size()) {
-                        Rgb parts[2];
-                        gatherPhotonsSplit(m_caustics, hit, bsdf, wo,
-                                           radiusAt(ctx.photon.causticRadiusFactor, pathLength),
-                                           static_cast<double>(nL), causticSplit, parts,
-                                           &row.gathers);
-                        Lc[0] += beta * parts[0];
-                        Lc[1] += beta * parts[1];
-                    }
-                    if (storeHere(mat, diffuse, mergeDepth)) {
-                        L += beta * estimateDirect(scene, hit, bsdf, wo, rng,
-                                                   TransportMode::Radiance, false, &row.rays);
-                        const float r = radiusAt(ctx.photon.imphotonRadiusFactor, pathLength);
-                        Imphoton rec;
-                        rec.pixel =
-                            static_cast<uint32_t>(pixel) | ((sample & 1) ? kSampleParityBit : 0u);
-                        rec.weight = beta * (invSpp / (kPi * r * r));
-                        rec.ngOct = encodeOct(normalToward(hit, wo));
-                        rec.nsOct = encodeOct(hit.ns);
-                        rec.woOct = encodeOct(wo);
-                        rec.material = hit.materialId;
-                        rec.uv16 = packUv(hit.uv);
-                        if (doImphotons && rec.weight.isFinite()) {
-                            row.spheres.push_back({hit.p, r});
-                            row.records.push_back(rec);
-                        }
-                        break;
-                    }
-                    L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
-                                               true, &row.rays);
-                }
-                const float uc = rng.uniform();
-                const Vec2 u{rng.uniform(), rng.uniform()};
-                const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-                if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-                beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                lastNonDelta = !bs->delta;
-                if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
-                prevPdf = bs->pdf;
-                prevP = hit.p;
-                ray = scene.spawnRay(hit, bs->wi);
-                if (depth >= 2) {
-                    // As in the path tracer: etaScale keeps paths inside glass alive.
-                    const float m = beta.maxComponent() * etaScale;
-                    if (m < 1.f) {
-                        if (rng.uniform() >= m) break;
-                        beta *= 1.f / m;
-                    }
-                }
-            }
-            return quarters.addSample(pixel, sample, L, Lc);
-        });
+    std::vector<CpimRow> rows;
+    const CpimCameraSettings cs{scene,
+                                m_caustics,
+                                causticSplit,
+                                static_cast<double>(nL),
+                                radii,
+                                ctx.photon.causticRadiusFactor,
+                                ctx.photon.imphotonRadiusFactor,
+                                doImphotons ? ctx.photon.filterRadiusFactor : 0.f,
+                                ctx.maxDepth,
+                                mergeDepth,
+                                doImphotons};
+    const bool done =
+        runCameraPass(scene, ctx, out, rows,
+                      [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
+                          CpimRow& row, size_t pixel, int sample) {
+                          row.mark = row.records.size();
+                          row.filterMark = row.filter.size();
+                          const uint32_t tag =
+                              static_cast<uint32_t>(pixel) | ((sample & 1) ? kSampleParityBit : 0u);
+                          CpimCameraPath path(cs, rng, row, tag);
+                          path.trace(cameraRay, firstHit);
+                          if (path.filtered()) {
+                              const FilterSample& f = row.filter.back();
+                              if (!isValidSample(f.total))  // dropped: NaN, Inf or negative
+                                  return Rgb(std::numeric_limits<float>::quiet_NaN());
+                          }
+                          return quarters.addSample(pixel, sample, path.camera, path.light);
+                      });
     const bool aborted = !done;
     st.backwardS = secondsSince(t0);
     quarters.finishCameraPass();
@@ -264,15 +168,22 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // ---- 4. imphoton map -------------------------------------------------------------------
     t0 = Clock::now();
     m_imphotons.clear();
+    m_filter.clear();
     uint64_t gatherCandidates = 0;
-    for (RowOut& ro : rows) {
+    for (CpimRow& ro : rows) {
         st.rays += ro.rays;
         st.cameraCost += static_cast<double>(ro.rays);
         gatherCandidates += ro.gathers.candidates;
         st.lightEvents += ro.gathers.accepted;
         st.droppedSamples += ro.dropped;
-        for (size_t i = 0; i < ro.records.size(); ++i)
-            m_imphotons.add(ro.spheres[i].first, ro.spheres[i].second, ro.records[i]);
+        // Filter-sample targets are row-local until here.
+        const auto offset = static_cast<uint32_t>(m_filter.size());
+        for (size_t i = 0; i < ro.records.size(); ++i) {
+            Imphoton rec = ro.records[i];
+            if (rec.pixel & kFilterTargetBit) rec.pixel += offset;
+            m_imphotons.add(ro.spheres[i].first, ro.spheres[i].second, rec);
+        }
+        m_filter.insert(m_filter.end(), ro.filter.begin(), ro.filter.end());
     }
     rows.clear();
     m_imphotons.build();
@@ -357,17 +268,37 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             }
         }
     }
+    // Imphoton weights are per camera sample: a pixel gets 1 / spp of them.
+    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     for (uint32_t i = 0; i < phi.size(); ++i) {
         const Rgb c(static_cast<float>(phi[i][0] * invNL), static_cast<float>(phi[i][1] * invNL),
                     static_cast<float>(phi[i][2] * invNL));
         if (!c.isFinite()) continue;
         const uint32_t tagged = m_imphotons.record(i).pixel;
+        if (tagged & kFilterTargetBit) {
+            FilterSample& f = m_filter[tagged & ~kFilterTargetBit];
+            f.total += c;
+            for (int l = 0; l < 2; ++l) f.lightLum[l] += static_cast<float>(phi[i][3 + l] * invNL);
+            continue;
+        }
         const size_t pixel = tagged & ~kSampleParityBit;
-        out.pixels[pixel] += c;
+        out.pixels[pixel] += c * invSpp;
         for (int l = 0; l < 2; ++l)
-            quarters.addLightTerm(pixel, static_cast<int>(tagged >> 31), l, phi[i][3 + l] * invNL);
+            quarters.addLightTerm(pixel, static_cast<int>(tagged >> 31), l,
+                                  phi[i][3 + l] * invNL * double{invSpp});
     }
     st.continuationS = secondsSince(t0);
+
+    // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
+    t0 = Clock::now();
+    if (!aborted) {
+        const FilterCounts fc = filterFirstVertices(m_filter, ctx.photon.filterRadiusFactor * scale,
+                                                    invSpp, out, quarters);
+        st.filterSamples = fc.samples;
+        st.filterBytes = m_filter.size() * sizeof(FilterSample);
+        st.cameraCost += kMapCandidateCost * static_cast<double>(fc.candidates);
+    }
+    st.filterS = secondsSince(t0);
     st.lightCost = forwardRays + continuationRays +
                    kMapCandidateCost * static_cast<double>(gatherCandidates + splatCandidates);
     out.quarters = aborted ? std::vector<float>() : quarters.take();

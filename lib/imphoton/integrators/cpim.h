@@ -25,6 +25,9 @@
 // Every path with at least one non-delta vertex falls in exactly one row: nothing is
 // counted twice, nothing is missed. Paths whose camera sub-path ends before x_k (roulette,
 // escape) are unbiasedly accounted by the rows they reached.
+#include <vector>
+
+#include "imphoton/integrators/first_vertex_filter.h"
 #include "imphoton/integrators/integrator.h"
 #include "imphoton/maps/imphoton_map.h"
 #include "imphoton/maps/photon_map.h"
@@ -39,6 +42,7 @@ class Cpim final : public Integrator {
   private:
     PhotonMap m_caustics;
     ImphotonMap m_imphotons;
+    std::vector<FilterSample> m_filter;
 };
 
 }  // namespace imphoton

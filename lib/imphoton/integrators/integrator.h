@@ -26,6 +26,9 @@ struct PhotonSettings {
     float causticRadiusFactor = 2.f;   ///< caustic gather radius in pixel footprints
     float alpha = 2.f / 3.f;           ///< progressive radius reduction (Knaus & Zwicker 2011)
     int mergeDepth = 2;                ///< cpim: store the imphoton at this diffuse vertex (>= 2)
+    /// cpim: path-space filter radius at the first vertex in pixel footprints; 0 = off
+    /// (integrators/first_vertex_filter.h).
+    float filterRadiusFactor = 3.f;
 };
 
 struct PhaseContext {
@@ -54,7 +57,10 @@ struct PhaseStats {
     uint64_t causticPhotons = 0;  ///< cpim: caustic photons
     uint64_t imphotons = 0;       ///< cpim: imphotons
     uint64_t mapBytes = 0;        ///< memory of all maps of the phase
-    double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, continuationS = 0;
+    uint64_t filterSamples = 0;   ///< cpim: first vertices filtered
+    uint64_t filterBytes = 0;     ///< cpim: memory of the filter samples
+    double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, continuationS = 0,
+           filterS = 0;
     /// pm's and cpim's work in counted units (rays, plus map candidates at
     /// kMapCandidateCost each): the camera side's, and the part that grows with the light
     /// paths.

@@ -36,4 +36,11 @@ void QuarterSplit::addLightTerm(size_t pixel, int cameraHalf, int lightHalf, dou
         static_cast<float>(m_spp / m_samples[cameraHalf] * m_lightScale[lightHalf] * luminance);
 }
 
+void QuarterSplit::addCameraTerm(size_t pixel, int cameraHalf, double luminance) {
+    if (!m_active) return;
+    const float v = static_cast<float>(m_spp / m_samples[cameraHalf] * luminance);
+    m_q[4 * pixel + 2 * static_cast<size_t>(cameraHalf)] += v;
+    m_q[4 * pixel + 2 * static_cast<size_t>(cameraHalf) + 1] += v;
+}
+
 }  // namespace imphoton

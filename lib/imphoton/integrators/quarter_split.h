@@ -54,6 +54,9 @@ class QuarterSplit {
     /// A light-side term found after the camera pass (an imphoton's gathered luminance from
     /// half l, normalised by 1 / N_L and weighted 1 / samples per pixel like the image).
     void addLightTerm(size_t pixel, int cameraHalf, int lightHalf, double luminance);
+    /// A camera-side term found after the camera pass (a filtered sample's share found by the
+    /// camera side alone), normalised like the image: it belongs to both light halves.
+    void addCameraTerm(size_t pixel, int cameraHalf, double luminance);
     /// The quarters for PhaseImage (empty when inactive).
     std::vector<float> take() { return m_active ? std::move(m_q) : std::vector<float>(); }
 

@@ -59,6 +59,8 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                           {"caustic_photons", p.stats.causticPhotons},
                           {"imphotons", p.stats.imphotons},
                           {"map_bytes", p.stats.mapBytes},
+                          {"filter_samples", p.stats.filterSamples},
+                          {"filter_bytes", p.stats.filterBytes},
                           {"dropped_samples", p.stats.droppedSamples},
                           {"truncated_paths", p.stats.truncatedPaths},
                           {"steps",
@@ -66,7 +68,8 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                             {"map_build_s", p.stats.mapBuildS},
                             {"backward_s", r.method == "pt" ? p.phaseTimeS : p.stats.backwardS},
                             {"imphoton_build_s", p.stats.imphotonBuildS},
-                            {"continuation_s", p.stats.continuationS}}}});
+                            {"continuation_s", p.stats.continuationS},
+                            {"filter_s", p.stats.filterS}}}});
         if (std::isfinite(p.cameraVariance))
             phases.back()["light_balance"] = {{"camera_variance", p.cameraVariance},
                                               {"light_variance", p.lightVariance},

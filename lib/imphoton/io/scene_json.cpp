@@ -446,6 +446,10 @@ RenderSettings parseRender(Node n) {
         static_cast<float>(n.number("caustic_radius_factor", r.photon.causticRadiusFactor));
     if (!(r.photon.causticRadiusFactor > 0))
         n.failAt(n.keyPath("caustic_radius_factor"), "must be > 0");
+    r.photon.filterRadiusFactor =
+        static_cast<float>(n.number("filter_radius_factor", r.photon.filterRadiusFactor));
+    if (!(r.photon.filterRadiusFactor >= 0))
+        n.failAt(n.keyPath("filter_radius_factor"), "must be >= 0 (0: no filtering)");
     r.photon.alpha = static_cast<float>(n.number("alpha", r.photon.alpha));
     if (!(r.photon.alpha > 0 && r.photon.alpha <= 1))
         n.failAt(n.keyPath("alpha"), "must be in (0, 1]");

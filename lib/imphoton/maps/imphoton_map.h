@@ -8,6 +8,7 @@
 // Record: 16 bytes hot (centre, radius) + 36 bytes cold (pixel 4, weight RGB 12, geometric
 // normal 4, shading normal 4, outgoing direction 4, material 4, texture coordinates 4 as
 // two 16-bit fractions) = 52 bytes.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,17 @@ struct Imphoton {
     uint32_t uv16;  ///< texture coordinates, 16 bits each, fractional part
 };
 static_assert(sizeof(Imphoton) == 36, "imphoton cold record is 36 bytes");
+
+/// Imphoton::uv16: the fractional parts of the texture coordinates in 16 bits each.
+inline uint32_t packUv(Vec2 uv) {
+    auto q = [](float f) {
+        return static_cast<uint32_t>(std::lround((f - std::floor(f)) * 65535.f));
+    };
+    return q(uv.x) | (q(uv.y) << 16);
+}
+inline Vec2 unpackUv(uint32_t p) {
+    return {static_cast<float>(p & 0xffffu) / 65535.f, static_cast<float>(p >> 16) / 65535.f};
+}
 
 class ImphotonMap {
   public:

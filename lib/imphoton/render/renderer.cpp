@@ -34,6 +34,8 @@ void validate(const RenderSettings& s) {
         throw InputError("render.imphoton_radius_factor: must be > 0");
     if (!(s.photon.causticRadiusFactor > 0))
         throw InputError("render.caustic_radius_factor: must be > 0");
+    if (!(s.photon.filterRadiusFactor >= 0))
+        throw InputError("render.filter_radius_factor: must be >= 0 (0: no filtering)");
     if (!(s.photon.alpha > 0 && s.photon.alpha <= 1))
         throw InputError("render.alpha: must be in (0, 1]");
     if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
@@ -132,11 +134,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             autoReason = "auto: no caustic (" + t.causticsReason + ") and no indirect light (" +
                          t.indirectReason + "): the maps would be empty, path tracing only";
         } else {
-            // Measured (BENCHMARKS.md, time to 5 %): on the Cornell box pm reaches it 1.3x
-            // sooner than pt and 1.9x sooner than cpim.
-            method = "pm";
+            // Measured (BENCHMARKS.md, time to 5 %): on the Cornell box cpim with its
+            // path-space filter reaches it 2.4x sooner than pm and 2.8x sooner than pt.
+            method = "cpim";
             autoReason = "auto: indirect light only (" + t.indirectReason + "), no caustics (" +
-                         t.causticsReason + "): the single photon map";
+                         t.causticsReason + "): cpim without its caustic map";
         }
     }
     auto integrator = makeIntegrator(method);

@@ -1,0 +1,130 @@
+#include "imphoton/integrators/cpim_camera.h"
+
+#include "imphoton/integrators/direct_lighting.h"
+
+namespace imphoton {
+
+namespace {
+
+// Keeps the imphoton for one more bounce on near-specular glossy vertices, where a density
+// estimate would be noisy (the paper's choice "from local illumination conditions").
+bool storeHere(const Material& m, int diffuseIndex, int mergeDepth) {
+    if (diffuseIndex < mergeDepth) return false;
+    if (m.type == MaterialType::Glossy && m.roughness < 0.1f && diffuseIndex < mergeDepth + 2)
+        return false;
+    return true;
+}
+
+}  // namespace
+
+void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
+    const Scene& scene = m_set.scene;
+    Ray ray = cameraRay;
+    Rgb beta(1.f);
+    float pathLength = 0, prevPdf = 0, etaScale = 1.f;
+    Vec3 prevP;
+    int diffuse = 0;
+    bool lastNonDelta = false;
+    for (int depth = 0; depth < m_set.maxDepth; ++depth) {
+        SurfaceHit hit;
+        ++m_row.rays;
+        const bool found = cameraPathVertex(scene, ray, depth, firstHit, &hit);
+        // Emission seen by this ray: full weight through the camera's delta chain, MIS
+        // weight right after a non-delta vertex, and nothing after delta events that
+        // follow a non-delta vertex (caustic map's share).
+        const bool countEmission = diffuse == 0 || lastNonDelta;
+        if (!found) {
+            if (countEmission)
+                *m_cameraOut +=
+                    beta * emissionFound(scene, ray, nullptr, diffuse > 0, prevP, prevPdf);
+            break;
+        }
+        pathLength += hit.t;
+        const Material& mat = scene.material(hit.materialId);
+        const Vec3 wo = -ray.d;
+        if (hit.lightId >= 0 && countEmission)
+            *m_cameraOut += beta * emissionFound(scene, ray, &hit, diffuse > 0, prevP, prevPdf);
+        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+        if (isAbsorber(bsdf.bsdf)) break;
+        const bool delta = bsdf.isDelta();
+        if (!delta) {
+            ++diffuse;
+            if (m_set.caustics.size()) {
+                Rgb parts[2];
+                gatherPhotonsSplit(m_set.caustics, hit, bsdf, wo,
+                                   m_set.radii.at(m_set.causticFactor, pathLength),
+                                   m_set.lightPaths, m_set.causticSplit, parts, &m_row.gathers);
+                m_lightOut[0] += beta * parts[0];
+                m_lightOut[1] += beta * parts[1];
+            }
+            if (storeHere(mat, diffuse, m_set.mergeDepth)) {
+                *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
+                                                      TransportMode::Radiance, false, &m_row.rays);
+                storeImphoton(hit, wo, beta, m_set.radii.at(m_set.imphotonFactor, pathLength));
+                break;
+            }
+            *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
+                                                  TransportMode::Radiance, true, &m_row.rays);
+            // Only a Lambertian x_1 is filtered: there the light after the bounce, over the
+            // albedo, does not depend on the direction the camera looks from.
+            if (diffuse == 1 && m_set.filterFactor > 0.f)
+                if (const auto* d = std::get_if<DiffuseBsdf>(&bsdf.bsdf))
+                    startFilter(hit, wo, beta, d->rho, pathLength);
+        }
+        const float uc = m_rng.uniform();
+        const Vec2 u{m_rng.uniform(), m_rng.uniform()};
+        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
+        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+        lastNonDelta = !bs->delta;
+        if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
+        prevPdf = bs->pdf;
+        prevP = hit.p;
+        ray = scene.spawnRay(hit, bs->wi);
+        if (depth >= 2) {
+            // As in the path tracer: etaScale keeps paths inside glass alive.
+            const float m = beta.maxComponent() * etaScale;
+            if (m < 1.f) {
+                if (m_rng.uniform() >= m) break;
+                beta *= 1.f / m;
+            }
+        }
+    }
+    if (m_filter) {
+        m_filter->total = m_afterCamera + m_afterLight[0] + m_afterLight[1];
+        m_filter->cameraLum = m_afterCamera.luminance();
+        m_filter->lightLum[0] = m_afterLight[0].luminance();
+        m_filter->lightLum[1] = m_afterLight[1].luminance();
+    }
+}
+
+void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
+                                 float pathLength) {
+    FilterSample& f = m_row.filter.emplace_back();
+    f.p = hit.p;
+    f.nOct = encodeOct(normalToward(hit, wo));
+    f.modulation = beta * albedo;
+    f.radius = m_set.radii.at(m_set.filterFactor, pathLength);
+    f.pixel = m_pixelTag;
+    m_filter = &f;
+    m_cameraOut = &m_afterCamera;
+    m_lightOut = m_afterLight;
+}
+
+void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, float r) {
+    if (!m_set.storeImphotons) return;
+    Imphoton rec;
+    rec.pixel =
+        m_filter ? kFilterTargetBit | static_cast<uint32_t>(m_row.filter.size() - 1) : m_pixelTag;
+    rec.weight = beta * (1.f / (kPi * r * r));
+    rec.ngOct = encodeOct(normalToward(hit, wo));
+    rec.nsOct = encodeOct(hit.ns);
+    rec.woOct = encodeOct(wo);
+    rec.material = hit.materialId;
+    rec.uv16 = packUv(hit.uv);
+    if (!rec.weight.isFinite()) return;
+    m_row.spheres.push_back({hit.p, r});
+    m_row.records.push_back(rec);
+}
+
+}  // namespace imphoton

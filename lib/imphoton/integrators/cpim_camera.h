@@ -1,0 +1,89 @@
+#pragma once
+// cpim's step 3: one camera sample's backward path — direct light by MIS, caustic gathering
+// at every non-delta vertex, the imphoton at the merge vertex x_k, and (with filtering) the
+// first vertex x_1 handed to the path-space filter with what the path found after it.
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "imphoton/core/rng.h"
+#include "imphoton/integrators/camera_pass.h"
+#include "imphoton/integrators/first_vertex_filter.h"
+#include "imphoton/integrators/photon_common.h"
+#include "imphoton/maps/imphoton_map.h"
+#include "imphoton/maps/photon_map.h"
+
+namespace imphoton {
+
+/// Radii from the pixel footprint: factor x pixel angle x unfolded path length x the
+/// progressive scale of the phase, kept within [rMin, rMax].
+struct RadiusRule {
+    float pixelAngle, scale, rMin, rMax;
+    float at(float factor, float pathLength) const {
+        return std::clamp(factor * pixelAngle * pathLength * scale, rMin, rMax);
+    }
+};
+
+/// An imphoton's `pixel` names either a pixel (with kSampleParityBit) or, with this bit, the
+/// filter sample of its camera path (an index below 2^30).
+inline constexpr uint32_t kFilterTargetBit = 1u << 30;
+
+/// What the camera samples of one image row leave behind.
+struct CpimRow : CameraRow {
+    GatherCounts gathers;
+    std::vector<std::pair<Vec3, float>> spheres;
+    std::vector<Imphoton> records;  // pixel: a pixel, or a filter sample of this row
+    std::vector<FilterSample> filter;
+    size_t mark = 0, filterMark = 0;
+    /// A dropped sample must not leave an imphoton or a filter sample behind.
+    void rollback() {
+        records.resize(mark);
+        spheres.resize(mark);
+        filter.resize(filterMark);
+    }
+};
+
+struct CpimCameraSettings {
+    const Scene& scene;
+    const PhotonMap& caustics;
+    uint32_t causticSplit;  ///< caustic photons below this index are from light-path half 0
+    double lightPaths;
+    RadiusRule radii;
+    float causticFactor, imphotonFactor;
+    float filterFactor;  ///< 0: no filtering
+    int maxDepth, mergeDepth;
+    bool storeImphotons;
+};
+
+/// Traces one camera sample. camera/light: its value before the filtered vertex (all of it
+/// when nothing is filtered), as QuarterSplit::addSample wants it; the part after a
+/// filtered x_1 is in row.filter.back() when filtered() is true.
+class CpimCameraPath {
+  public:
+    CpimCameraPath(const CpimCameraSettings& s, Pcg32& rng, CpimRow& row, uint32_t pixelTag)
+        : m_set(s), m_rng(rng), m_row(row), m_pixelTag(pixelTag) {}
+
+    void trace(const Ray& cameraRay, const SurfaceHit* firstHit);
+
+    Rgb camera, light[2];
+    bool filtered() const { return m_filter != nullptr; }
+
+  private:
+    void storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, float r);
+    void startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
+                     float pathLength);
+
+    const CpimCameraSettings& m_set;
+    Pcg32& m_rng;
+    CpimRow& m_row;
+    uint32_t m_pixelTag;
+    FilterSample* m_filter = nullptr;
+    // Where contributions go: camera/light until x_1 is filtered, then the after-bounce sums
+    // that end up in the filter sample.
+    Rgb m_afterCamera, m_afterLight[2];
+    Rgb* m_cameraOut = &camera;
+    Rgb* m_lightOut = light;
+};
+
+}  // namespace imphoton

@@ -1,0 +1,175 @@
+// cpim's path-space filter at the first vertex (integrators/first_vertex_filter.h): what it
+// must keep (the light field where it is uniform, texture, surfaces apart, the sample-parity
+// halves) and what it must remove (noise).
+#include "imphoton/integrators/first_vertex_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "imphoton/core/rng.h"
+#include "imphoton/maps/oct.h"
+
+using namespace imphoton;
+
+namespace {
+
+constexpr int kW = 12, kH = 10, kSpp = 4;
+constexpr float kFootprint = 0.01f;  // metres per pixel on the test planes
+
+struct FilterBench {
+    PhaseImage img;
+    QuarterSplit quarters{kW, kH, kSpp, 100, {50.0, 50.0}};
+    std::vector<FilterSample> samples;
+    FilterBench() {
+        img.width = kW;
+        img.height = kH;
+        img.pixels.assign(kW * kH, Rgb());
+        quarters.finishCameraPass();  // no camera-pass samples: the quarters start at zero
+    }
+    // A sample per (pixel, s) in pixel order; `place` sets position and normal, `value` the
+    // modulation and the after-bounce light.
+    void fill(const std::function<void(int x, int y, int s, FilterSample&)>& make) {
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x)
+                for (int s = 0; s < kSpp; ++s) {
+                    FilterSample f{};
+                    f.pixel = static_cast<uint32_t>(y * kW + x) | ((s & 1) ? kSampleParityBit : 0u);
+                    f.radius = 2.5f * kFootprint;
+                    make(x, y, s, f);
+                    samples.push_back(f);
+                }
+    }
+    FilterCounts run(float footprints = 2.5f) {
+        return filterFirstVertices(samples, footprints, 1.f / kSpp, img, quarters);
+    }
+};
+
+Vec3 onPlaneZ(int x, int y, int s) {
+    // Jittered inside the pixel, deterministically.
+    return {(x + 0.25f + 0.5f * (s & 1)) * kFootprint, (y + 0.25f + 0.5f * (s >> 1)) * kFootprint,
+            0.f};
+}
+
+void expectNear(const Rgb& a, const Rgb& b, float rel) {
+    EXPECT_NEAR(a.r, b.r, rel * std::fabs(b.r) + 1e-7f);
+    EXPECT_NEAR(a.g, b.g, rel * std::fabs(b.g) + 1e-7f);
+    EXPECT_NEAR(a.b, b.b, rel * std::fabs(b.b) + 1e-7f);
+}
+
+}  // namespace
+
+TEST(FirstVertexFilter, KeepsAUniformFieldAndEverySamplesOwnTexture) {
+    // Every sample sees the same light per unit of albedo; their albedos differ. The filter
+    // must return each sample's own albedo times that light: nothing blurred but noise.
+    FilterBench t;
+    Pcg32 rng = Pcg32::forPath(1, 0, 0);
+    const Rgb eCamera(0.5f, 0.7f, 0.9f), eLight(2.f, 1.f, 0.25f);
+    std::vector<Rgb> expected(kW * kH);
+    t.fill([&](int x, int y, int s, FilterSample& f) {
+        f.p = onPlaneZ(x, y, s);
+        f.nOct = encodeOct({0, 0, 1});
+        f.modulation = Rgb(0.1f + 0.8f * rng.uniform(), 0.1f + 0.8f * rng.uniform(),
+                           0.1f + 0.8f * rng.uniform());
+        f.total = f.modulation * (eCamera + eLight);
+        f.cameraLum = (f.modulation * eCamera).luminance();
+        f.lightLum[0] = 0.25f * (f.modulation * eLight).luminance();
+        f.lightLum[1] = 0.75f * (f.modulation * eLight).luminance();
+        expected[y * kW + x] += f.total * (1.f / kSpp);
+    });
+    const FilterCounts c = t.run();
+    EXPECT_EQ(c.samples, t.samples.size());
+    EXPECT_GT(c.candidates, t.samples.size());
+    for (int i = 0; i < kW * kH; ++i) expectNear(t.img.pixels[i], expected[i], 1e-5f);
+}
+
+TEST(FirstVertexFilter, DoesNotMixSurfacesThatFaceAwayOrLieBeyondTheRadius) {
+    // Three surfaces interleaved on screen: plane z = 0 facing +z, the same plane seen from
+    // below (facing -z), and a parallel plane 1 m behind. Each keeps its own light exactly.
+    FilterBench t;
+    const float e[3] = {1.f, 4.f, 9.f};
+    t.fill([&](int x, int y, int s, FilterSample& f) {
+        const int kind = (x + y) % 3;
+        f.p = onPlaneZ(x, y, s);
+        if (kind == 2) f.p.z = 1.f;
+        f.nOct = encodeOct({0, 0, kind == 1 ? -1.f : 1.f});
+        f.modulation = Rgb(0.5f);
+        f.total = Rgb(0.5f * e[kind]);
+    });
+    t.run();
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x)
+            expectNear(t.img.pixels[y * kW + x], Rgb(0.5f * e[(x + y) % 3]), 1e-5f);
+}
+
+TEST(FirstVertexFilter, FiltersWithinEachSampleParitySoThatTheQuartersStaySplit) {
+    // Parity-0 samples see 1 per unit albedo, parity-1 samples 3: averaging across parities
+    // would give 2 everywhere. The image and the camera halves of the quarters must keep them.
+    FilterBench t;
+    const Rgb m(0.4f);
+    t.fill([&](int x, int y, int s, FilterSample& f) {
+        f.p = onPlaneZ(x, y, s);
+        f.nOct = encodeOct({0, 0, 1});
+        f.modulation = m;
+        f.total = m * ((s & 1) ? 3.f : 1.f);
+        f.cameraLum = f.total.luminance();
+    });
+    t.run();
+    const std::vector<float> q = t.quarters.take();
+    ASSERT_EQ(q.size(), 4u * kW * kH);
+    for (int i = 0; i < kW * kH; ++i) {
+        expectNear(t.img.pixels[i], m * 2.f, 1e-5f);
+        // Q[c][l] at 2 c + l: camera terms belong to both light halves.
+        EXPECT_NEAR(q[4 * i + 0], m.luminance() * 1.f, 1e-5f);
+        EXPECT_NEAR(q[4 * i + 1], m.luminance() * 1.f, 1e-5f);
+        EXPECT_NEAR(q[4 * i + 2], m.luminance() * 3.f, 1e-5f);
+        EXPECT_NEAR(q[4 * i + 3], m.luminance() * 3.f, 1e-5f);
+    }
+}
+
+TEST(FirstVertexFilter, AChannelWithoutThroughputNeitherTakesNorGivesLight) {
+    // One sample in three has no red throughput (a cyan albedo): its red stays zero, and it
+    // does not pull its neighbours' red average down.
+    FilterBench t;
+    const Rgb e(2.f, 2.f, 2.f);
+    std::vector<Rgb> expected(kW * kH);
+    t.fill([&](int x, int y, int s, FilterSample& f) {
+        f.p = onPlaneZ(x, y, s);
+        f.nOct = encodeOct({0, 0, 1});
+        f.modulation = ((x + s) % 3 == 0) ? Rgb(0.f, 0.6f, 0.6f) : Rgb(0.6f);
+        f.total = f.modulation * e;
+        expected[y * kW + x] += f.total * (1.f / kSpp);
+    });
+    t.run();
+    for (int i = 0; i < kW * kH; ++i) expectNear(t.img.pixels[i], expected[i], 1e-5f);
+}
+
+TEST(FirstVertexFilter, AveragesNoiseAwayOverTheNeighbours) {
+    // i.i.d. noise of mean 1 per unit albedo: inside the image (away from its border) the
+    // filtered pixels scatter far less than the unfiltered ones, around the same mean. A
+    // radius of 2.5 footprints holds about pi 2.5² x 2 = 39 same-parity samples.
+    FilterBench t;
+    Pcg32 rng = Pcg32::forPath(2, 0, 0);
+    std::vector<double> raw(kW * kH, 0);
+    t.fill([&](int x, int y, int s, FilterSample& f) {
+        f.p = onPlaneZ(x, y, s);
+        f.nOct = encodeOct({0, 0, 1});
+        f.modulation = Rgb(1.f);
+        const float v = -std::log(1.f - rng.uniform());  // exponential, mean 1, sd 1
+        f.total = Rgb(v);
+        raw[y * kW + x] += v / kSpp;
+    });
+    t.run();
+    double sumRaw = 0, sumF = 0, ssRaw = 0, ssF = 0;
+    int n = 0;
+    for (int y = 3; y < kH - 3; ++y)
+        for (int x = 3; x < kW - 3; ++x) {
+            const double a = raw[y * kW + x], b = t.img.pixels[y * kW + x].g;
+            sumRaw += a, sumF += b, ssRaw += (a - 1) * (a - 1), ssF += (b - 1) * (b - 1);
+            ++n;
+        }
+    EXPECT_NEAR(sumF / n, 1.0, 0.15);
+    EXPECT_LT(ssF, 0.25 * ssRaw) << "filtered mean square deviation " << ssF / n << ", raw "
+                                 << ssRaw / n;
+}

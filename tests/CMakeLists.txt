@@ -34,6 +34,7 @@ add_executable(imphoton_scene_tests
   scenes/analytic_test.cpp
   scenes/determinism_test.cpp
   scenes/packet_test.cpp
+  scenes/reference_error_test.cpp
   scenes/stiff_test.cpp)
 target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -60,6 +60,8 @@ int run(const RenderOptions& o) {
                              std::to_string(sf.scene.camera.width) + " x " +
                              std::to_string(sf.scene.camera.height));
         s.referenceY = std::make_shared<const std::vector<float>>(ref.Y);
+        if (ref.Ystderr.size() == ref.Y.size())
+            s.referenceStdErr = std::make_shared<const std::vector<float>>(ref.Ystderr);
         s.referenceTarget = o.referenceTarget;
     }
 
@@ -183,7 +185,8 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option(
          "--reference", o->reference,
          "Reference EXR of the same size: the log then records the true error of every phase "
-         "(reference_error, reference_relmse)")
+         "(reference_error, reference_relmse, and with its Y.stderr channel "
+         "reference_relmse_excess: the relMSE less the reference's own noise)")
         ->check(CLI::ExistingFile);
     c->add_option(
          "--checkpoint", o->checkpointS,

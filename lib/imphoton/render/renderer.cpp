@@ -75,7 +75,8 @@ std::vector<PassInfo> describePasses(const std::string& method, const TransportA
                     : "skipped: no imphoton map"}};
 }
 
-void compareWithReference(const Film& film, const std::vector<float>& ref, PhaseRecord* rec) {
+void compareWithReference(const Film& film, const std::vector<float>& ref,
+                          const std::vector<float>* refSe, PhaseRecord* rec) {
     double meanRef = 0;
     size_t n = 0;
     for (size_t i = 0; i < ref.size(); ++i)
@@ -83,15 +84,18 @@ void compareWithReference(const Film& film, const std::vector<float>& ref, Phase
     if (n == 0) return;
     meanRef /= static_cast<double>(n);
     const double eps2 = 1e-4 * meanRef * meanRef;
-    double rel = 0, relMse = 0;
+    double rel = 0, relMse = 0, refNoise = 0;
     for (size_t i = 0; i < ref.size(); ++i) {
         if (!film.hasView(i) || !(ref[i] > 0)) continue;
         const double d = film.meanY(i) - double{ref[i]};
+        const double norm = double{ref[i]} * double{ref[i]} + eps2;
         rel += std::fabs(d) / double{ref[i]};
-        relMse += d * d / (double{ref[i]} * double{ref[i]} + eps2);
+        relMse += d * d / norm;
+        if (refSe) refNoise += double{(*refSe)[i]} * double{(*refSe)[i]} / norm;
     }
     rec->referenceError = rel / static_cast<double>(n);
     rec->referenceRelMse = relMse / static_cast<double>(n);
+    if (refSe) rec->referenceRelMseExcess = (relMse - refNoise) / static_cast<double>(n);
 }
 
 }  // namespace
@@ -123,6 +127,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         settings.referenceY->size() !=
             static_cast<size_t>(scene.camera().width()) * scene.camera().height())
         throw InputError("reference image: its size differs from the image being rendered");
+    if (settings.referenceStdErr &&
+        (!settings.referenceY || settings.referenceStdErr->size() != settings.referenceY->size()))
+        throw InputError("reference image: its standard errors do not match its luminances");
     std::string method = settings.method, autoReason;
     if (method == "auto") {
         const TransportAnalysis& t = scene.transport();
@@ -205,7 +212,8 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
                 rec.optimalLightRatio = balance->optimalRatio();
             }
         }
-        if (s.referenceY) compareWithReference(res.film, *s.referenceY, &rec);
+        if (s.referenceY)
+            compareWithReference(res.film, *s.referenceY, s.referenceStdErr.get(), &rec);
         res.droppedSamples += st.droppedSamples;
         res.truncatedPaths += st.truncatedPaths;
         res.phases.push_back(rec);

@@ -36,6 +36,9 @@ struct RenderSettings {
     /// Optional reference luminance (cd/m², row-major, same size as the image): each phase
     /// record then carries the true error against it.
     std::shared_ptr<const std::vector<float>> referenceY;
+    /// Optional standard error of referenceY (same layout): the records then also carry the
+    /// relMSE with the reference's own noise taken out.
+    std::shared_ptr<const std::vector<float>> referenceStdErr;
     /// With a reference: also stop once the true mean relative error is at most this (0 = off);
     /// for time-to-error measurements.
     double referenceTarget = 0;
@@ -53,6 +56,11 @@ struct PhaseRecord {
     /// the mean reference luminance.
     double referenceError = std::numeric_limits<double>::quiet_NaN();
     double referenceRelMse = std::numeric_limits<double>::quiet_NaN();
+    /// referenceRelMse less the reference's own share, mean of se_R² / (R² + eps²): since
+    /// E[(I - R)²] = E[(I - T)²] + se_R² for a reference R independent of the image I and
+    /// unbiased for the truth T, an unbiased estimate of the image's own relMSE (noise and
+    /// bias) that does not level off at the reference's noise. Needs referenceStdErr.
+    double referenceRelMseExcess = std::numeric_limits<double>::quiet_NaN();
     PhaseStats stats;
     /// pm or cpim with light paths auto (render/light_path_balance.h), after this phase: the camera
     /// side's relative variance per camera sample, the light side's per light path, and the

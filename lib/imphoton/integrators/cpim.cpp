@@ -133,6 +133,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // ---- 3. backward paths: direct light, caustics, imphotons ----------------------------
     t0 = Clock::now();
     std::vector<CpimRow> rows;
+    const std::vector<LightBound> nearLights = nearLightBounds(scene);
     const CpimCameraSettings cs{scene,
                                 m_caustics,
                                 causticSplit,
@@ -143,7 +144,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                 doImphotons ? ctx.photon.filterRadiusFactor : 0.f,
                                 ctx.maxDepth,
                                 mergeDepth,
-                                doImphotons};
+                                doImphotons,
+                                nearLights};
     const bool done =
         runCameraPass(scene, ctx, out, rows,
                       [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,

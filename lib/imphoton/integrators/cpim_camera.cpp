@@ -4,18 +4,28 @@
 
 namespace imphoton {
 
-namespace {
-
-// Keeps the imphoton for one more bounce on near-specular glossy vertices, where a density
-// estimate would be noisy (the paper's choice "from local illumination conditions").
-bool storeHere(const Material& m, int diffuseIndex, int mergeDepth) {
+bool storeImphotonHere(const Material& m, int diffuseIndex, int mergeDepth, Vec3 p, float r,
+                       const std::vector<LightBound>& lights) {
     if (diffuseIndex < mergeDepth) return false;
-    if (m.type == MaterialType::Glossy && m.roughness < 0.1f && diffuseIndex < mergeDepth + 2)
-        return false;
+    if (diffuseIndex >= mergeDepth + 2) return true;
+    if (m.type == MaterialType::Glossy && m.roughness < 0.1f) return false;
+    const float near = kNearLightRadii * r;
+    for (const LightBound& l : lights)
+        if (length(p - l.center) - l.radius < near) return false;
     return true;
 }
 
-}  // namespace
+std::vector<LightBound> nearLightBounds(const Scene& scene) {
+    std::vector<LightBound> out;
+    for (const Light& l : scene.lights()) {
+        if (const auto* p = std::get_if<PointLight>(&l)) out.push_back({p->position, 0.f});
+        if (const auto* s = std::get_if<SpotLight>(&l)) out.push_back({s->position, 0.f});
+        if (const auto* a = std::get_if<AreaLight>(&l))
+            out.push_back({a->centroid(), a->boundingRadius()});
+    }
+    if (out.size() > kMaxNearLights) out.clear();
+    return out;
+}
 
 void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
     const Scene& scene = m_set.scene;
@@ -57,10 +67,11 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
                 m_lightOut[0] += beta * parts[0];
                 m_lightOut[1] += beta * parts[1];
             }
-            if (storeHere(mat, diffuse, m_set.mergeDepth)) {
+            const float rImphoton = m_set.radii.at(m_set.imphotonFactor, pathLength);
+            if (storeImphotonHere(mat, diffuse, m_set.mergeDepth, hit.p, rImphoton, m_set.lights)) {
                 *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
                                                       TransportMode::Radiance, false, &m_row.rays);
-                storeImphoton(hit, wo, beta, m_set.radii.at(m_set.imphotonFactor, pathLength));
+                storeImphoton(hit, wo, beta, rImphoton);
                 break;
             }
             *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,

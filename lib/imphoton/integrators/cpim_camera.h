@@ -44,6 +44,32 @@ struct CpimRow : CameraRow {
     }
 };
 
+/// A light at a finite distance, as a sphere that holds it (points: radius 0).
+struct LightBound {
+    Vec3 center;
+    float radius;
+};
+/// The scene's finite lights for the depth rule; empty when there are more than
+/// kMaxNearLights (the rule then looks at the BSDF alone, so that a scene of a thousand
+/// lamps does not pay a thousand distance tests per camera path).
+std::vector<LightBound> nearLightBounds(const Scene& scene);
+inline constexpr size_t kMaxNearLights = 64;
+
+/// A density estimate of radius r at distance d from a small source is biased by about
+/// 0.75 (r / d)² (the curvature of the 1 / d² falloff across the sphere): more than 1 %
+/// within ten radii.
+inline constexpr float kNearLightRadii = 10.f;
+
+/// The depth rule, the paper's "from local illumination conditions (distance to the light
+/// source, the shape of the surface BDF)": whether the camera path stores its imphoton at
+/// its non-delta vertex number `diffuseIndex` (at p, imphoton radius r). From mergeDepth on,
+/// the imphoton goes one bounce further, at most twice, where its density estimate would be
+/// poor: on a near-specular glossy vertex (noisy: the BSDF is a spike) and within
+/// kNearLightRadii radii of a light (biased). Both are functions of the vertex alone, so the
+/// partition of cpim.h stays exact.
+bool storeImphotonHere(const Material& m, int diffuseIndex, int mergeDepth, Vec3 p, float r,
+                       const std::vector<LightBound>& lights);
+
 struct CpimCameraSettings {
     const Scene& scene;
     const PhotonMap& caustics;
@@ -54,6 +80,7 @@ struct CpimCameraSettings {
     float filterFactor;  ///< 0: no filtering
     int maxDepth, mergeDepth;
     bool storeImphotons;
+    const std::vector<LightBound>& lights;  ///< for the depth rule
 };
 
 /// Traces one camera sample. camera/light: its value before the filtered vertex (all of it

@@ -1,5 +1,7 @@
 #include "imphoton/lights/area.h"
 
+#include <algorithm>
+
 #include "imphoton/core/frame.h"
 #include "imphoton/core/sampling.h"
 
@@ -45,6 +47,10 @@ AreaLight::AreaLight(const TriangleMesh* mesh, const Material* material)
     }
     m_area = static_cast<float>(total);
     if (total > 0) m_centroid = toFloat(centroid * (1.0 / total));
+    for (const EmitterTriangle& t : m_emitterTriangles)
+        for (const Vec3d& p : {t.p0, t.p1, t.p2})
+            m_boundingRadius =
+                std::max(m_boundingRadius, static_cast<float>(length(p - toDouble(m_centroid))));
     m_triangles = Distribution1D(std::move(areas));
 }
 
@@ -52,6 +58,7 @@ AreaLight::AreaLight(const Sphere* sphere, const Material* material)
     : m_sphere(sphere), m_material(material) {
     m_area = 4.f * kPi * sphere->radius * sphere->radius;
     m_centroid = sphere->center;
+    m_boundingRadius = sphere->radius;
 }
 
 std::optional<AreaLight::SurfacePoint> AreaLight::samplePoint(Vec2 u) const {

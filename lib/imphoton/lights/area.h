@@ -30,6 +30,8 @@ class AreaLight {
     float area() const { return m_area; }
     /// Area-weighted centre of the emitting surface.
     Vec3 centroid() const { return m_centroid; }
+    /// Radius of a sphere about centroid() that holds the whole emitting surface.
+    float boundingRadius() const { return m_boundingRadius; }
     const Material& material() const { return *m_material; }
 
   private:
@@ -54,6 +56,7 @@ class AreaLight {
     Distribution1D m_triangles;
     float m_area = 0;
     Vec3 m_centroid;
+    float m_boundingRadius = 0;
 };
 
 }  // namespace imphoton

@@ -8,6 +8,7 @@ IMPHOTON_PACKAGES=(
   build-essential cmake pkg-config
   libembree-dev libtbb-dev libopenexr-dev libopencv-dev libgeographiclib-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  libnanoflann-dev  # the map-structure benchmark only (tests/bench), header only
   paraview paraview-dev python3-paraview python3-numpy python3-dev
   # ParaView's CMake package (for the plugin) finds these through VTK's modules:
   libopenmpi-dev openmpi-bin libutfcpp-dev liblz4-dev libdouble-conversion-dev

@@ -5,11 +5,15 @@
 //      hit y_f; their states there are kept;
 //   2. caustic photons = those hits y_f reached after at least one delta event; grid built;
 //   3. backward paths with direct light by MIS and caustic gathering at every non-delta
-//      vertex, storing an imphoton at the k-th non-delta vertex x_k (k >= 2);
+//      vertex, storing an imphoton at the k-th non-delta vertex x_k (k >= 2, chosen per path
+//      by the depth rule of cpim_camera.h: BSDF shape and distance to the lights);
 //   4. the imphoton map's grids;
 //   5. the kept forward rays continue; every non-delta hit after y_f that falls inside an
 //      imphoton sphere adds to that imphoton's pixel;
-//   6. the phase image (the render loop accumulates it and estimates the error).
+//   6. the phase image, filtered at the first vertex: the light each sample found through its
+//      first bounce is averaged with that of nearby samples on the same surface
+//      (first_vertex_filter.h); the render loop accumulates the phases and estimates the
+//      error.
 //
 // Path-space partition (Heckbert notation, light on the left; x_1..x_k are the non-delta
 // camera vertices, S* the delta vertices between them):

@@ -92,14 +92,7 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         prevPdf = bs->pdf;
         prevP = hit.p;
         ray = scene.spawnRay(hit, bs->wi);
-        if (depth >= 2) {
-            // As in the path tracer: etaScale keeps paths inside glass alive.
-            const float m = beta.maxComponent() * etaScale;
-            if (m < 1.f) {
-                if (m_rng.uniform() >= m) break;
-                beta *= 1.f / m;
-            }
-        }
+        if (depth >= 2 && !cameraRoulette(beta, etaScale, m_rng)) break;
     }
     if (m_filter) {
         m_filter->total = m_afterCamera + m_afterLight[0] + m_afterLight[1];

@@ -59,14 +59,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         prevP = hit.p;
         ray = scene.spawnRay(hit, bs->wi);
 
-        if (depth >= 2) {
-            const float m = beta.maxComponent() * etaScale;
-            if (m < 1.f) {
-                const float q = std::max(0.f, m);
-                if (rng.uniform() >= q) break;
-                beta *= 1.f / q;
-            }
-        }
+        if (depth >= 2 && !cameraRoulette(beta, etaScale, rng)) break;
         if (beta.isBlack()) break;
     }
     return L;

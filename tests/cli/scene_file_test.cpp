@@ -182,6 +182,10 @@ TEST(SceneFile, RenderBlockAndEnvironment) {
               "scene.json: render.time: must be >= 0 seconds");
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"spp": 1.5})")),
               "scene.json: render.spp: must be an integer, got number");
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"filter_radius_factor": -1})")),
+              "scene.json: render.filter_radius_factor: must be >= 0 (0: no filtering)");
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"filter_radius_factor": 0})")),
+              "(no error)");
 }
 
 TEST(SceneFile, TheCommittedScenesParse) {

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 
 #include "imphoton/core/rng.h"
-#include "imphoton/maps/oct.h"
 
 using namespace imphoton;
 
@@ -18,31 +18,39 @@ namespace {
 constexpr int kW = 12, kH = 10, kSpp = 4;
 constexpr float kFootprint = 0.01f;  // metres per pixel on the test planes
 
+// One camera sample as the test describes it: first vertex, modulation and what its path
+// found after the bounce (camera side alone, light-path halves 0 and 1).
+struct Sample {
+    Vec3 p, n{0, 0, 1};
+    float radius = 2.5f * kFootprint;
+    Rgb modulation, camera, light[2];
+};
+
 struct FilterBench {
     PhaseImage img;
-    QuarterSplit quarters{kW, kH, kSpp, 100, {50.0, 50.0}};
-    std::vector<FilterSample> samples;
+    static constexpr std::array<double, 2> kPathsInHalf{50.0, 50.0};
+    QuarterSplit quarters{kW, kH, kSpp, 100, kPathsInHalf};
+    FilterGroups groups;
     FilterBench() {
         img.width = kW;
         img.height = kH;
         img.pixels.assign(kW * kH, Rgb());
         quarters.finishCameraPass();  // no camera-pass samples: the quarters start at zero
     }
-    // A sample per (pixel, s) in pixel order; `place` sets position and normal, `value` the
-    // modulation and the after-bounce light.
-    void fill(const std::function<void(int x, int y, int s, FilterSample&)>& make) {
+    // A sample per (pixel, s) in pixel order, placed and added as cpim's camera pass does.
+    void fill(const std::function<void(int x, int y, int s, Sample&)>& make) {
         for (int y = 0; y < kH; ++y)
             for (int x = 0; x < kW; ++x)
                 for (int s = 0; s < kSpp; ++s) {
-                    FilterSample f{};
-                    f.pixel = static_cast<uint32_t>(y * kW + x) | ((s & 1) ? kSampleParityBit : 0u);
-                    f.radius = 2.5f * kFootprint;
+                    Sample f;
                     make(x, y, s, f);
-                    samples.push_back(f);
+                    const uint32_t g =
+                        groups.place(static_cast<uint32_t>(y * kW + x), s & 1, f.p, f.n, f.radius);
+                    groups.add(s & 1, g, f.modulation, f.camera, f.light);
                 }
     }
     FilterCounts run(float footprints = 2.5f) {
-        return filterFirstVertices(samples, footprints, 1.f / kSpp, img, quarters);
+        return filterFirstVertices(groups, footprints, 1.f / kSpp, img, quarters);
     }
 };
 
@@ -67,20 +75,18 @@ TEST(FirstVertexFilter, KeepsAUniformFieldAndEverySamplesOwnTexture) {
     Pcg32 rng = Pcg32::forPath(1, 0, 0);
     const Rgb eCamera(0.5f, 0.7f, 0.9f), eLight(2.f, 1.f, 0.25f);
     std::vector<Rgb> expected(kW * kH);
-    t.fill([&](int x, int y, int s, FilterSample& f) {
+    t.fill([&](int x, int y, int s, Sample& f) {
         f.p = onPlaneZ(x, y, s);
-        f.nOct = encodeOct({0, 0, 1});
         f.modulation = Rgb(0.1f + 0.8f * rng.uniform(), 0.1f + 0.8f * rng.uniform(),
                            0.1f + 0.8f * rng.uniform());
-        f.total = f.modulation * (eCamera + eLight);
-        f.cameraLum = (f.modulation * eCamera).luminance();
-        f.lightLum[0] = 0.25f * (f.modulation * eLight).luminance();
-        f.lightLum[1] = 0.75f * (f.modulation * eLight).luminance();
-        expected[y * kW + x] += f.total * (1.f / kSpp);
+        f.camera = f.modulation * eCamera;
+        f.light[0] = f.modulation * eLight * 0.25f;
+        f.light[1] = f.modulation * eLight * 0.75f;
+        expected[y * kW + x] += f.modulation * (eCamera + eLight) * (1.f / kSpp);
     });
     const FilterCounts c = t.run();
-    EXPECT_EQ(c.samples, t.samples.size());
-    EXPECT_GT(c.candidates, t.samples.size());
+    EXPECT_EQ(t.groups.samples(), static_cast<uint64_t>(kW * kH * kSpp));
+    EXPECT_GT(c.candidates, t.groups.groups());
     for (int i = 0; i < kW * kH; ++i) expectNear(t.img.pixels[i], expected[i], 1e-5f);
 }
 
@@ -89,13 +95,13 @@ TEST(FirstVertexFilter, DoesNotMixSurfacesThatFaceAwayOrLieBeyondTheRadius) {
     // below (facing -z), and a parallel plane 1 m behind. Each keeps its own light exactly.
     FilterBench t;
     const float e[3] = {1.f, 4.f, 9.f};
-    t.fill([&](int x, int y, int s, FilterSample& f) {
+    t.fill([&](int x, int y, int s, Sample& f) {
         const int kind = (x + y) % 3;
         f.p = onPlaneZ(x, y, s);
         if (kind == 2) f.p.z = 1.f;
-        f.nOct = encodeOct({0, 0, kind == 1 ? -1.f : 1.f});
+        f.n = {0, 0, kind == 1 ? -1.f : 1.f};
         f.modulation = Rgb(0.5f);
-        f.total = Rgb(0.5f * e[kind]);
+        f.camera = Rgb(0.5f * e[kind]);
     });
     t.run();
     for (int y = 0; y < kH; ++y)
@@ -108,12 +114,10 @@ TEST(FirstVertexFilter, FiltersWithinEachSampleParitySoThatTheQuartersStaySplit)
     // would give 2 everywhere. The image and the camera halves of the quarters must keep them.
     FilterBench t;
     const Rgb m(0.4f);
-    t.fill([&](int x, int y, int s, FilterSample& f) {
+    t.fill([&](int x, int y, int s, Sample& f) {
         f.p = onPlaneZ(x, y, s);
-        f.nOct = encodeOct({0, 0, 1});
         f.modulation = m;
-        f.total = m * ((s & 1) ? 3.f : 1.f);
-        f.cameraLum = f.total.luminance();
+        f.camera = m * ((s & 1) ? 3.f : 1.f);
     });
     t.run();
     const std::vector<float> q = t.quarters.take();
@@ -134,12 +138,11 @@ TEST(FirstVertexFilter, AChannelWithoutThroughputNeitherTakesNorGivesLight) {
     FilterBench t;
     const Rgb e(2.f, 2.f, 2.f);
     std::vector<Rgb> expected(kW * kH);
-    t.fill([&](int x, int y, int s, FilterSample& f) {
+    t.fill([&](int x, int y, int s, Sample& f) {
         f.p = onPlaneZ(x, y, s);
-        f.nOct = encodeOct({0, 0, 1});
         f.modulation = ((x + s) % 3 == 0) ? Rgb(0.f, 0.6f, 0.6f) : Rgb(0.6f);
-        f.total = f.modulation * e;
-        expected[y * kW + x] += f.total * (1.f / kSpp);
+        f.camera = f.modulation * e;
+        expected[y * kW + x] += f.camera * (1.f / kSpp);
     });
     t.run();
     for (int i = 0; i < kW * kH; ++i) expectNear(t.img.pixels[i], expected[i], 1e-5f);
@@ -152,12 +155,11 @@ TEST(FirstVertexFilter, AveragesNoiseAwayOverTheNeighbours) {
     FilterBench t;
     Pcg32 rng = Pcg32::forPath(2, 0, 0);
     std::vector<double> raw(kW * kH, 0);
-    t.fill([&](int x, int y, int s, FilterSample& f) {
+    t.fill([&](int x, int y, int s, Sample& f) {
         f.p = onPlaneZ(x, y, s);
-        f.nOct = encodeOct({0, 0, 1});
         f.modulation = Rgb(1.f);
         const float v = -std::log(1.f - rng.uniform());  // exponential, mean 1, sd 1
-        f.total = Rgb(v);
+        f.light[s / 2] = Rgb(v);
         raw[y * kW + x] += v / kSpp;
     });
     t.run();
@@ -172,4 +174,44 @@ TEST(FirstVertexFilter, AveragesNoiseAwayOverTheNeighbours) {
     EXPECT_NEAR(sumF / n, 1.0, 0.15);
     EXPECT_LT(ssF, 0.25 * ssRaw) << "filtered mean square deviation " << ssF / n << ", raw "
                                  << ssRaw / n;
+}
+
+TEST(FirstVertexFilter, MergesASurfacesSamplesIntoOneRecordPerPixelAndParity) {
+    // On one plane the four samples of a pixel (two per parity, half a footprint apart) make
+    // two records; where each sample of a pixel faces another way they make four. A dropped
+    // sample's new record goes again, and the next sample of its pixel starts afresh.
+    FilterBench plane;
+    plane.fill([&](int x, int y, int s, Sample& f) {
+        f.p = onPlaneZ(x, y, s);
+        f.modulation = Rgb(0.5f);
+    });
+    EXPECT_EQ(plane.groups.groups(), static_cast<size_t>(2 * kW * kH));
+    EXPECT_EQ(plane.groups.bytes(), 2 * kW * kH * sizeof(FilterGroup));
+
+    FilterBench facets;
+    facets.fill([&](int x, int y, int s, Sample& f) {
+        f.p = onPlaneZ(x, y, s);
+        f.n = s < 2 ? Vec3{0, 0, 1} : Vec3{0, 0, -1};
+        f.modulation = Rgb(0.5f);
+    });
+    EXPECT_EQ(facets.groups.groups(), static_cast<size_t>(4 * kW * kH));
+
+    FilterGroups g;
+    EXPECT_EQ(g.place(7, 0, {0, 0, 0}, {0, 0, 1}, 0.1f), 0u);
+    g.truncate(0, 0);  // the sample was dropped
+    EXPECT_EQ(g.groups(), 0u);
+    EXPECT_EQ(g.place(7, 0, {0, 0, 0}, {0, 0, 1}, 0.1f), 0u);
+    const Rgb light[2] = {Rgb(0.2f), Rgb(0.4f)};
+    g.add(0, 0, Rgb(0.5f), Rgb(0.1f), light);
+    EXPECT_EQ(g.place(7, 0, {0.05f, 0, 0}, {0, 0, 1}, 0.1f), 0u);  // joins the first
+    EXPECT_EQ(g.place(7, 0, {0.15f, 0, 0}, {0, 0, 1}, 0.1f), 1u);  // beyond its radius
+    EXPECT_EQ(g.place(8, 0, {0.01f, 0, 0}, {0, 0, 1}, 0.1f), 2u);  // another pixel
+    const FilterGroup& first = g.list(0)[0];
+    // Demodulated: divided by the modulation.
+    EXPECT_FLOAT_EQ(first.camera.g, 0.1f / 0.5f);
+    EXPECT_FLOAT_EQ(first.light[0].g, 0.2f / 0.5f);
+    EXPECT_FLOAT_EQ(first.light[1].g, 0.4f / 0.5f);
+    EXPECT_EQ(first.count, 1);
+    EXPECT_EQ(first.valid[0], 1);
+    EXPECT_EQ(g.samples(), 1u);
 }

@@ -54,7 +54,11 @@ TEST(ImphotonMap, FindsExactlyTheSpheresContainingThePoint) {
     for (int q = 0; q < 2000; ++q) {
         const Vec3 p{2.f * r.uniform(), 2.f * r.uniform(), 0.1f * r.uniform()};
         std::vector<uint32_t> found, expected;
-        map.forEachContaining(p, [&](uint32_t i) { found.push_back(map.record(i).pixel); });
+        map.forEachContaining(p, [&](uint32_t i) {
+            // build() reorders the spheres: each record must keep its own radius.
+            EXPECT_EQ(map.radius(i), spheres[map.record(i).pixel].second);
+            found.push_back(map.record(i).pixel);
+        });
         for (uint32_t i = 0; i < spheres.size(); ++i)
             if (lengthSquared(spheres[i].first - p) < spheres[i].second * spheres[i].second)
                 expected.push_back(i);

@@ -153,16 +153,17 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         runCameraPass(scene, ctx, out, rows,
                       [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
                           CpimRow& row, size_t pixel, int sample) {
-                          row.mark = row.records.size();
-                          row.filterMark = row.filter.size();
+                          row.setMarks();
                           const uint32_t tag =
                               static_cast<uint32_t>(pixel) | ((sample & 1) ? kSampleParityBit : 0u);
                           CpimCameraPath path(cs, rng, row, tag);
                           path.trace(cameraRay, firstHit);
                           if (path.filtered()) {
-                              const FilterSample& f = row.filter.back();
-                              if (!isValidSample(f.total))  // dropped: NaN, Inf or negative
+                              // Dropped (NaN, Inf or negative) before it reaches its group.
+                              const Rgb before = path.camera + path.light[0] + path.light[1];
+                              if (!isValidSample(path.afterBounce()) || !isValidSample(before))
                                   return Rgb(std::numeric_limits<float>::quiet_NaN());
+                              path.commitFilter();
                           }
                           return quarters.addSample(pixel, sample, path.camera, path.light);
                       });
@@ -181,14 +182,15 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         gatherCandidates += ro.gathers.candidates;
         st.lightEvents += ro.gathers.accepted;
         st.droppedSamples += ro.dropped;
-        // Filter-sample targets are row-local until here.
-        const auto offset = static_cast<uint32_t>(m_filter.size());
+        // Filter-group targets are row-local until here.
+        const uint32_t offset[2] = {static_cast<uint32_t>(m_filter.list(0).size()),
+                                    static_cast<uint32_t>(m_filter.list(1).size())};
         for (size_t i = 0; i < ro.records.size(); ++i) {
             Imphoton rec = ro.records[i];
-            if (rec.pixel & kFilterTargetBit) rec.pixel += offset;
+            if (rec.pixel & kFilterTargetBit) rec.pixel += offset[rec.pixel >> 31];
             m_imphotons.add(ro.spheres[i].first, ro.spheres[i].second, rec);
         }
-        m_filter.insert(m_filter.end(), ro.filter.begin(), ro.filter.end());
+        m_filter.append(ro.filter);
     }
     rows.clear();
     m_imphotons.build();
@@ -202,8 +204,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // stay a few megabytes whatever the phase size.
     t0 = Clock::now();
     double continuationRays = 0;
-    // Per imphoton: the flux RGB it gathered, and the luminance from each light-path half.
-    std::vector<std::array<double, 5>> phi(m_imphotons.size(), {0, 0, 0, 0, 0});
+    // Per imphoton: the flux RGB it gathered from light-path half 0, then from half 1.
+    std::vector<std::array<double, 6>> phi(m_imphotons.size(), {0, 0, 0, 0, 0, 0});
     uint64_t splatCandidates = 0;
     if (m_imphotons.size() > 0 && !aborted) {
         constexpr size_t kBlock = 512, kWave = 16;
@@ -264,11 +266,10 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 splatCandidates += waveCandidates[k];
                 st.lightEvents += splats[k].size();
                 for (const auto& [tagged, v] : splats[k]) {
-                    auto& ph = phi[tagged & ~kLightHalfBit];
+                    double* ph = &phi[tagged & ~kLightHalfBit][3 * (tagged >> 31)];
                     ph[0] += double{v.r};
                     ph[1] += double{v.g};
                     ph[2] += double{v.b};
-                    ph[3 + (tagged >> 31)] += double{v.luminance()};
                 }
             }
         }
@@ -276,21 +277,24 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // Imphoton weights are per camera sample: a pixel gets 1 / spp of them.
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     for (uint32_t i = 0; i < phi.size(); ++i) {
-        const Rgb c(static_cast<float>(phi[i][0] * invNL), static_cast<float>(phi[i][1] * invNL),
-                    static_cast<float>(phi[i][2] * invNL));
+        Rgb halves[2];
+        for (int l = 0; l < 2; ++l)
+            halves[l] = Rgb(static_cast<float>(phi[i][3 * l] * invNL),
+                            static_cast<float>(phi[i][3 * l + 1] * invNL),
+                            static_cast<float>(phi[i][3 * l + 2] * invNL));
+        const Rgb c = halves[0] + halves[1];
         if (!c.isFinite()) continue;
         const uint32_t tagged = m_imphotons.record(i).pixel;
         if (tagged & kFilterTargetBit) {
-            FilterSample& f = m_filter[tagged & ~kFilterTargetBit];
-            f.total += c;
-            for (int l = 0; l < 2; ++l) f.lightLum[l] += static_cast<float>(phi[i][3 + l] * invNL);
+            m_filter.addLight(static_cast<int>(tagged >> 31), tagged & (kFilterTargetBit - 1),
+                              halves);
             continue;
         }
         const size_t pixel = tagged & ~kSampleParityBit;
         out.pixels[pixel] += c * invSpp;
         for (int l = 0; l < 2; ++l)
             quarters.addLightTerm(pixel, static_cast<int>(tagged >> 31), l,
-                                  phi[i][3 + l] * invNL * double{invSpp});
+                                  double{halves[l].luminance() * invSpp});
     }
     st.continuationS = secondsSince(t0);
 
@@ -299,8 +303,9 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     if (!aborted) {
         const FilterCounts fc = filterFirstVertices(m_filter, ctx.photon.filterRadiusFactor * scale,
                                                     invSpp, out, quarters);
-        st.filterSamples = fc.samples;
-        st.filterBytes = m_filter.size() * sizeof(FilterSample);
+        st.filterSamples = m_filter.samples();
+        st.filterGroups = m_filter.groups();
+        st.filterBytes = m_filter.bytes() + fc.bytes;
         st.cameraCost += kMapCandidateCost * static_cast<double>(fc.candidates);
     }
     st.filterS = secondsSince(t0);

@@ -46,7 +46,7 @@ class Cpim final : public Integrator {
   private:
     PhotonMap m_caustics;
     ImphotonMap m_imphotons;
-    std::vector<FilterSample> m_filter;
+    FilterGroups m_filter;
 };
 
 }  // namespace imphoton

@@ -94,23 +94,19 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         ray = scene.spawnRay(hit, bs->wi);
         if (depth >= 2 && !cameraRoulette(beta, etaScale, m_rng)) break;
     }
-    if (m_filter) {
-        m_filter->total = m_afterCamera + m_afterLight[0] + m_afterLight[1];
-        m_filter->cameraLum = m_afterCamera.luminance();
-        m_filter->lightLum[0] = m_afterLight[0].luminance();
-        m_filter->lightLum[1] = m_afterLight[1].luminance();
-    }
+}
+
+void CpimCameraPath::commitFilter() {
+    m_row.filter.add(static_cast<int>(m_pixelTag >> 31), m_group, m_modulation, m_afterCamera,
+                     m_afterLight);
 }
 
 void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
                                  float pathLength) {
-    FilterSample& f = m_row.filter.emplace_back();
-    f.p = hit.p;
-    f.nOct = encodeOct(normalToward(hit, wo));
-    f.modulation = beta * albedo;
-    f.radius = m_set.radii.at(m_set.filterFactor, pathLength);
-    f.pixel = m_pixelTag;
-    m_filter = &f;
+    m_group = m_row.filter.place(m_pixelTag & ~kSampleParityBit, static_cast<int>(m_pixelTag >> 31),
+                                 hit.p, normalToward(hit, wo),
+                                 m_set.radii.at(m_set.filterFactor, pathLength));
+    m_modulation = beta * albedo;
     m_cameraOut = &m_afterCamera;
     m_lightOut = m_afterLight;
 }
@@ -118,9 +114,11 @@ void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta
 void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, float r) {
     if (!m_set.storeImphotons) return;
     Imphoton rec;
+    // Behind a filtered x_1 the weight is demodulated (divided by x_1's throughput x albedo,
+    // channel by channel), as the filter group's sums are.
     rec.pixel =
-        m_filter ? kFilterTargetBit | static_cast<uint32_t>(m_row.filter.size() - 1) : m_pixelTag;
-    rec.weight = beta * (1.f / (kPi * r * r));
+        filtered() ? kFilterTargetBit | (m_pixelTag & kSampleParityBit) | m_group : m_pixelTag;
+    rec.weight = (filtered() ? demodulate(beta, m_modulation) : beta) * (1.f / (kPi * r * r));
     rec.ngOct = encodeOct(normalToward(hit, wo));
     rec.nsOct = encodeOct(hit.ns);
     rec.woOct = encodeOct(wo);

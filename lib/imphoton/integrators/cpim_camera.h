@@ -25,22 +25,29 @@ struct RadiusRule {
     }
 };
 
-/// An imphoton's `pixel` names either a pixel (with kSampleParityBit) or, with this bit, the
-/// filter sample of its camera path (an index below 2^30).
+/// An imphoton's `pixel` names either a pixel or, with this bit, the filter group of its
+/// camera path (an index below 2^30 in the list of its parity); kSampleParityBit holds the
+/// sample's parity either way.
 inline constexpr uint32_t kFilterTargetBit = 1u << 30;
 
 /// What the camera samples of one image row leave behind.
 struct CpimRow : CameraRow {
     GatherCounts gathers;
     std::vector<std::pair<Vec3, float>> spheres;
-    std::vector<Imphoton> records;  // pixel: a pixel, or a filter sample of this row
-    std::vector<FilterSample> filter;
-    size_t mark = 0, filterMark = 0;
-    /// A dropped sample must not leave an imphoton or a filter sample behind.
+    std::vector<Imphoton> records;  // pixel: a pixel, or a filter group of this row
+    FilterGroups filter;
+    size_t mark = 0, filterMark[2] = {0, 0};
+    /// Before each sample: what rollback() returns to.
+    void setMarks() {
+        mark = records.size();
+        filterMark[0] = filter.list(0).size();
+        filterMark[1] = filter.list(1).size();
+    }
+    /// A dropped sample must not leave an imphoton or a filter group behind.
     void rollback() {
         records.resize(mark);
         spheres.resize(mark);
-        filter.resize(filterMark);
+        filter.truncate(filterMark[0], filterMark[1]);
     }
 };
 
@@ -84,8 +91,9 @@ struct CpimCameraSettings {
 };
 
 /// Traces one camera sample. camera/light: its value before the filtered vertex (all of it
-/// when nothing is filtered), as QuarterSplit::addSample wants it; the part after a
-/// filtered x_1 is in row.filter.back() when filtered() is true.
+/// when nothing is filtered), as QuarterSplit::addSample wants it. When filtered() is true
+/// the part after x_1 is held back: afterBounce() is its total, and commitFilter() adds it
+/// to the sample's filter group (once the sample is known to be valid).
 class CpimCameraPath {
   public:
     CpimCameraPath(const CpimCameraSettings& s, Pcg32& rng, CpimRow& row, uint32_t pixelTag)
@@ -94,7 +102,9 @@ class CpimCameraPath {
     void trace(const Ray& cameraRay, const SurfaceHit* firstHit);
 
     Rgb camera, light[2];
-    bool filtered() const { return m_filter != nullptr; }
+    bool filtered() const { return m_group != kNoGroup; }
+    Rgb afterBounce() const { return m_afterCamera + m_afterLight[0] + m_afterLight[1]; }
+    void commitFilter();
 
   private:
     void storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, float r);
@@ -105,7 +115,9 @@ class CpimCameraPath {
     Pcg32& m_rng;
     CpimRow& m_row;
     uint32_t m_pixelTag;
-    FilterSample* m_filter = nullptr;
+    static constexpr uint32_t kNoGroup = UINT32_MAX;
+    uint32_t m_group = kNoGroup;  // the filter group of x_1, in the list of the sample's parity
+    Rgb m_modulation;             // camera throughput to x_1 times the albedo there
     // Where contributions go: camera/light until x_1 is filtered, then the after-bounce sums
     // that end up in the filter sample.
     Rgb m_afterCamera, m_afterLight[2];

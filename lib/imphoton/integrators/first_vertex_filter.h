@@ -32,28 +32,77 @@ namespace imphoton {
 /// (images have fewer than 2^28 pixels): the variance split of PhaseImage::quarters needs it.
 inline constexpr uint32_t kSampleParityBit = 1u << 31;
 
-/// One camera sample's first vertex, with what arrived there through the first bounce (per
-/// sample, not yet divided by the samples per pixel). 60 bytes.
-struct FilterSample {
-    Vec3 p;             ///< x_1
-    uint32_t nOct;      ///< geometric normal at x_1 on the camera's side (octahedral)
-    Rgb modulation;     ///< camera throughput to x_1 times the albedo there
-    float radius;       ///< filter radius at x_1
-    Rgb total;          ///< all the light found after the bounce
-    uint32_t pixel;     ///< pixel index; bit 31: the sample's parity in its pixel
-    float cameraLum;    ///< luminance of the part found by the camera side alone
-    float lightLum[2];  ///< luminance of the parts from light-path half 0 and half 1
+/// v divided by the modulation m channel by channel; 0 where m is (a channel without
+/// throughput says nothing about its light).
+inline Rgb demodulate(const Rgb& v, const Rgb& m) {
+    auto q = [](float a, float b) { return b > 0.f ? a / b : 0.f; };
+    return {q(v.r, m.r), q(v.g, m.g), q(v.b, m.b)};
+}
+
+/// The camera samples of one pixel and parity whose x_1 lie within the first one's filter
+/// radius on the same side of the same surface, merged as they are made: the filter treats
+/// them as one neighbour (their sums add) standing at the first sample's place, and gives
+/// each of them the same share per unit of modulation, so one record holds them all. At 4
+/// samples per pixel that is about two records per pixel whatever the samples per phase:
+/// the filter's memory is that of an image layer. 88 bytes.
+struct FilterGroup {
+    Vec3 p;             ///< the first sample's x_1
+    Vec3 n;             ///< its geometric normal, on the camera's side
+    float radius;       ///< its filter radius
+    uint32_t pixel;     ///< pixel index
+    Rgb modulation;     ///< sum over the samples of camera throughput to x_1 times the albedo
+    Rgb camera;         ///< sum of their after-bounce light found by the camera side alone,
+                        ///< each divided by its own modulation
+    Rgb light[2];       ///< the same for the light from light-path half 0 and half 1
+    uint16_t valid[3];  ///< samples with a positive modulation in r, g and b
+    uint16_t count;     ///< samples
 };
-static_assert(sizeof(FilterSample) == 60, "filter sample is 60 bytes");
+static_assert(sizeof(FilterGroup) == 88, "filter group is 88 bytes");
+
+/// The filter's records, one list per sample parity, each in pixel order.
+class FilterGroups {
+  public:
+    /// The group that a camera sample of `pixel` with first vertex p (normal n on the
+    /// camera's side, filter radius r) joins: a group of the same pixel and parity whose
+    /// first sample it neighbours, else a new one. Samples must come in pixel order. Returns
+    /// the group's index in list(parity); the sample's values come later, by add().
+    uint32_t place(uint32_t pixel, int parity, Vec3 p, Vec3 n, float r);
+    /// Adds a sample to group g of `parity`: its modulation (camera throughput x albedo at
+    /// x_1) and what its path found after the bounce, split as PhaseImage::quarters needs
+    /// it (found by the camera side alone, from light-path half 0 and from half 1); the
+    /// parts are divided here by the modulation, channel by channel.
+    void add(int parity, uint32_t g, const Rgb& modulation, const Rgb& camera, const Rgb light[2]);
+    /// Light from light-path halves 0 and 1 found for group g after the camera pass (the
+    /// continuation's), already divided by the modulation.
+    void addLight(int parity, uint32_t g, const Rgb light[2]);
+
+    const std::vector<FilterGroup>& list(int parity) const { return m_groups[parity]; }
+    size_t groups() const { return m_groups[0].size() + m_groups[1].size(); }
+    uint64_t samples() const { return m_samples; }
+    size_t bytes() const { return groups() * sizeof(FilterGroup); }
+
+    /// Appends the groups of `o` (its pixels must follow this one's).
+    void append(const FilterGroups& o);
+    void clear();
+    /// Removes the groups created after list sizes n0 and n1 (a dropped sample's).
+    void truncate(size_t n0, size_t n1);
+
+  private:
+    std::vector<FilterGroup> m_groups[2];
+    uint64_t m_samples = 0;
+    uint32_t m_pixel = UINT32_MAX;  // the pixel now being placed, and its first groups
+    size_t m_pixelBegin[2] = {0, 0};
+};
 
 struct FilterCounts {
-    uint64_t samples = 0, candidates = 0;
+    uint64_t candidates = 0;  ///< neighbour tests made
+    size_t bytes = 0;         ///< memory the filter held beyond the groups
 };
 
-/// Filters the samples and adds them to the phase image (out.pixels, mean per pixel: each
-/// sample weighs invSpp) and to the quarters. `samples` must be in pixel order; no radius is
-/// larger than `footprints` pixel footprints. Deterministic whatever the thread count.
-FilterCounts filterFirstVertices(const std::vector<FilterSample>& samples, float footprints,
-                                 float invSpp, PhaseImage& out, QuarterSplit& quarters);
+/// Filters the groups and adds their samples to the phase image (out.pixels, mean per pixel:
+/// each sample weighs invSpp) and to the quarters. No radius is larger than `footprints`
+/// pixel footprints. Deterministic whatever the thread count.
+FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, float invSpp,
+                                 PhaseImage& out, QuarterSplit& quarters);
 
 }  // namespace imphoton

@@ -58,7 +58,8 @@ struct PhaseStats {
     uint64_t imphotons = 0;       ///< cpim: imphotons
     uint64_t mapBytes = 0;        ///< memory of all maps of the phase
     uint64_t filterSamples = 0;   ///< cpim: first vertices filtered
-    uint64_t filterBytes = 0;     ///< cpim: memory of the filter samples
+    uint64_t filterGroups = 0;    ///< cpim: the filter's records (samples merged per pixel)
+    uint64_t filterBytes = 0;     ///< cpim: memory of the filter's records and pixel index
     double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, continuationS = 0,
            filterS = 0;
     /// pm's and cpim's work in counted units (rays, plus map candidates at

@@ -3,8 +3,14 @@
 // counting-sorted by hash bucket into one index array; no pointers, O(N) build.
 // Different cells can share a bucket, so a query only accepts a candidate whose own cell is
 // the cell being visited: every point is seen at most once per query.
+//
+// Two builds: build() keeps the caller's order and an index array (4 bytes per point);
+// buildSorted() puts the points themselves in bucket order, so that a cell's points are
+// contiguous and no index array is needed — the caller applies the returned permutation to
+// whatever it keeps beside the points.
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "imphoton/core/vec.h"
@@ -15,11 +21,15 @@ class HashGrid {
   public:
     /// points must outlive the grid (only their positions are read, at build and query).
     void build(const std::vector<Vec3>& points, float cellSize);
+    /// Sorts `points` in place into bucket order and builds over them (they must outlive the
+    /// grid, unmoved). Returns the permutation: new position k holds old point order[k].
+    /// Queries then report positions in the sorted array.
+    std::vector<uint32_t> buildSorted(std::span<Vec3> points, float cellSize);
 
     /// Calls f(index) for every point in the cells overlapping the box [q - r, q + r].
     template <class F>
     void forEachInBox(Vec3 q, float r, F&& f) const {
-        if (m_indices.empty()) return;
+        if (m_count == 0) return;
         int lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
             lo[a] = cellCoord(q[a] - r, a);
@@ -34,7 +44,7 @@ class HashGrid {
     /// point within half a cell of q (cell size >= 2 r).
     template <class F>
     void forEachNear(Vec3 q, F&& f) const {
-        if (m_indices.empty()) return;
+        if (m_count == 0) return;
         int c[3], n[3];
         for (int a = 0; a < 3; ++a) {
             const float t = (q[a] - m_origin[a]) * m_inv;
@@ -62,15 +72,19 @@ class HashGrid {
     void visitCell(int x, int y, int z, F& f) const {
         const uint32_t b = bucket(x, y, z);
         for (uint32_t i = m_cellStart[b]; i < m_cellStart[b + 1]; ++i) {
-            const uint32_t idx = m_indices[i];
-            const Vec3 p = (*m_points)[idx];
+            const uint32_t idx = m_indices.empty() ? i : m_indices[i];
+            const Vec3 p = m_points[idx];
             if (cellCoord(p.x, 0) != x || cellCoord(p.y, 1) != y || cellCoord(p.z, 2) != z)
                 continue;
             f(idx);
         }
     }
 
-    const std::vector<Vec3>* m_points = nullptr;
+    // Counting sort of the points by bucket: fills m_cellStart, returns each point's slot.
+    std::vector<uint32_t> sortByBucket(std::span<const Vec3> points, float cellSize);
+
+    const Vec3* m_points = nullptr;
+    size_t m_count = 0;
     Vec3 m_origin;
     float m_cell = 1, m_inv = 1;
     uint32_t m_mask = 0;

@@ -3,11 +3,12 @@
 // fall inside them (the paper's "visibility map"). Radii vary by decades (they grow with
 // the camera path length), so spheres go into one hash grid per octave of radius, each with
 // cells of twice the largest radius of its octave; a query visits 2x2x2 cells per non-empty
-// level (ALGORITHMS.md §1.9).
+// level (ALGORITHMS.md §1.9). build() sorts the spheres by level and, within a level, by
+// grid bucket: a cell's spheres are contiguous and no index array is kept.
 //
 // Record: 16 bytes hot (centre, radius) + 36 bytes cold (pixel 4, weight RGB 12, geometric
 // normal 4, shading normal 4, outgoing direction 4, material 4, texture coordinates 4 as
-// two 16-bit fractions) = 52 bytes.
+// two 16-bit fractions) = 52 bytes, plus the grids' bucket starts (4 to 8 bytes a sphere).
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -42,7 +43,8 @@ class ImphotonMap {
   public:
     void clear();
     void add(Vec3 p, float r, const Imphoton& rec);
-    /// Groups spheres into octave levels and builds each level's grid.
+    /// Groups spheres into octave levels and builds each level's grid. Reorders the spheres:
+    /// indices given to add() do not survive it.
     void build();
 
     size_t size() const { return m_records.size(); }
@@ -58,7 +60,7 @@ class ImphotonMap {
         for (const Level& l : m_levels) {
             l.grid.forEachNear(q, [&](uint32_t j) {
                 ++candidates;
-                const uint32_t i = l.members[j];
+                const uint32_t i = l.begin + j;
                 const float r = m_radii[i];
                 if (lengthSquared(m_centers[i] - q) < r * r) f(i);
             });
@@ -68,8 +70,7 @@ class ImphotonMap {
 
   private:
     struct Level {
-        std::vector<uint32_t> members;  // indices into the records
-        std::vector<Vec3> centers;      // copies, for the grid
+        uint32_t begin;  // the level's spheres are [begin, begin + its grid's size)
         HashGrid grid;
     };
     std::vector<Vec3> m_centers;

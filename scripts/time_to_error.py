@@ -66,7 +66,7 @@ def main():
                     logs.append(stem + ".log.json")
                     resolved = log["method"]
             med = statistics.median(times)
-            # map bytes and cpim's filter samples, the median of each
+            # map bytes and cpim's filter layer (its records and pixel index), the median of each
             mem = tuple(statistics.median(m[k] for m in mems) for k in range(2))
             rows.append((scene, method, resolved, med, mem, times))
         subprocess.run([a.bin, "convergence", *logs, "-o", f"docs/convergence-{scene}.svg",
@@ -82,7 +82,7 @@ def main():
         print(f"- {scene}: auto runs `{log['method']}` ({log.get('method_reason', '')})")
     print()
     print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | "
-          "map memory at that point | cpim filter samples |")
+          "map memory at that point | cpim filter layer |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for scene, method, resolved, med, mem, times in rows:
         fmt = lambda t: "not reached" if t == float("inf") else f"{t:.2f}"

@@ -21,7 +21,7 @@ constexpr float kFootprint = 0.01f;  // metres per pixel on the test planes
 // One camera sample as the test describes it: first vertex, modulation and what its path
 // found after the bounce (camera side alone, light-path halves 0 and 1).
 struct Sample {
-    Vec3 p, n{0, 0, 1};
+    Vec3 p, n{0, 0, 1}, wo{0, 0, 1};  // a frontal view unless a test says otherwise
     float radius = 2.5f * kFootprint;
     Rgb modulation, camera, light[2];
 };
@@ -44,8 +44,8 @@ struct FilterBench {
                 for (int s = 0; s < kSpp; ++s) {
                     Sample f;
                     make(x, y, s, f);
-                    const uint32_t g =
-                        groups.place(static_cast<uint32_t>(y * kW + x), s & 1, f.p, f.n, f.radius);
+                    const uint32_t g = groups.place(static_cast<uint32_t>(y * kW + x), s & 1, f.p,
+                                                    f.n, f.wo, f.radius);
                     groups.add(s & 1, g, f.modulation, f.camera, f.light);
                 }
     }
@@ -197,15 +197,15 @@ TEST(FirstVertexFilter, MergesASurfacesSamplesIntoOneRecordPerPixelAndParity) {
     EXPECT_EQ(facets.groups.groups(), static_cast<size_t>(4 * kW * kH));
 
     FilterGroups g;
-    EXPECT_EQ(g.place(7, 0, {0, 0, 0}, {0, 0, 1}, 0.1f), 0u);
+    EXPECT_EQ(g.place(7, 0, {0, 0, 0}, {0, 0, 1}, {0, 0, 1}, 0.1f), 0u);
     g.truncate(0, 0);  // the sample was dropped
     EXPECT_EQ(g.groups(), 0u);
-    EXPECT_EQ(g.place(7, 0, {0, 0, 0}, {0, 0, 1}, 0.1f), 0u);
+    EXPECT_EQ(g.place(7, 0, {0, 0, 0}, {0, 0, 1}, {0, 0, 1}, 0.1f), 0u);
     const Rgb light[2] = {Rgb(0.2f), Rgb(0.4f)};
     g.add(0, 0, Rgb(0.5f), Rgb(0.1f), light);
-    EXPECT_EQ(g.place(7, 0, {0.05f, 0, 0}, {0, 0, 1}, 0.1f), 0u);  // joins the first
-    EXPECT_EQ(g.place(7, 0, {0.15f, 0, 0}, {0, 0, 1}, 0.1f), 1u);  // beyond its radius
-    EXPECT_EQ(g.place(8, 0, {0.01f, 0, 0}, {0, 0, 1}, 0.1f), 2u);  // another pixel
+    EXPECT_EQ(g.place(7, 0, {0.05f, 0, 0}, {0, 0, 1}, {0, 0, 1}, 0.1f), 0u);  // joins the first
+    EXPECT_EQ(g.place(7, 0, {0.15f, 0, 0}, {0, 0, 1}, {0, 0, 1}, 0.1f), 1u);  // beyond its radius
+    EXPECT_EQ(g.place(8, 0, {0.01f, 0, 0}, {0, 0, 1}, {0, 0, 1}, 0.1f), 2u);  // another pixel
     const FilterGroup& first = g.list(0)[0];
     // Demodulated: divided by the modulation.
     EXPECT_FLOAT_EQ(first.camera.g, 0.1f / 0.5f);
@@ -214,4 +214,38 @@ TEST(FirstVertexFilter, MergesASurfacesSamplesIntoOneRecordPerPixelAndParity) {
     EXPECT_EQ(first.count, 1);
     EXPECT_EQ(first.valid[0], 1);
     EXPECT_EQ(g.samples(), 1u);
+}
+
+TEST(FirstVertexFilter, AGrazingViewStretchesTheKernelAlongTheViewOnly) {
+    // A surface seen at cos theta = 1/4: the kernel reaches r / cos theta = 4 r along the
+    // view's direction on the surface (here -y) and r across it (x). Three samples, one per
+    // pixel of a 3 x 1 image: the centre, one 3 r along the view, one 1.5 r across. The
+    // centre and the one along average each other; the one across stays alone. Seen
+    // frontally, nobody is anybody's neighbour.
+    const float r = 0.01f, c = 0.25f;
+    auto run = [&](Vec3 wo) {
+        PhaseImage img;
+        img.width = 3;
+        img.height = 1;
+        img.pixels.assign(3, Rgb());
+        QuarterSplit quarters(3, 1, 1, 0, {0.0, 0.0});  // inactive: one sample per pixel
+        FilterGroups groups;
+        const Vec3 at[3] = {{0, 0, 0}, {0, 3 * r, 0}, {1.5f * r, 0, 0}};
+        const float light[3] = {1.f, 10.f, 100.f};
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t g = groups.place(i, 0, at[i], {0, 0, 1}, wo, r);
+            const Rgb none[2] = {Rgb(), Rgb()};
+            groups.add(0, g, Rgb(1.f), Rgb(light[i]), none);
+        }
+        filterFirstVertices(groups, 2.f, 1.f, img, quarters);
+        return img.pixels;
+    };
+    const std::vector<Rgb> grazing = run({0, -std::sqrt(1 - c * c), c});
+    EXPECT_FLOAT_EQ(grazing[0].g, 5.5f);
+    EXPECT_FLOAT_EQ(grazing[1].g, 5.5f);
+    EXPECT_FLOAT_EQ(grazing[2].g, 100.f);
+    const std::vector<Rgb> frontal = run({0, 0, 1});
+    EXPECT_FLOAT_EQ(frontal[0].g, 1.f);
+    EXPECT_FLOAT_EQ(frontal[1].g, 10.f);
+    EXPECT_FLOAT_EQ(frontal[2].g, 100.f);
 }

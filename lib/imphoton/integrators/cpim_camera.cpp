@@ -104,7 +104,7 @@ void CpimCameraPath::commitFilter() {
 void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
                                  float pathLength) {
     m_group = m_row.filter.place(m_pixelTag & ~kSampleParityBit, static_cast<int>(m_pixelTag >> 31),
-                                 hit.p, normalToward(hit, wo),
+                                 hit.p, normalToward(hit, wo), wo,
                                  m_set.radii.at(m_set.filterFactor, pathLength));
     m_modulation = beta * albedo;
     m_cameraOut = &m_afterCamera;

@@ -7,13 +7,33 @@
 #include <cmath>
 #include <cstdint>
 
+#include "imphoton/maps/oct.h"
+
 namespace imphoton {
 
 namespace {
 
-bool neighbours(const FilterGroup& g, Vec3 p, Vec3 n, float r2) {
-    // Within the radius, on the same side of the same surface.
-    return lengthSquared(g.p - p) < r2 && dot(g.n, n) >= 0.9f;
+// A group's kernel (see FilterGroup): o is inside when |d|² - (d.v)² < r², d = o.p - p, with
+// v along the view's direction on the surface, |v|² = 1 - cos² theta: the ellipse of semi-axes
+// r across and r / cos theta along.
+struct Kernel {
+    Vec3 p, n, v;
+    float r2;
+};
+
+Kernel kernelOf(Vec3 p, Vec3 n, Vec3 wo, float r) {
+    const float c = std::max(std::fabs(dot(n, wo)), 1.f / 16.f);
+    const Vec3 t = wo - n * dot(n, wo);
+    const float lt = length(t);
+    const Vec3 v = lt > 1e-6f ? t * (std::sqrt(1.f - c * c) / lt) : Vec3{0, 0, 0};
+    return {p, n, v, r * r};
+}
+
+bool neighbours(const FilterGroup& o, const Kernel& k) {
+    // Within the kernel, on the same side of the same surface.
+    const Vec3 d = o.p - k.p;
+    const float along = dot(d, k.v);
+    return lengthSquared(d) - along * along < k.r2 && dot(o.n, k.n) >= 0.9f;
 }
 
 // A neighbourhood's sums: the light per unit of modulation and the samples that say
@@ -30,22 +50,30 @@ struct Sums {
 
 }  // namespace
 
-uint32_t FilterGroups::place(uint32_t pixel, int parity, Vec3 p, Vec3 n, float r) {
+uint32_t FilterGroups::place(uint32_t pixel, int parity, Vec3 p, Vec3 n, Vec3 wo, float r) {
     std::vector<FilterGroup>& list = m_groups[parity];
     if (pixel != m_pixel) {
         m_pixel = pixel;
         m_pixelBegin[0] = m_groups[0].size();
         m_pixelBegin[1] = m_groups[1].size();
     }
-    for (size_t g = m_pixelBegin[parity]; g < list.size(); ++g)
-        if (list[g].count < UINT16_MAX &&
-            neighbours(list[g], p, n, list[g].radius * list[g].radius))
+    // A sample joins the first group whose kernel holds it (merging is the filter's own
+    // neighbour test, made early).
+    for (size_t g = m_pixelBegin[parity]; g < list.size(); ++g) {
+        const FilterGroup& o = list[g];
+        if (o.count >= UINT16_MAX) continue;
+        FilterGroup probe;
+        probe.p = p;
+        probe.n = n;
+        if (neighbours(probe, kernelOf(o.p, o.n, decodeOct(o.woOct), o.radius)))
             return static_cast<uint32_t>(g);
+    }
     FilterGroup& g = list.emplace_back();
     g = FilterGroup{};
     g.p = p;
     g.n = n;
     g.radius = r;
+    g.woOct = encodeOct(wo);
     g.pixel = pixel;
     return static_cast<uint32_t>(list.size() - 1);
 }
@@ -122,13 +150,13 @@ FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, f
                     const int x0 = std::max(0, x - reach), x1 = std::min(w - 1, x + reach);
                     for (uint32_t gi = st[pix]; gi < st[pix + 1]; ++gi) {
                         const FilterGroup& g = list[gi];
-                        const float r2 = g.radius * g.radius;
+                        const Kernel kg = kernelOf(g.p, g.n, decodeOct(g.woOct), g.radius);
                         Sums a;
                         for (int yy = y0; yy <= y1; ++yy) {
                             const size_t row = static_cast<size_t>(yy) * w;
                             const uint32_t j0 = st[row + x0], j1 = st[row + x1 + 1];
                             for (uint32_t j = j0; j < j1; ++j)
-                                if (neighbours(list[j], g.p, g.n, r2)) a.add(list[j]);
+                                if (neighbours(list[j], kg)) a.add(list[j]);
                             tested += j1 - j0;
                         }
                         // The group's share per unit of the neighbourhood's light. A group is

@@ -40,15 +40,27 @@ inline Rgb demodulate(const Rgb& v, const Rgb& m) {
 }
 
 /// The camera samples of one pixel and parity whose x_1 lie within the first one's filter
-/// radius on the same side of the same surface, merged as they are made: the filter treats
+/// kernel on the same side of the same surface, merged as they are made: the filter treats
 /// them as one neighbour (their sums add) standing at the first sample's place, and gives
 /// each of them the same share per unit of modulation, so one record holds them all. At 4
 /// samples per pixel that is about two records per pixel whatever the samples per phase:
-/// the filter's memory is that of an image layer. 88 bytes.
+/// the filter's memory is that of an image layer. 92 bytes.
+///
+/// The kernel is the pixel footprint's shape on the surface, scaled: an ellipse with the
+/// filter radius across the view and radius / cos(theta) along the view's direction on the
+/// surface (theta: the view's incidence, cos theta >= 1/16), so that it holds about as many
+/// samples at every incidence as in a frontal view. A disc held almost none where a surface
+/// is seen at a grazing angle (the HUD scene's road: 102 000 records for 112 000 samples);
+/// with the ellipse cpim reaches 5 % there in ~75 phases instead of ~125. Its price is blur
+/// along the view: at fixed radii (alpha = 1, 20 s) the 4 x 4 block means of the Cornell box
+/// stray further from the reference (99th percentile 5.5 % against 2.9 % with a disc), but
+/// with the radii shrinking as by default the error against the reference was lower at every
+/// time from 0.5 to 20 s on the Cornell box and the same on the glass sphere (BENCHMARKS.md).
 struct FilterGroup {
     Vec3 p;             ///< the first sample's x_1
     Vec3 n;             ///< its geometric normal, on the camera's side
-    float radius;       ///< its filter radius
+    float radius;       ///< its filter radius (across the view)
+    uint32_t woOct;     ///< its direction toward the camera (octahedral): the kernel's stretch
     uint32_t pixel;     ///< pixel index
     Rgb modulation;     ///< sum over the samples of camera throughput to x_1 times the albedo
     Rgb camera;         ///< sum of their after-bounce light found by the camera side alone,
@@ -57,16 +69,17 @@ struct FilterGroup {
     uint16_t valid[3];  ///< samples with a positive modulation in r, g and b
     uint16_t count;     ///< samples
 };
-static_assert(sizeof(FilterGroup) == 88, "filter group is 88 bytes");
+static_assert(sizeof(FilterGroup) == 92, "filter group is 92 bytes");
 
 /// The filter's records, one list per sample parity, each in pixel order.
 class FilterGroups {
   public:
     /// The group that a camera sample of `pixel` with first vertex p (normal n on the
-    /// camera's side, filter radius r) joins: a group of the same pixel and parity whose
-    /// first sample it neighbours, else a new one. Samples must come in pixel order. Returns
-    /// the group's index in list(parity); the sample's values come later, by add().
-    uint32_t place(uint32_t pixel, int parity, Vec3 p, Vec3 n, float r);
+    /// camera's side, direction wo toward the camera, filter radius r) joins: a group of the
+    /// same pixel and parity within whose first sample's kernel it lies, else a new one.
+    /// Samples must come in pixel order. Returns the group's index in list(parity); the
+    /// sample's values come later, by add().
+    uint32_t place(uint32_t pixel, int parity, Vec3 p, Vec3 n, Vec3 wo, float r);
     /// Adds a sample to group g of `parity`: its modulation (camera throughput x albedo at
     /// x_1) and what its path found after the bounce, split as PhaseImage::quarters needs
     /// it (found by the camera side alone, from light-path half 0 and from half 1); the

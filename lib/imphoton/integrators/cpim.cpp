@@ -134,7 +134,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     t0 = Clock::now();
     std::vector<CpimRow> rows;
     const std::vector<LightBound> nearLights = nearLightBounds(scene);
-    // An imphoton names its filter sample by an index below kFilterTargetBit (2^30): a phase
+    // An imphoton names its filter group by an index below kFilterTargetBit (2^30): a phase
     // of more camera samples than that (16384² pixels at 4 per pixel) is not filtered.
     const bool filter = doImphotons && cameraSamples < kFilterTargetBit;
     const CpimCameraSettings cs{scene,

@@ -119,7 +119,7 @@ class CpimCameraPath {
     uint32_t m_group = kNoGroup;  // the filter group of x_1, in the list of the sample's parity
     Rgb m_modulation;             // camera throughput to x_1 times the albedo there
     // Where contributions go: camera/light until x_1 is filtered, then the after-bounce sums
-    // that end up in the filter sample.
+    // that end up in the filter group.
     Rgb m_afterCamera, m_afterLight[2];
     Rgb* m_cameraOut = &camera;
     Rgb* m_lightOut = light;

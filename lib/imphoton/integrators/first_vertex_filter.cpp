@@ -131,9 +131,10 @@ FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, f
     counts.bytes = 2 * (nPixels + 1) * sizeof(uint32_t);
 
     // Candidates come from a window of pixels around the group's own, a few contiguous runs
-    // of memory. The window reaches as far as the largest radius spans in pixels (a radius
-    // is `footprints` pixel footprints at x_1's distance); a sample seen through a lens may
-    // have world-space neighbours outside it, and is filtered less. A sample is filtered
+    // of memory. The window reaches as far as the largest kernel spans in pixels: a kernel is
+    // the footprint's shape, `footprints` pixel footprints across at x_1's distance and as
+    // many along the foreshortened axis; a sample seen through a lens or a mirror may have
+    // world-space neighbours outside it, and is filtered less. A sample is filtered
     // with the samples of its own parity only (see the header). Each row writes its own
     // pixels only, so rows run in parallel.
     const int reach = std::max(1, static_cast<int>(std::ceil(footprints)));

@@ -273,3 +273,27 @@ TEST_P(Stiff, NoLightAtAllIsBlackWithoutNaN) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Stiff, ::testing::Values("pt", "pm", "cpim"));
+
+TEST(StiffCaustics, SunThroughASmallPaneInAKilometreWideScene) {
+    // A 100 klx zenith sun shines through a 1 m glass pane (n = 1.5) 2 m above a 0.6 m diffuse
+    // patch (rho 0.5); an absorbing ground 2 km wide makes the scene 1.4 km across. The patch
+    // gets the sun through the pane only (a shadow ray stops at glass): a caustic, L S S D, of
+    // E = T E_sun with T = (1 - R1) / (1 + R1), R1 = 0.04. Sun photons spread over the whole
+    // scene would put one in ten million on the pane; cpim aims the caustic photons of lights
+    // at infinity at its delta surfaces (integrators/photon_common.h, CausticAim).
+    SceneDescription d;
+    d.materials = {Material::diffuse(Rgb(0.5f)), Material::dielectric(1.5f), Material::absorber()};
+    ObjectDesc pane;
+    pane.name = "pane";
+    pane.mesh = makeBox({0, 0, 2.0025}, {1, 1, 0.005}, 0);
+    pane.material = 1;
+    pane.convex = true;
+    d.objects = {rectangle({-0.3, -0.3, 0}, {0.6, 0, 0}, {0, 0.6, 0}, 0, "patch"), pane,
+                 rectangle({-1000, -1000, -1}, {2000, 0, 0}, {0, 2000, 0}, 2, "ground")};
+    d.lights = {sun({0, 0, 1}, 1e5)};
+    d.camera = lookDown({0, 0, 1}, 20, 8, 8);  // +-0.18 m of the patch, under the pane
+    const double r1 = 0.04, t = (1 - r1) / (1 + r1);
+    const RegionResult r = renderRegion(d, "cpim", 16, 8);
+    expectClose(r, 0.5 / kPiD * t * 1e5, 1e-3);
+    EXPECT_LT(r.se, 0.05 * 0.5 / kPiD * t * 1e5);  // the caustic is sampled, not missed
+}

@@ -39,12 +39,12 @@ struct ForwardChunk {
     uint64_t rays = 0;
 };
 
-void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, bool caustics,
-                         bool keepStates, ForwardChunk& out) {
-    auto path = emitLightPath(scene, rng);
-    if (!path) return;
-    Ray ray = path->ray;
-    Rgb beta = path->beta;
+// Traces a light path to its first non-delta hit: a caustic photon there after at least one
+// delta event (if `caustics`), the ray state kept for the continuation (if `keepStates`).
+void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng, int maxDepth,
+                         bool caustics, bool keepStates, ForwardChunk& out) {
+    Ray ray = path.ray;
+    Rgb beta = path.beta;
     int deltaEvents = 0;
     for (int depth = 0; depth < maxDepth; ++depth) {
         SurfaceHit hit;
@@ -63,6 +63,22 @@ void traceToFirstDiffuse(const Scene& scene, Pcg32 rng, int maxDepth, bool caust
         ++deltaEvents;
         ray = *next;
     }
+}
+
+// Light path i of a phase: the scene-wide stream (forward states; caustic photons of local
+// lights, or of all when not aiming) and, when aiming, the stream aimed at the delta
+// surfaces (caustic photons of lights at infinity; see CausticAim).
+void traceLightPath(const Scene& scene, const PhaseContext& ctx, uint64_t i, const CausticAim& aim,
+                    bool caustics, bool keepStates, ForwardChunk& out) {
+    Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i);
+    if (const auto path = emitLightPath(scene, rng))
+        traceToFirstDiffuse(scene, *path, rng, ctx.maxDepth,
+                            caustics && !(aim.on && path->atInfinity), keepStates, out);
+    if (!aim.on || !caustics) return;
+    Pcg32 aimed = Pcg32::forPath(ctx.seed, ctx.phase, kCausticStreamOffset + i);
+    const auto path = emitLightPath(scene, aimed, aim.center, aim.radius);
+    if (path && path->atInfinity)
+        traceToFirstDiffuse(scene, *path, aimed, ctx.maxDepth, true, false, out);
 }
 
 // A continuation splat's imphoton index carries the light-path half in the top bit.
@@ -90,13 +106,12 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const uint64_t kChunk = lightChunkSize(nL);
     const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
     std::vector<ForwardChunk> chunks(nChunks);
+    const CausticAim aim = CausticAim::of(scene);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
         enableFlushToZero();
         for (uint64_t c = r.begin(); c != r.end(); ++c)
             for (uint64_t i = c * kChunk; i < std::min(nL, (c + 1) * kChunk); ++i)
-                traceToFirstDiffuse(scene,
-                                    Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i),
-                                    ctx.maxDepth, doCaustics, doImphotons, chunks[c]);
+                traceLightPath(scene, ctx, i, aim, doCaustics, doImphotons, chunks[c]);
     });
     st.forwardS = secondsSince(t0);
 
@@ -126,7 +141,20 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const float rMax = 0.1f * scene.radius();
     const float rMin = 1e-6f * scene.radius();
     const RadiusRule radii{pixelAngle, scale, rMin, rMax};
-    m_caustics.build(radii.at(ctx.photon.causticRadiusFactor, scene.radius()));
+    {
+        // Gather radii follow the camera path length: grids from the radius at the nearest
+        // photon's distance from the camera to that at four times the farthest's (paths
+        // through mirrors are longer than the straight distance).
+        float dMin = kInf, dMax = 0.f;
+        for (const Vec3& p : m_caustics.positions()) {
+            const float d = length(p - cam.position());
+            dMin = std::min(dMin, d);
+            dMax = std::max(dMax, d);
+        }
+        if (dMax > 0.f)
+            m_caustics.buildLevels(radii.at(ctx.photon.causticRadiusFactor, dMin),
+                                   radii.at(ctx.photon.causticRadiusFactor, 4.f * dMax));
+    }
     st.causticPhotons = m_caustics.size();
     st.mapBuildS = secondsSince(t0);
 

@@ -12,14 +12,20 @@ float progressiveRadiusScale(uint32_t phase, float alpha) {
 }
 
 std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng) {
+    return emitLightPath(scene, rng, scene.center(), scene.radius());
+}
+
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 center,
+                                         float radius) {
     const Distribution1D& sel = scene.lightSelection();
     if (sel.empty()) return std::nullopt;
     const size_t li = sel.sample(rng.uniform());
     const float pmf = sel.pmf(li);
     if (pmf <= 0.f) return std::nullopt;
-    const auto es = sampleEmission(scene.lights()[li], scene.center(), scene.radius(), rng);
+    const auto es = sampleEmission(scene.lights()[li], center, radius, rng);
     if (!es || es->weight.isBlack()) return std::nullopt;
     EmittedPath p;
+    p.atInfinity = isInfinite(scene.lights()[li]);
     p.ray = es->ray;
     if (es->onSurface) p.ray.o = offsetRayOrigin(es->ray.o, es->errLight, es->nLight, es->ray.d);
     p.beta = es->weight / pmf;

@@ -12,6 +12,8 @@ namespace imphoton {
 
 /// Random streams of light paths are kept apart from camera paths' by this index offset.
 inline constexpr uint64_t kLightStreamOffset = uint64_t{1} << 62;
+/// ... and cpim's aimed caustic paths (see CausticAim) from both by this one.
+inline constexpr uint64_t kCausticStreamOffset = uint64_t{3} << 61;
 
 /// s_k with s_k² = prod_{i=1..k} (i + alpha) / (i + 1): the radius scale of phase k (0-based).
 float progressiveRadiusScale(uint32_t phase, float alpha);
@@ -21,8 +23,32 @@ float progressiveRadiusScale(uint32_t phase, float alpha);
 struct EmittedPath {
     Ray ray;
     Rgb beta;
+    bool atInfinity = false;  ///< from a light at infinity (sun, sky)
 };
+/// Lights at infinity send their paths from a disc facing them that covers the sphere
+/// (center, radius): by default the scene's.
 std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng);
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 center, float radius);
+
+/// Where cpim's caustic photons of lights at infinity come from. Every L S+ D path from such a
+/// light enters the bounding sphere of the delta surfaces first, so when that sphere is much
+/// smaller than the scene's (the HUD: a windshield and two mirrors in a 1.4 km scene, where a
+/// scene-wide disc put one photon in four million on the windshield and none in the caustic
+/// map) those photons come from a second stream of paths aimed at it: exact, and as many
+/// caustic photons as the delta surfaces intercept. The first stream then stores caustic
+/// photons of local lights only.
+struct CausticAim {
+    bool on = false;
+    Vec3 center;
+    float radius = 0;
+    static CausticAim of(const Scene& scene) {
+        CausticAim a;
+        a.on = scene.deltaRadius() > 0.f && scene.deltaRadius() < 0.25f * scene.radius();
+        a.center = scene.deltaCenter();
+        a.radius = scene.deltaRadius();
+        return a;
+    }
+};
 
 /// Geometric normal of a hit turned toward direction w.
 inline Vec3 normalToward(const SurfaceHit& h, Vec3 w) {

@@ -5,7 +5,10 @@
 //
 // Record: 32 bytes — position 12, flux RGB 12 (float: photons of a 1e9 cd/m² sun and of a
 // dark sky share a map, halves would overflow), incoming direction 4 and geometric normal 4
-// (octahedral, 16 bits per coordinate).
+// (octahedral, 16 bits per coordinate); the grid adds 4 bytes of index and the buckets per
+// photon, per level with buildLevels().
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -37,12 +40,32 @@ class PhotonMap {
         m_photons.insert(m_photons.end(), o.m_photons.begin(), o.m_photons.end());
     }
     /// Builds the grid for queries of radius up to about `typicalRadius`.
-    void build(float typicalRadius) { m_grid.build(m_positions, 2.f * typicalRadius); }
+    void build(float typicalRadius) {
+        m_levels.clear();
+        m_grid.build(m_positions, 2.f * typicalRadius);
+    }
+    /// Builds one grid per octave of query radius, from rMin up (at most 16): for maps whose
+    /// queries range over decades of radius (the gather radius follows the camera path's
+    /// length; on the HUD scene from the dashboard at 1 m to the road at 100 m), where one
+    /// cell size makes either the near queries test every photon or the far ones visit
+    /// thousands of cells. A query uses the grid whose cells are at least its diameter.
+    void buildLevels(float rMin, float rMax) {
+        m_levels.clear();
+        m_grid = HashGrid{};
+        const int n = std::clamp(1 + static_cast<int>(std::ceil(std::log2(rMax / rMin))), 1, 16);
+        m_levels.resize(static_cast<size_t>(n));
+        m_rMin = rMin;
+        for (int k = 0; k < n; ++k)
+            m_levels[static_cast<size_t>(k)].build(m_positions, 2.f * rMin * std::ldexp(1.f, k));
+    }
 
     size_t size() const { return m_photons.size(); }
+    const std::vector<Vec3>& positions() const { return m_positions; }
     size_t bytes() const {
-        return m_positions.size() * sizeof(Vec3) + m_photons.size() * sizeof(Photon) +
-               m_grid.bytes();
+        size_t b =
+            m_positions.size() * sizeof(Vec3) + m_photons.size() * sizeof(Photon) + m_grid.bytes();
+        for (const HashGrid& g : m_levels) b += g.bytes();
+        return b;
     }
 
     /// Calls f(index, photon) for every photon within r of q; returns the number of
@@ -51,7 +74,8 @@ class PhotonMap {
     uint32_t forEachWithin(Vec3 q, float r, F&& f) const {
         const float r2 = r * r;
         uint32_t candidates = 0;
-        m_grid.forEachInBox(q, r, [&](uint32_t i) {
+        const HashGrid& grid = m_levels.empty() ? m_grid : m_levels[levelFor(r)];
+        grid.forEachInBox(q, r, [&](uint32_t i) {
             ++candidates;
             if (lengthSquared(m_positions[i] - q) < r2) f(i, m_photons[i]);
         });
@@ -59,9 +83,16 @@ class PhotonMap {
     }
 
   private:
+    size_t levelFor(float r) const {
+        const int k = static_cast<int>(std::ceil(std::log2(std::max(r / m_rMin, 1.f))));
+        return static_cast<size_t>(std::clamp(k, 0, static_cast<int>(m_levels.size()) - 1));
+    }
+
     std::vector<Vec3> m_positions;
     std::vector<Photon> m_photons;
     HashGrid m_grid;
+    std::vector<HashGrid> m_levels;  // buildLevels(): cells 2 rMin 2^k
+    float m_rMin = 1;
 };
 
 }  // namespace imphoton

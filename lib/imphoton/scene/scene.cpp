@@ -90,14 +90,20 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         throw InputError("scene is empty: no objects and no lights");
 
     Vec3 lo(kInf, kInf, kInf), hi(-kInf, -kInf, -kInf);
+    Vec3 dlo = lo, dhi = hi;  // the delta surfaces' box
+    bool delta = false;       // whether the object being added has a delta material
     auto grow = [&](Vec3 p) {
         for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+        if (delta)
+            for (int i = 0; i < 3; ++i)
+                dlo[i] = std::min(dlo[i], p[i]), dhi[i] = std::max(dhi[i], p[i]);
     };
 
     for (const ObjectDesc& o : desc.objects) {
         if (o.material >= desc.materials.size())
             throw InputError(o.name + ": material index out of range");
         const Material& mat = s->m_materials[o.material];
+        delta = isDeltaMaterial(mat);
         GeomInfo gi;
         gi.material = o.material;
         gi.textured = mat.texture != nullptr;
@@ -193,6 +199,10 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
     if (lo.x <= hi.x) {
         s->m_radius = std::max(1e-6f, 0.5f * length(hi - lo));
         s->m_center = (lo + hi) * 0.5f;
+    }
+    if (dlo.x <= dhi.x) {
+        s->m_deltaRadius = std::max(1e-6f, 0.5f * length(dhi - dlo));
+        s->m_deltaCenter = (dlo + dhi) * 0.5f;
     }
 
     for (size_t i = 0; i < desc.lights.size(); ++i) {

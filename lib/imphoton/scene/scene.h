@@ -64,6 +64,11 @@ class Scene {
     float radius() const { return m_radius; }
     /// Centre of that bounding sphere (render coordinates).
     Vec3 center() const { return m_center; }
+    /// Bounding sphere of the delta surfaces (mirror, glass, coating); radius 0 when there
+    /// are none. Every L S+ D path from a light at infinity enters it first, so caustic
+    /// photons of such lights are emitted toward it, not over the whole scene.
+    float deltaRadius() const { return m_deltaRadius; }
+    Vec3 deltaCenter() const { return m_deltaCenter; }
     /// World position of the render-coordinate origin.
     Vec3d origin() const { return m_origin; }
     size_t triangleCount() const { return m_triangleCount; }
@@ -110,6 +115,8 @@ class Scene {
     Vec3d m_origin;
     float m_radius = 1;
     Vec3 m_center;
+    float m_deltaRadius = 0;
+    Vec3 m_deltaCenter;
     size_t m_triangleCount = 0;
     TransportAnalysis m_transport;
 };

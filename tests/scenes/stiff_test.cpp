@@ -297,3 +297,30 @@ TEST(StiffCaustics, SunThroughASmallPaneInAKilometreWideScene) {
     expectClose(r, 0.5 / kPiD * t * 1e5, 1e-3);
     EXPECT_LT(r.se, 0.05 * 0.5 / kPiD * t * 1e5);  // the caustic is sampled, not missed
 }
+
+TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
+    // A zenith sun over a 2 km ground (rho 0.8) and a 4 m wall (rho 0.8) seen from 3 m: the
+    // wall is lit only by light from the ground, much of it after several bounces between
+    // ground and wall. Sun paths leave a 1.4 km disc, so the imphotons on the ground in front
+    // of the wall get no hit: cpim must notice, let its camera paths go on (cpim.h, "Starved
+    // imphotons") and agree with the path tracer.
+    SceneDescription d;
+    d.materials = {Material::diffuse(Rgb(0.8f))};
+    d.objects = {rectangle({-1000, -1000, 0}, {2000, 0, 0}, {0, 2000, 0}, 0, "ground"),
+                 rectangle({-2, 0, 0}, {0, 0, 3}, {4, 0, 0}, 0, "wall")};
+    d.lights = {sun({0, 0, 1}, 1e5)};
+    d.camera.position = {0, -3, 1.5};
+    d.camera.lookAt = {0, 0, 1.5};
+    d.camera.up = {0, 0, 1};
+    d.camera.fovDeg = 20;
+    d.camera.width = d.camera.height = 8;
+    // 64 phases: cpim without the fallback is 3.8 % low here, 7 standard errors.
+    const RegionResult pt = renderRegion(d, "pt", 64, 16);
+    const RegionResult cpim = renderRegion(d, "cpim", 64, 16);
+    expectFiniteImage(cpim.render);
+    EXPECT_LE(std::fabs(cpim.mean - pt.mean), 4 * std::hypot(cpim.se, pt.se))
+        << "cpim " << cpim.mean << " +- " << cpim.se << ", pt " << pt.mean << " +- " << pt.se;
+    int continued = 0;
+    for (const PhaseRecord& p : cpim.render.phases) continued += p.stats.cameraContinues ? 1 : 0;
+    EXPECT_GE(continued, 56);  // all but the first phase and one probe in 16
+}

@@ -97,7 +97,14 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                                         : cameraSamples;
     const double invNL = nL ? 1.0 / static_cast<double>(nL) : 0.0;
     const int mergeDepth = std::max(2, ctx.photon.mergeDepth);
+    // Starved imphotons (cpim.h): the camera paths go on past x_k, but for one phase in
+    // kStarvedProbe, which tries the imphoton map again.
+    const bool cameraContinues =
+        doImphotons && m_imphotonsStarved && ++m_phasesSinceProbe < kStarvedProbe;
+    if (!cameraContinues) m_phasesSinceProbe = 0;
+    const bool storeImphotons = doImphotons && !cameraContinues;
     PhaseStats st;
+    st.cameraContinues = cameraContinues;
     st.lightPaths = nL;
     st.paths = cameraSamples;
 
@@ -111,7 +118,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         enableFlushToZero();
         for (uint64_t c = r.begin(); c != r.end(); ++c)
             for (uint64_t i = c * kChunk; i < std::min(nL, (c + 1) * kChunk); ++i)
-                traceLightPath(scene, ctx, i, aim, doCaustics, doImphotons, chunks[c]);
+                traceLightPath(scene, ctx, i, aim, doCaustics, storeImphotons, chunks[c]);
     });
     st.forwardS = secondsSince(t0);
 
@@ -175,7 +182,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                 filter ? ctx.photon.filterRadiusFactor : 0.f,
                                 ctx.maxDepth,
                                 mergeDepth,
-                                doImphotons,
+                                storeImphotons,
+                                cameraContinues,
                                 nearLights};
     const bool done =
         runCameraPass(scene, ctx, out, rows,
@@ -234,7 +242,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     double continuationRays = 0;
     // Per imphoton: the flux RGB it gathered from light-path half 0, then from half 1.
     std::vector<std::array<double, 6>> phi(m_imphotons.size(), {0, 0, 0, 0, 0, 0});
-    uint64_t splatCandidates = 0;
+    uint64_t splatCandidates = 0, imphotonHits = 0;
     if (m_imphotons.size() > 0 && !aborted) {
         constexpr size_t kBlock = 512, kWave = 16;
         const size_t nBlocks = (states.size() + kBlock - 1) / kBlock;
@@ -293,6 +301,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                 continuationRays += static_cast<double>(waveRays[k]);
                 splatCandidates += waveCandidates[k];
                 st.lightEvents += splats[k].size();
+                imphotonHits += splats[k].size();
                 for (const auto& [tagged, v] : splats[k]) {
                     double* ph = &phi[tagged & ~kLightHalfBit][3 * (tagged >> 31)];
                     ph[0] += double{v.r};
@@ -325,6 +334,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                   double{halves[l].luminance() * invSpp});
     }
     st.continuationS = secondsSince(t0);
+    if (storeImphotons && !aborted)
+        m_imphotonsStarved = m_imphotons.size() > 0 && imphotonHits == 0;
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
     t0 = Clock::now();

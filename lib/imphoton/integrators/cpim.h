@@ -29,6 +29,16 @@
 // Every path with at least one non-delta vertex falls in exactly one row: nothing is
 // counted twice, nothing is missed. Paths whose camera sub-path ends before x_k (roulette,
 // escape) are unbiasedly accounted by the rows they reached.
+//
+// Starved imphotons: where the light paths cannot find the imphotons (an open scene whose
+// sun and sky paths spread over a kilometre-wide disc: the HUD scene's imphotons got no hit
+// in any phase), the imphoton row's estimate is zero with near certainty — unbiased, but
+// its light is missing from every image one can afford. After a phase whose imphotons
+// received nothing, the following phases store none and their camera paths go on past x_k
+// instead, direct light by MIS at every non-delta vertex as the path tracer does (the rows
+// above without the imphoton row, with k unbounded: again a complete partition), and one
+// phase in kStarvedProbe tries imphotons again. The choice rests on earlier phases only, so
+// each phase stays an unbiased estimate; the log's `camera_continues` marks such phases.
 #include <vector>
 
 #include "imphoton/integrators/first_vertex_filter.h"
@@ -43,7 +53,12 @@ class Cpim final : public Integrator {
     std::string name() const override { return "cpim"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 
+    /// Phases between two tries of the imphoton map while it is starved.
+    static constexpr int kStarvedProbe = 16;
+
   private:
+    bool m_imphotonsStarved = false;
+    int m_phasesSinceProbe = 0;
     PhotonMap m_caustics;
     ImphotonMap m_imphotons;
     FilterGroups m_filter;

@@ -68,7 +68,8 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
                 m_lightOut[1] += beta * parts[1];
             }
             const float rImphoton = m_set.radii.at(m_set.imphotonFactor, pathLength);
-            if (storeImphotonHere(mat, diffuse, m_set.mergeDepth, hit.p, rImphoton, m_set.lights)) {
+            if (!m_set.continuePastMerge &&
+                storeImphotonHere(mat, diffuse, m_set.mergeDepth, hit.p, rImphoton, m_set.lights)) {
                 *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
                                                       TransportMode::Radiance, false, &m_row.rays);
                 storeImphoton(hit, wo, beta, rImphoton);

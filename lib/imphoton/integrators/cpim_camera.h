@@ -87,6 +87,7 @@ struct CpimCameraSettings {
     float filterFactor;  ///< 0: no filtering
     int maxDepth, mergeDepth;
     bool storeImphotons;
+    bool continuePastMerge;  ///< starved imphotons (cpim.h): no merge vertex, the path goes on
     const std::vector<LightBound>& lights;  ///< for the depth rule
 };
 

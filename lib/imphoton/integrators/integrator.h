@@ -69,6 +69,8 @@ struct PhaseStats {
     /// Light-side contributions found (photons gathered, imphoton hits): how much evidence
     /// the light side's variance estimate rests on.
     uint64_t lightEvents = 0;
+    /// cpim: the imphotons were starved, the camera paths went on past the merge vertex
+    bool cameraContinues = false;
     bool aborted = false;
 };
 

@@ -334,8 +334,10 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                   double{halves[l].luminance() * invSpp});
     }
     st.continuationS = secondsSince(t0);
+    // Starved: not one hit on a map of at least kStarvedMinImphotons (fewer may go unhit by
+    // chance in an ordinary scene).
     if (storeImphotons && !aborted)
-        m_imphotonsStarved = m_imphotons.size() > 0 && imphotonHits == 0;
+        m_imphotonsStarved = m_imphotons.size() >= kStarvedMinImphotons && imphotonHits == 0;
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
     t0 = Clock::now();

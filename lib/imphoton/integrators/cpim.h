@@ -55,6 +55,7 @@ class Cpim final : public Integrator {
 
     /// Phases between two tries of the imphoton map while it is starved.
     static constexpr int kStarvedProbe = 16;
+    static constexpr size_t kStarvedMinImphotons = 64;
 
   private:
     bool m_imphotonsStarved = false;

@@ -29,11 +29,12 @@ Kernel kernelOf(Vec3 p, Vec3 n, Vec3 wo, float r) {
     return {p, n, v, r * r};
 }
 
-bool neighbours(const FilterGroup& o, const Kernel& k) {
-    // Within the kernel, on the same side of the same surface.
-    const Vec3 d = o.p - k.p;
+// Whether a point p with normal n lies in kernel k: within it, on the same side of the same
+// surface.
+bool neighbours(Vec3 p, Vec3 n, const Kernel& k) {
+    const Vec3 d = p - k.p;
     const float along = dot(d, k.v);
-    return lengthSquared(d) - along * along < k.r2 && dot(o.n, k.n) >= 0.9f;
+    return lengthSquared(d) - along * along < k.r2 && dot(n, k.n) >= 0.9f;
 }
 
 // A neighbourhood's sums: the light per unit of modulation and the samples that say
@@ -62,10 +63,7 @@ uint32_t FilterGroups::place(uint32_t pixel, int parity, Vec3 p, Vec3 n, Vec3 wo
     for (size_t g = m_pixelBegin[parity]; g < list.size(); ++g) {
         const FilterGroup& o = list[g];
         if (o.count >= UINT16_MAX) continue;
-        FilterGroup probe;
-        probe.p = p;
-        probe.n = n;
-        if (neighbours(probe, kernelOf(o.p, o.n, decodeOct(o.woOct), o.radius)))
+        if (neighbours(p, n, kernelOf(o.p, o.n, decodeOct(o.woOct), o.radius)))
             return static_cast<uint32_t>(g);
     }
     FilterGroup& g = list.emplace_back();
@@ -157,7 +155,7 @@ FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, f
                             const size_t row = static_cast<size_t>(yy) * w;
                             const uint32_t j0 = st[row + x0], j1 = st[row + x1 + 1];
                             for (uint32_t j = j0; j < j1; ++j)
-                                if (neighbours(list[j], kg)) a.add(list[j]);
+                                if (neighbours(list[j].p, list[j].n, kg)) a.add(list[j]);
                             tested += j1 - j0;
                         }
                         // The group's share per unit of the neighbourhood's light. A group is

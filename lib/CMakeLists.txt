@@ -19,6 +19,7 @@ add_library(imphoton_core STATIC
   imphoton/integrators/cpim_camera.cpp
   imphoton/integrators/first_vertex_filter.cpp
   imphoton/integrators/quarter_split.cpp
+  imphoton/integrators/window_chain.cpp
   imphoton/maps/hash_grid.cpp
   imphoton/maps/imphoton_map.cpp
   imphoton/render/film.cpp

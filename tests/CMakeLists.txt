@@ -36,7 +36,8 @@ add_executable(imphoton_scene_tests
   scenes/determinism_test.cpp
   scenes/packet_test.cpp
   scenes/reference_error_test.cpp
-  scenes/stiff_test.cpp)
+  scenes/stiff_test.cpp
+  scenes/window_test.cpp)
 target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)

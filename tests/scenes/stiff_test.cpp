@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "imphoton/render/renderer.h"
 #include "imphoton/scene/scene.h"
@@ -24,7 +25,8 @@ struct RegionResult {
 
 // Mean of the pixel region over the run and its standard error from the per-phase means.
 RegionResult renderRegion(const SceneDescription& d, const char* method, int phases, int spp,
-                          int x0 = 0, int x1 = -1, int y0 = 0, int y1 = -1, int maxDepth = 16384) {
+                          int x0 = 0, int x1 = -1, int y0 = 0, int y1 = -1, int maxDepth = 16384,
+                          int lightPathsPerSample = 1) {
     auto scene = Scene::build(d);
     const int w = d.camera.width;
     if (x1 < 0) x1 = w;
@@ -36,7 +38,8 @@ RegionResult renderRegion(const SceneDescription& d, const char* method, int pha
     s.maxDepth = maxDepth;
     // Light paths fixed at the camera samples: the phase count then sets the test's length
     // (the balance would give the furnace up to 16 times more of its 1000-bounce paths).
-    s.photon.lightPathsPerPhase = static_cast<uint64_t>(w) * d.camera.height * spp;
+    s.photon.lightPathsPerPhase =
+        static_cast<uint64_t>(w) * d.camera.height * spp * lightPathsPerSample;
     std::vector<double> perPhase;
     double last = 0;
     RegionResult out;
@@ -83,6 +86,25 @@ LightDesc sun(Vec3d dir, double lux) {
 
 ObjectDesc floorPlane(uint32_t material, double half = 50) {
     return rectangle({-half, -half, 0}, {2 * half, 0, 0}, {0, 2 * half, 0}, material, "floor");
+}
+
+// A zenith sun of 100 klx through a square glass pane (5 mm, index ior) 2 m above a 0.6 m
+// diffuse patch (rho 0.5), over an absorbing ground; the camera, under the pane, sees
+// +-0.18 m of the patch.
+SceneDescription sunThroughPane(double paneSide, float ior, double groundHalf) {
+    SceneDescription d;
+    d.materials = {Material::diffuse(Rgb(0.5f)), Material::dielectric(ior), Material::absorber()};
+    ObjectDesc pane;
+    pane.name = "pane";
+    pane.mesh = makeBox({0, 0, 2.0025}, {paneSide, paneSide, 0.005}, 0);
+    pane.material = 1;
+    pane.convex = true;
+    d.objects = {rectangle({-0.3, -0.3, 0}, {0.6, 0, 0}, {0, 0.6, 0}, 0, "patch"), pane,
+                 rectangle({-groundHalf, -groundHalf, -1}, {2 * groundHalf, 0, 0},
+                           {0, 2 * groundHalf, 0}, 2, "ground")};
+    d.lights = {sun({0, 0, 1}, 1e5)};
+    d.camera = lookDown({0, 0, 1}, 20, 8, 8);
+    return d;
 }
 
 class Stiff : public ::testing::TestWithParam<const char*> {};
@@ -277,26 +299,68 @@ INSTANTIATE_TEST_SUITE_P(Methods, Stiff, ::testing::Values("pt", "pm", "cpim"));
 TEST(StiffCaustics, SunThroughASmallPaneInAKilometreWideScene) {
     // A 100 klx zenith sun shines through a 1 m glass pane (n = 1.5) 2 m above a 0.6 m diffuse
     // patch (rho 0.5); an absorbing ground 2 km wide makes the scene 1.4 km across. The patch
-    // gets the sun through the pane only (a shadow ray stops at glass): a caustic, L S S D, of
-    // E = T E_sun with T = (1 - R1) / (1 + R1), R1 = 0.04. Sun photons spread over the whole
-    // scene would put one in ten million on the pane; cpim aims the caustic photons of lights
-    // at infinity at its delta surfaces (integrators/photon_common.h, CausticAim).
-    SceneDescription d;
-    d.materials = {Material::diffuse(Rgb(0.5f)), Material::dielectric(1.5f), Material::absorber()};
-    ObjectDesc pane;
-    pane.name = "pane";
-    pane.mesh = makeBox({0, 0, 2.0025}, {1, 1, 0.005}, 0);
-    pane.material = 1;
-    pane.convex = true;
-    d.objects = {rectangle({-0.3, -0.3, 0}, {0.6, 0, 0}, {0, 0.6, 0}, 0, "patch"), pane,
-                 rectangle({-1000, -1000, -1}, {2000, 0, 0}, {0, 2000, 0}, 2, "ground")};
-    d.lights = {sun({0, 0, 1}, 1e5)};
-    d.camera = lookDown({0, 0, 1}, 20, 8, 8);  // +-0.18 m of the patch, under the pane
+    // gets the sun through the pane only: E = T E_sun with T = (1 - R1) / (1 + R1), R1 = 0.04.
+    // Two estimators share it (integrators/window_chain.h): next-event estimation through the
+    // window, (1 - R1)², and the caustic map, the paths reflected inside the pane (T R R T...,
+    // 0.16 %). Sun photons spread over the whole scene would put one in ten million on the
+    // pane; cpim aims the caustic photons of lights at infinity at its delta surfaces
+    // (integrators/photon_common.h, CausticAim).
+    const SceneDescription d = sunThroughPane(1, 1.5f, 1000);
     const double r1 = 0.04, t = (1 - r1) / (1 + r1);
     const RegionResult r = renderRegion(d, "cpim", 16, 8);
-    expectClose(r, 0.5 / kPiD * t * 1e5, 1e-3);
+    expectClose(r, 0.5 / kPiD * t * 1e5, 1e-4);
     EXPECT_LT(r.se, 0.05 * 0.5 / kPiD * t * 1e5);  // the caustic is sampled, not missed
+    uint64_t causticPhotons = 0;
+    for (const PhaseRecord& p : r.render.phases) causticPhotons += p.stats.causticPhotons;
+    EXPECT_GT(causticPhotons, 0u);  // the reflections inside the pane are the map's
 }
+
+class Windows : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Windows, SunAndSkyThroughACoatedSheet) {
+    // A 100 klx zenith sun and a 30 000 cd/m² sky (about as much light: next-event estimation
+    // picks either about half the time, so both MIS weights matter) over a sheet (transmittance
+    // 0.85, reflectance 0.08) 2 km wide, 2 m above a 0.6 m patch (rho 0.5): every light reaching
+    // the patch comes through the sheet, E = T (E_sun + pi L_sky), plus the patch's own light
+    // mirrored back by the sheet (first order: R rho / pi times the 0.0224 sr its image 4 m away
+    // subtends). Next-event estimation sees the lights through the window, BSDF sampling the sky
+    // through it too, with the complementary MIS weight; a path tracer without windows would see
+    // the sun only by hitting its 0.5° disc by chance, and photons none of it.
+    SceneDescription d;
+    d.materials = {Material::diffuse(Rgb(0.5f)), Material::coated(Rgb(0.08f), Rgb(0.85f)),
+                   Material::absorber()};
+    d.objects = {rectangle({-0.3, -0.3, 0}, {0.6, 0, 0}, {0, 0.6, 0}, 0, "patch"),
+                 rectangle({-1000, -1000, 2}, {2000, 0, 0}, {0, 2000, 0}, 1, "sheet"),
+                 rectangle({-1000, -1000, -1}, {2000, 0, 0}, {0, 2000, 0}, 2, "ground")};
+    d.lights = {sun({0, 0, 1}, 1e5), uniformSky(30000.f)};
+    d.camera = lookDown({0, 0, 1}, 20, 8, 8);
+    const double E = 0.85 * (1e5 + kPiD * 30000);
+    const double image = 4 * std::asin(0.36 / (0.36 + 4 * 16));
+    const RegionResult rr = renderRegion(d, GetParam(), 16, 8);
+    expectClose(rr, 0.5 / kPiD * E * (1 + 0.08 * 0.5 / kPiD * image), 2e-4);
+}
+
+TEST_P(Windows, SunThroughAGlassPane) {
+    // A zenith sun through a 6 m pane of index 4 (R1 = 0.36) onto the patch: E = T E_sun with
+    // T = (1 - R1) / (1 + R1), the sum of next-event estimation through the window, (1 - R1)²,
+    // and of the light reflected inside the pane (13 % of the whole), which photons find
+    // (pm, cpim; 64 light paths per camera sample so that enough land on the patch). The path
+    // tracer finds that second part only by hitting the sun's disc, by chance: it is held
+    // to the window's share and must not exceed the whole (counted twice it would be 1.74x).
+    const SceneDescription d = sunThroughPane(6, 4.f, 3);
+    const double r1 = 0.36, whole = (1 - r1) / (1 + r1), window = (1 - r1) * (1 - r1);
+    const double L = 0.5 / kPiD * 1e5;
+    if (std::string(GetParam()) == "pt") {
+        const RegionResult r = renderRegion(d, "pt", 16, 8);
+        expectFiniteImage(r.render);
+        EXPECT_GE(r.mean, L * window - 4 * r.se - 1e-4 * L * window);
+        EXPECT_LE(r.mean, L * whole + 4 * r.se);
+    } else {
+        expectClose(renderRegion(d, GetParam(), 32, 8, 0, -1, 0, -1, 16384, 64), L * whole, 1e-4);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Windows, ::testing::Values("pt", "pm", "cpim"));
 
 TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     // A zenith sun over a 2 km ground (rho 0.8) and a 4 m wall (rho 0.8) seen from 3 m: the

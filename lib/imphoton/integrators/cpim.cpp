@@ -40,12 +40,14 @@ struct ForwardChunk {
 };
 
 // Traces a light path to its first non-delta hit: a caustic photon there after at least one
-// delta event (if `caustics`), the ray state kept for the continuation (if `keepStates`).
+// delta event (if `caustics`; not after a window chain from a light at infinity, whose light
+// next-event estimation has), the ray state kept for the continuation (if `keepStates`).
 void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng, int maxDepth,
                          bool caustics, bool keepStates, ForwardChunk& out) {
     Ray ray = path.ray;
     Rgb beta = path.beta;
     int deltaEvents = 0;
+    WindowChain window = windowChainOf(scene, path);
     for (int depth = 0; depth < maxDepth; ++depth) {
         SurfaceHit hit;
         ++out.rays;
@@ -54,11 +56,12 @@ void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng,
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) return;
         if (!bsdf.isDelta()) {
-            if (caustics && deltaEvents > 0) out.caustics.add(hit.p, makePhoton(hit, ray.d, beta));
+            if (caustics && deltaEvents > 0 && !window.unbentTo(ray.d))
+                out.caustics.add(hit.p, makePhoton(hit, ray.d, beta));
             if (keepStates) out.states.push_back({hit, ray.d, beta, rng});
             return;
         }
-        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng);
+        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng, &window);
         if (!next) return;
         ++deltaEvents;
         ray = *next;

@@ -1,6 +1,7 @@
 #include "imphoton/integrators/cpim_camera.h"
 
 #include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
 
@@ -32,19 +33,21 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
     Ray ray = cameraRay;
     Rgb beta(1.f);
     float pathLength = 0, prevPdf = 0, etaScale = 1.f;
-    Vec3 prevP;
+    Vec3 prevP;  // the last non-delta vertex, and its BSDF pdf above
     int diffuse = 0;
     bool lastNonDelta = false;
+    WindowChain window;
     for (int depth = 0; depth < m_set.maxDepth; ++depth) {
         SurfaceHit hit;
         ++m_row.rays;
         const bool found = cameraPathVertex(scene, ray, depth, firstHit, &hit);
         // Emission seen by this ray: full weight through the camera's delta chain, MIS
         // weight right after a non-delta vertex, and nothing after delta events that
-        // follow a non-delta vertex (caustic map's share).
+        // follow a non-delta vertex (caustic map's share) — but for a window chain to a
+        // light at infinity, next-event estimation's (window_chain.h).
         const bool countEmission = diffuse == 0 || lastNonDelta;
         if (!found) {
-            if (countEmission)
+            if (countEmission || window.unbentTo(ray.d))
                 *m_cameraOut +=
                     beta * emissionFound(scene, ray, nullptr, diffuse > 0, prevP, prevPdf);
             break;
@@ -90,8 +93,13 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
         lastNonDelta = !bs->delta;
         if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
-        prevPdf = bs->pdf;
-        prevP = hit.p;
+        if (!bs->delta) {
+            window.start(bs->wi);
+            prevPdf = bs->pdf;
+            prevP = hit.p;
+        } else {
+            window.deltaEvent(bs->transmission && delta);
+        }
         ray = scene.spawnRay(hit, bs->wi);
         if (depth >= 2 && !cameraRoulette(beta, etaScale, m_rng)) break;
     }

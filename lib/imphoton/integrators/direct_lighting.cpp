@@ -1,5 +1,7 @@
 #include "imphoton/integrators/direct_lighting.h"
 
+#include "imphoton/integrators/window_chain.h"
+
 namespace imphoton {
 
 PendingDirect prepareDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
@@ -18,6 +20,7 @@ PendingDirect prepareDirect(const Scene& scene, const SurfaceHit& hit, const Sur
     const float cosI = std::fabs(dot(ls->wi, hit.ns));
     pd.any = true;
     pd.shadowRay = scene.shadowRay(hit, *ls);
+    pd.throughWindows = scene.hasWindows() && isInfinite(scene.lights()[li]);
     if (ls->delta) {
         pd.contribution = f * ls->L * (cosI / pmf);
     } else {
@@ -33,8 +36,15 @@ Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf&
     const PendingDirect pd = prepareDirect(scene, hit, bsdf, wo, rng, mode, misWithBsdf);
     if (!pd.any) return {};
     ++*rays;
-    if (pd.shadowRay && scene.embree().occluded(*pd.shadowRay)) return {};
+    if (pd.shadowRay && scene.embree().occluded(*pd.shadowRay))
+        return directWhenBlocked(scene, pd, rays);
     return pd.contribution;
+}
+
+Rgb directWhenBlocked(const Scene& scene, const PendingDirect& pd, uint64_t* rays) {
+    if (!pd.throughWindows || !pd.shadowRay) return {};
+    const Rgb T = windowTransmittance(scene, *pd.shadowRay, rays);
+    return T.isBlack() ? Rgb() : pd.contribution * T;
 }
 
 Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,

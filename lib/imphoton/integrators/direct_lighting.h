@@ -9,8 +9,9 @@ namespace imphoton {
 
 /// One light sample for the vertex `hit` with BSDF `bsdf` and outgoing direction wo:
 /// light chosen by power, MIS (power heuristic) against BSDF sampling unless the light is
-/// a delta light or `misWithBsdf` is false (then weight 1). Returns the radiance toward wo
-/// (not multiplied by the path throughput). Increments *rays by the shadow rays traced.
+/// a delta light or `misWithBsdf` is false (then weight 1). Lights at infinity are also seen
+/// through windows (integrators/window_chain.h). Returns the radiance toward wo (not
+/// multiplied by the path throughput). Increments *rays by the shadow rays traced.
 Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 wo,
                    Pcg32& rng, TransportMode mode, bool misWithBsdf, uint64_t* rays);
 
@@ -21,15 +22,20 @@ struct PendingDirect {
     Rgb contribution;              ///< what estimateDirect returns if the light is visible
     std::optional<Ray> shadowRay;  ///< nullopt: nothing to test
     bool any = false;              ///< false: no light, whatever the visibility
+    bool throughWindows = false;   ///< a light at infinity in a scene with windows
 };
 PendingDirect prepareDirect(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                             Vec3 wo, Pcg32& rng, TransportMode mode, bool misWithBsdf);
+/// What a prepared sample brings when its shadow ray is blocked: the light through the
+/// windows in the way, if any (the shadow ray is traced again, through them).
+Rgb directWhenBlocked(const Scene& scene, const PendingDirect& pd, uint64_t* rays);
 
 /// Emitted radiance that `ray` finds: at `hit` when it reached an emitting surface, or from
 /// the lights at infinity when it escaped (hit == nullptr). With misWeighted, the ray was
 /// BSDF-sampled at prevP with solid-angle pdf bsdfPdf and the result carries the power-heuristic
 /// weight against next-event estimation from prevP; otherwise (a camera ray, or a ray after a
-/// delta event) the weight is 1. Not multiplied by the path throughput.
+/// delta event) the weight is 1. A ray that leaves the scene after a window chain from prevP
+/// (window_chain.h) is MIS-weighted too. Not multiplied by the path throughput.
 Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,
                   Vec3 prevP, float bsdfPdf);
 

@@ -2,6 +2,7 @@
 
 #include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
 
@@ -21,14 +22,16 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
     float etaScale = 1.f;
     bool specularBounce = true;  // the camera ray counts as "delta": no MIS on what it sees
     float prevBsdfPdf = 0.f;
-    Vec3 prevP;
+    Vec3 prevP;  // the last non-delta vertex, and its BSDF pdf above
+    WindowChain window;
     *truncated = false;
 
     for (int depth = 0;; ++depth) {
         SurfaceHit hit;
         ++*rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
-            L += beta * emissionFound(scene, ray, nullptr, !specularBounce, prevP, prevBsdfPdf);
+            const bool mis = !specularBounce || window.unbentTo(ray.d);
+            L += beta * emissionFound(scene, ray, nullptr, mis, prevP, prevBsdfPdf);
             break;
         }
         const Vec3 wo = -ray.d;
@@ -55,8 +58,13 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
         if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
         specularBounce = bs->delta;
-        prevBsdfPdf = bs->pdf;
-        prevP = hit.p;
+        if (!bs->delta) {
+            window.start(bs->wi);
+            prevBsdfPdf = bs->pdf;
+            prevP = hit.p;
+        } else {
+            window.deltaEvent(bs->transmission && bsdf.isDelta());
+        }
         ray = scene.spawnRay(hit, bs->wi);
 
         if (depth >= 2 && !cameraRoulette(beta, etaScale, rng)) break;
@@ -99,7 +107,10 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
             bool blocked[kSize];
             scene.embree().occludedPacket(shadow, ns, blocked);
             for (int k = 0; k < ns; ++k)
-                if (blocked[k]) direct[shadowOf[k]].contribution = Rgb();
+                if (blocked[k]) {
+                    PendingDirect& pd = direct[shadowOf[k]];
+                    pd.contribution = directWhenBlocked(scene, pd, &row.rays);
+                }
             for (int i = 0; i < b.n; ++i) {
                 const Rgb Ld = direct[i].any ? direct[i].contribution : Rgb();
                 bool truncated;

@@ -53,11 +53,18 @@ void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const Surfa
 }
 
 std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,
-                                    const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng) {
+                                    const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng,
+                                    WindowChain* window) {
     const float uc = rng.uniform();
     const Vec2 u{rng.uniform(), rng.uniform()};
     const auto bs = bsdf.sample(-d, uc, u, TransportMode::Importance);
     if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return std::nullopt;
+    if (window) {
+        if (bs->delta && bsdf.isDelta())
+            window->deltaEvent(bs->transmission);
+        else
+            window->stop();
+    }
     const Rgb before = beta;
     beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
     if (!photonRoulette(beta, before, rng)) return std::nullopt;

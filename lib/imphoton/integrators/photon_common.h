@@ -5,6 +5,7 @@
 
 #include "imphoton/core/rng.h"
 #include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/window_chain.h"
 #include "imphoton/maps/photon_map.h"
 #include "imphoton/materials/material.h"
 
@@ -100,8 +101,18 @@ inline bool photonRoulette(Rgb& beta, const Rgb& betaBefore, Pcg32& rng) {
 
 /// One scattering event of a light path at `hit` (arriving along d): samples the BSDF in
 /// importance mode, updates the flux beta, plays Russian roulette, and returns the next ray,
-/// or nothing when the path ends.
+/// or nothing when the path ends. `window` follows the path's window chain
+/// (window_chain.h).
 std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,
-                                    const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng);
+                                    const SurfaceBsdf& bsdf, Vec3 d, Rgb& beta, Pcg32& rng,
+                                    WindowChain* window = nullptr);
+
+/// The window chain of a light path as it leaves its light: open for lights at infinity in
+/// a scene with windows (their light through a pane is next-event estimation's).
+inline WindowChain windowChainOf(const Scene& scene, const EmittedPath& path) {
+    WindowChain w;
+    if (path.atInfinity && scene.hasWindows()) w.start(path.ray.d);
+    return w;
+}
 
 }  // namespace imphoton

@@ -12,6 +12,7 @@
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
 #include "imphoton/integrators/quarter_split.h"
+#include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
 
@@ -22,12 +23,14 @@ double secondsSince(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// Traces one light path and stores a photon at every non-delta hit after the first.
+// Traces one light path and stores a photon at every non-delta hit after the first — but
+// not where a light at infinity arrives through a window (next-event estimation's light).
 void tracePhotons(const Scene& scene, Pcg32& rng, int maxDepth, PhotonMap& out, uint64_t* rays) {
     auto path = emitLightPath(scene, rng);
     if (!path) return;
     Ray ray = path->ray;
     Rgb beta = path->beta;
+    WindowChain window = windowChainOf(scene, *path);
     for (int depth = 0; depth < maxDepth; ++depth) {
         SurfaceHit hit;
         ++*rays;
@@ -35,8 +38,9 @@ void tracePhotons(const Scene& scene, Pcg32& rng, int maxDepth, PhotonMap& out, 
         const Material& mat = scene.material(hit.materialId);
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) return;
-        if (!bsdf.isDelta() && depth > 0) out.add(hit.p, makePhoton(hit, ray.d, beta));
-        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng);
+        if (!bsdf.isDelta() && depth > 0 && !window.unbentTo(ray.d))
+            out.add(hit.p, makePhoton(hit, ray.d, beta));
+        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng, &window);
         if (!next) return;
         ray = *next;
     }
@@ -140,6 +144,15 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
                         const bool escaped = !scene.intersect(r2, &h2);
                         L += fb * emissionFound(scene, r2, escaped ? nullptr : &h2, true, hit.p,
                                                 bs->pdf);
+                        // Through a window to a light at infinity: the BSDF half of that
+                        // light's MIS, not the photons' (window_chain.h).
+                        Vec3 exit;
+                        if (!escaped && scene.material(h2.materialId).isWindow())
+                            if (const Rgb T = windowTransmittance(scene, r2, &row.rays, &exit);
+                                !T.isBlack())
+                                L += fb * T *
+                                     emissionFound(scene, Ray{r2.o, exit}, nullptr, true, hit.p,
+                                                   bs->pdf);
                     }
                     const float r =
                         std::min(rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);

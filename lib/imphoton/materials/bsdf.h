@@ -33,6 +33,14 @@ struct BsdfSample {
     float etaRel = 1.f;
 };
 
+/// The transmitted branch of a delta BSDF taken for certain: direction, throughput factor
+/// f |cos| (no sampling probability divided out) and relative index.
+struct DeltaTransmission {
+    Vec3 wi;
+    Rgb weight;
+    float etaRel = 1.f;
+};
+
 namespace local {
 inline float cosTheta(Vec3 w) {
     return w.z;

@@ -22,6 +22,10 @@ struct CoatedBsdf {
         if (uc < pr) return BsdfSample{local::reflectZ(wo), R / c, pr, true, false};
         return BsdfSample{-wo, T / c, 1.f - pr, true, true};
     }
+    std::optional<DeltaTransmission> transmit(Vec3 wo, TransportMode) const {
+        if (T.isBlack()) return std::nullopt;
+        return DeltaTransmission{-wo, T, 1.f};
+    }
     bool isDelta() const { return true; }
     Rgb albedo() const { return R + T; }
 };

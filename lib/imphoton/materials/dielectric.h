@@ -22,17 +22,25 @@ struct DielectricBsdf {
             if (c == 0.f) return std::nullopt;
             return BsdfSample{wi, Rgb(R / c), R, true, false};
         }
+        const auto t = transmit(wo, mode);
+        if (!t) return std::nullopt;  // cannot happen: R = 1 then
+        const float c = local::absCosTheta(t->wi);
+        if (c == 0.f) return std::nullopt;
+        return BsdfSample{t->wi, t->weight / c, T, true, true, t->etaRel};
+    }
+    /// The refracted branch alone, followed deterministically: what a shadow ray toward a
+    /// light at infinity carries through a window (integrators/glass_chain.h).
+    std::optional<DeltaTransmission> transmit(Vec3 wo, TransportMode mode) const {
+        const float T = 1.f - fresnelDielectric(wo.z, eta);
+        if (T <= 0.f) return std::nullopt;
         // Relative index seen by a ray leaving along wo's side into wi's side.
         const bool entering = wo.z > 0.f;
         const float etaRel = entering ? eta : 1.f / eta;  // n_wi / n_wo
         Vec3 wi;
         const Vec3 n = entering ? Vec3(0, 0, 1) : Vec3(0, 0, -1);
-        if (!refract(wo, n, etaRel, &wi)) return std::nullopt;  // cannot happen: R = 1 then
-        const float c = local::absCosTheta(wi);
-        if (c == 0.f) return std::nullopt;
-        float ft = T / c;
-        if (mode == TransportMode::Radiance) ft /= etaRel * etaRel;
-        return BsdfSample{wi, Rgb(ft), T, true, true, etaRel};
+        if (!refract(wo, n, etaRel, &wi)) return std::nullopt;
+        const float w = mode == TransportMode::Radiance ? T / (etaRel * etaRel) : T;
+        return DeltaTransmission{wi, Rgb(w), etaRel};
     }
     bool isDelta() const { return true; }
     Rgb albedo() const { return Rgb(1.f); }

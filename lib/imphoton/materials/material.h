@@ -46,6 +46,12 @@ struct Material {
     static Material emitter(Rgb luminance, Rgb reflectance = Rgb(0.f));
     static Material absorber() { return make(MaterialType::Absorber, Rgb()); }
 
+    /// Glass or a transmitting coating: a delta surface that lets light through unbent
+    /// when it is a pane (integrators/window_chain.h).
+    bool isWindow() const {
+        return type == MaterialType::Dielectric ||
+               (type == MaterialType::Coated && !transmittance.isBlack());
+    }
     bool isEmissive() const { return type == MaterialType::Emitter && !luminance.isBlack(); }
     /// Emitted luminance at texture coordinate uv toward a direction with cosine cosOut
     /// against the surface normal (negative: the back side).
@@ -100,6 +106,17 @@ struct SurfaceBsdf {
         return s;
     }
     bool isDelta() const { return isDeltaBsdf(bsdf); }
+    /// For glass and coatings, the transmitted branch followed for certain (world
+    /// directions); nothing for other BSDFs or when nothing is transmitted.
+    std::optional<DeltaTransmission> deltaTransmit(Vec3 woW, TransportMode mode) const {
+        std::optional<DeltaTransmission> t;
+        if (const auto* d = std::get_if<DielectricBsdf>(&bsdf))
+            t = d->transmit(frame.toLocal(woW), mode);
+        else if (const auto* c = std::get_if<CoatedBsdf>(&bsdf))
+            t = c->transmit(frame.toLocal(woW), mode);
+        if (t) t->wi = frame.toWorld(t->wi);
+        return t;
+    }
 };
 
 }  // namespace imphoton

@@ -104,6 +104,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
             throw InputError(o.name + ": material index out of range");
         const Material& mat = s->m_materials[o.material];
         delta = isDeltaMaterial(mat);
+        s->m_windows = s->m_windows || mat.isWindow();
         GeomInfo gi;
         gi.material = o.material;
         gi.textured = mat.texture != nullptr;

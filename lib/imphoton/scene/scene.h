@@ -69,6 +69,9 @@ class Scene {
     /// photons of such lights are emitted toward it, not over the whole scene.
     float deltaRadius() const { return m_deltaRadius; }
     Vec3 deltaCenter() const { return m_deltaCenter; }
+    /// Whether some surface is glass or a transmitting coating: then light from infinity
+    /// reaches a point through windows as well (integrators/glass_chain.h).
+    bool hasWindows() const { return m_windows; }
     /// World position of the render-coordinate origin.
     Vec3d origin() const { return m_origin; }
     size_t triangleCount() const { return m_triangleCount; }
@@ -117,6 +120,7 @@ class Scene {
     Vec3 m_center;
     float m_deltaRadius = 0;
     Vec3 m_deltaCenter;
+    bool m_windows = false;
     size_t m_triangleCount = 0;
     TransportAnalysis m_transport;
 };

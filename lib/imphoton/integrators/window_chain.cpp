@@ -1,0 +1,28 @@
+#include "imphoton/integrators/window_chain.h"
+
+#include "imphoton/materials/material.h"
+
+namespace imphoton {
+
+Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit) {
+    const Vec3 w = ray.d;
+    Rgb T(1.f);
+    for (int faces = 0;; ++faces) {
+        SurfaceHit hit;
+        ++*rays;
+        if (!scene.intersect(ray, &hit)) {
+            if (exit) *exit = ray.d;
+            return sameDirection(ray.d, w) ? T : Rgb();
+        }
+        if (faces == kMaxWindowFaces) return {};
+        const Material& mat = scene.material(hit.materialId);
+        if (!mat.isWindow()) return {};
+        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+        const auto t = bsdf.deltaTransmit(-ray.d, TransportMode::Radiance);
+        if (!t) return {};
+        T *= t->weight;
+        ray = scene.spawnRay(hit, t->wi);
+    }
+}
+
+}  // namespace imphoton

@@ -74,13 +74,14 @@ void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng,
 void traceLightPath(const Scene& scene, const PhaseContext& ctx, uint64_t i, const CausticAim& aim,
                     bool caustics, bool keepStates, ForwardChunk& out) {
     Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i);
-    if (const auto path = emitLightPath(scene, rng)) {
-        // A path that can leave neither a caustic photon nor a state is not traced (a sun
-        // path while the imphotons are starved and the caustics aimed).
-        const bool storeCaustics = caustics && !(aim.on && path->atInfinity);
-        if (storeCaustics || keepStates)
+    // A path that can leave neither a caustic photon nor a state is not traced, nor even
+    // emitted (a sun or sky path while the imphotons are starved and the caustics aimed).
+    const bool infiniteUseful = keepStates || (caustics && !aim.on);
+    if (caustics || keepStates)
+        if (const auto path = emitLightPath(scene, rng, !infiniteUseful)) {
+            const bool storeCaustics = caustics && !(aim.on && path->atInfinity);
             traceToFirstDiffuse(scene, *path, rng, ctx.maxDepth, storeCaustics, keepStates, out);
-    }
+        }
     if (!aim.on || !caustics) return;
     Pcg32 aimed = Pcg32::forPath(ctx.seed, ctx.phase, kCausticStreamOffset + i);
     const auto path = emitLightPath(scene, aimed, aim.center, aim.radius);

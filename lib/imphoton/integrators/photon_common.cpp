@@ -11,17 +11,18 @@ float progressiveRadiusScale(uint32_t phase, float alpha) {
     return static_cast<float>(std::sqrt(s2));
 }
 
-std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng) {
-    return emitLightPath(scene, rng, scene.center(), scene.radius());
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, bool skipInfinite) {
+    return emitLightPath(scene, rng, scene.center(), scene.radius(), skipInfinite);
 }
 
-std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 center,
-                                         float radius) {
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 center, float radius,
+                                         bool skipInfinite) {
     const Distribution1D& sel = scene.lightSelection();
     if (sel.empty()) return std::nullopt;
     const size_t li = sel.sample(rng.uniform());
     const float pmf = sel.pmf(li);
     if (pmf <= 0.f) return std::nullopt;
+    if (skipInfinite && isInfinite(scene.lights()[li])) return std::nullopt;
     const auto es = sampleEmission(scene.lights()[li], center, radius, rng);
     if (!es || es->weight.isBlack()) return std::nullopt;
     EmittedPath p;

@@ -28,8 +28,11 @@ struct EmittedPath {
 };
 /// Lights at infinity send their paths from a disc facing them that covers the sphere
 /// (center, radius): by default the scene's.
-std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng);
-std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 center, float radius);
+/// With skipInfinite, a light at infinity, once chosen, gives no path (its emission, a costly
+/// sample of the sky's distribution, is not drawn).
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, bool skipInfinite = false);
+std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 center, float radius,
+                                         bool skipInfinite = false);
 
 /// Where cpim's caustic photons of lights at infinity come from. Every L S+ D path from such a
 /// light enters the bounding sphere of the delta surfaces first, so when that sphere is much

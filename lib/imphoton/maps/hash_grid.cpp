@@ -13,10 +13,11 @@ std::vector<uint32_t> HashGrid::sortByBucket(std::span<const Vec3> points, float
     m_indices.clear();
     m_cellStart.clear();
     if (points.empty()) return {};
-    Vec3 lo = points[0];
+    Vec3 lo = points[0], hi = points[0];
     for (const Vec3& p : points)
-        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]);
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     m_origin = lo;
+    for (int a = 0; a < 3; ++a) m_hiCell[a] = cellCoord(hi[a], a);
     const auto buckets = std::bit_ceil(static_cast<uint32_t>(points.size()));
     m_mask = buckets - 1;
     // Counting sort by bucket: count, prefix sum, scatter.

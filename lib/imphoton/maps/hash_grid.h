@@ -8,6 +8,7 @@
 // buildSorted() puts the points themselves in bucket order, so that a cell's points are
 // contiguous and no index array is needed — the caller applies the returned permutation to
 // whatever it keeps beside the points.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -30,10 +31,14 @@ class HashGrid {
     template <class F>
     void forEachInBox(Vec3 q, float r, F&& f) const {
         if (m_count == 0) return;
+        // Only the cells of the box that lie within the points' bounds (the origin is their
+        // low corner): a query far from every point — a camera vertex on the road, a caustic
+        // map on the dashboard — visits no cell at all.
         int lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
-            lo[a] = cellCoord(q[a] - r, a);
-            hi[a] = cellCoord(q[a] + r, a);
+            lo[a] = std::max(cellCoord(q[a] - r, a), 0);
+            hi[a] = std::min(cellCoord(q[a] + r, a), m_hiCell[a]);
+            if (lo[a] > hi[a]) return;
         }
         for (int z = lo[2]; z <= hi[2]; ++z)
             for (int y = lo[1]; y <= hi[1]; ++y)
@@ -60,7 +65,9 @@ class HashGrid {
 
   private:
     int cellCoord(float v, int axis) const {
-        return static_cast<int>(std::floor((v - m_origin[axis]) * m_inv));
+        // Clamped before the conversion: a query a kilometre off a map of millimetre cells
+        // lies beyond int (and the clamp keeps it outside the points' cells).
+        return static_cast<int>(std::clamp(std::floor((v - m_origin[axis]) * m_inv), -1e9f, 1e9f));
     }
     uint32_t bucket(int x, int y, int z) const {
         const uint32_t h = (static_cast<uint32_t>(x) * 73856093u) ^
@@ -86,6 +93,7 @@ class HashGrid {
     const Vec3* m_points = nullptr;
     size_t m_count = 0;
     Vec3 m_origin;
+    int m_hiCell[3] = {0, 0, 0};  ///< cell coordinates of the points' high corner
     float m_cell = 1, m_inv = 1;
     uint32_t m_mask = 0;
     std::vector<uint32_t> m_cellStart, m_indices;

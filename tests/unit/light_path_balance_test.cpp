@@ -65,7 +65,8 @@ TEST(LightPathBalance, ReadsTheVarianceComponentsOffTheQuarters) {
     // N_L* = sqrt(B T_E / (A t_L)) with T_E = 1000, t_L = 1 per path.
     const double optimum = std::sqrt(bTrue * 1000 / ((sa * sa / 2) * 1.0));
     EXPECT_NEAR(b.optimalRatio() * nE, optimum, 0.03 * optimum);
-    EXPECT_EQ(b.next(), static_cast<uint64_t>(std::llround(b.optimalRatio() * nE)));
+    // A million contributions: B is known to 0.3 %, so the step goes to within 0.15 % of it.
+    EXPECT_NEAR(static_cast<double>(b.next()), b.optimalRatio() * nE, 0.002 * optimum + 1);
 }
 
 TEST(LightPathBalance, CheapLightPathsAndANoisyLightSideAskForMore) {
@@ -92,19 +93,39 @@ TEST(LightPathBalance, CheapLightPathsAndANoisyLightSideAskForMore) {
     EXPECT_EQ(nL, (nE + 32) / 64);
 }
 
-TEST(LightPathBalance, AFewLightEventsLeaveTheLightPathsAlone) {
-    // A light side that found only a handful of contributions may be rare-event dominated:
-    // whether it reads as silent or as very noisy, N_L stays.
+TEST(LightPathBalance, ALightSideOfFewContributionsMovesOnlyAsFarAsItsUncertaintyAllows) {
+    // A light side of rare events is mostly silent with rare huge values: B is trusted within
+    // B (1 +- 3 / sqrt(n)) for n contributions pooled over the window.
     const Film film = filmOfMean();
-    LightPathBalance b(1000);
-    b.update(quarters(0.02, 0.0, 0.0, 50), costs(1000, 1000, 1000, 999), film);
-    EXPECT_EQ(b.next(), 1000u);
-    b.update(quarters(0.001, 0.05, 0.0, 51), costs(1000, 1e6, 1, 999), film);
-    EXPECT_EQ(b.next(), 1000u);
-    // With enough of them it moves (here: the light side silent, down by the step limit).
-    LightPathBalance c(1000);
-    c.update(quarters(0.02, 0.0, 0.0, 52), costs(1000, 1000, 1000, 1000), film);
-    EXPECT_EQ(c.next(), 500u);
+    // Read as very noisy from four contributions: the lower bound is 0, N_L stays ...
+    LightPathBalance noisy(1000);
+    noisy.update(quarters(0.001, 0.05, 0.0, 51), costs(1000, 1e6, 1, 4), film);
+    EXPECT_EQ(noisy.next(), 1000u);
+    EXPECT_GT(noisy.optimalRatio(), 2.0);  // although the point estimate asks for more
+    // ... and from a million it doubles.
+    LightPathBalance sure(1000);
+    sure.update(quarters(0.001, 0.05, 0.0, 51), costs(1000, 1e6, 1, 1000000), film);
+    EXPECT_EQ(sure.next(), 2000u);
+    // Silent from a few contributions: nothing to lose, down by the step limit.
+    LightPathBalance silent(1000);
+    silent.update(quarters(0.02, 0.0, 0.0, 50), costs(1000, 1000, 1000, 4), film);
+    EXPECT_EQ(silent.next(), 500u);
+    // None at all: nothing is known, N_L stays.
+    LightPathBalance none(1000);
+    none.update(quarters(0.02, 0.0, 0.0, 52), costs(1000, 1000, 1000, 0), film);
+    EXPECT_EQ(none.next(), 1000u);
+    // An optimum 10 % below N_L: 100 contributions (B within +-30 %, N_L* within about
+    // +14 %) cannot tell it from N_L; 10 000 can (+-3 %).
+    const double sa = 0.02, sb = 0.018;
+    const double opt = std::sqrt(1000 * (2 * sb * sb) / 4 * 1000 / (sa * sa / 2 * 1.0));
+    ASSERT_GT(opt, 800);
+    ASSERT_LT(opt, 950);
+    LightPathBalance few(1000), many(1000);
+    few.update(quarters(sa, sb, 0.0, 53), costs(1000, 1000, 1000, 100), film);
+    many.update(quarters(sa, sb, 0.0, 53), costs(1000, 1000, 1000, 10000), film);
+    EXPECT_EQ(few.next(), 1000u);
+    EXPECT_LT(many.next(), 1000u);
+    EXPECT_NEAR(static_cast<double>(many.next()), opt, 0.05 * opt);
 }
 
 TEST(LightPathBalance, PhasesWithoutQuartersLeaveItAlone) {

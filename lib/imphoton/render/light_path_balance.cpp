@@ -46,25 +46,24 @@ void LightPathBalance::update(const PhaseImage& img, const PhaseStats& st, const
     m_b += g * (bNow - m_b);
     m_te += g * (teNow - m_te);
     m_tl += g * (tlNow - m_tl);
+    m_events += g * (static_cast<double>(st.lightEvents) - m_events);
+    const double pooled = m_events * std::min(m_phases, kMemory);
 
     const double A = m_a / nE, B = m_b, tE = m_te, tL = m_tl;
+    const auto optimum = [&](double b) {
+        if (!(b > 0)) return 0.0;  // the light paths add no variance: as few as allowed
+        if (!(A > 0)) return std::numeric_limits<double>::infinity();  // only light is noisy
+        return std::sqrt(b * tE / (A * tL));
+    };
     double target;
-    if (st.lightEvents < kMinLightEvents) {
-        // A light side that found few contributions may be rare-event dominated (light
-        // through specular optics to a small target): its sample variance is then mostly ~0
-        // with rare huge values, which would swing N_L between its bounds (measured on the
-        // HUD scene: pm pinned at 16 N_E, twice the error at 40 s). Such a phase keeps N_L.
-        target = nL;
-    } else if (!(tL > 0) || !(tE > 0)) {
+    if (!(tL > 0) || !(tE > 0) || !(pooled > 0)) {
         target = nL;  // nothing measured on one side: keep
-    } else if (!(B > 0)) {
-        target = 0;  // the light paths add no variance: as few as allowed
-    } else if (!(A > 0)) {
-        target = std::numeric_limits<double>::infinity();  // only the light side is noisy
     } else {
-        target = std::sqrt(B * tE / (A * tL));
+        const double u = kTailFactor / std::sqrt(pooled);
+        const double hi = optimum(B * (1 + u)), lo = optimum(B * std::max(0.0, 1 - u));
+        target = hi < nL ? hi : lo > nL ? lo : nL;
     }
-    m_ratio = target / nE;
+    m_ratio = optimum(B) / nE;
     const double stepped = std::clamp(target, nL / kMaxStep, nL * kMaxStep);
     const double bounded = std::clamp(stepped, nE * kMinRatio, nE * kMaxRatio);
     m_next = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(bounded)));

@@ -45,7 +45,8 @@ class LightPathBalance {
     /// Estimates after the last update, per camera sample / light path (0 before any).
     double cameraVariance() const { return m_a; }  ///< A N_E: Va, relative, summed over pixels
     double lightVariance() const { return m_b; }   ///< B: Vb + Vg / N_E, same units
-    /// The optimum before clamping, as a ratio N_L* / N_E (0 before any).
+    /// The optimum of the point estimates before clamping and before the uncertainty of B
+    /// is allowed for, as a ratio N_L* / N_E (0 before any).
     double optimalRatio() const { return m_ratio; }
 
     /// Bounds of N_L / N_E: at most 16 light paths per camera sample, at least 1 per 64;
@@ -53,8 +54,15 @@ class LightPathBalance {
     static constexpr double kMinRatio = 1.0 / 64, kMaxRatio = 16, kMaxStep = 2;
     /// Estimates are running means over about this many of the latest phases.
     static constexpr int kMemory = 8;
-    /// Fewer light-side contributions than this in a phase: N_L stays.
-    static constexpr uint64_t kMinLightEvents = 1000;
+    /// The light side's variance B is read off its contributions, pooled over the running
+    /// window (about kMemory phases, n of them): a side lit by rare events (light through
+    /// specular optics to a small target) is mostly silent with rare huge values. So the
+    /// balance trusts B only within B (1 +- kTailFactor / sqrt(n)): it lowers N_L only to the
+    /// optimum of the upper bound and raises it only to that of the lower, and with n = 0
+    /// leaves it alone. (A hard "fewer than 1000 contributions in a phase: N_L stays" kept
+    /// cpim's HUD at N_L = N_E, where a quarter of that reached 5 % 1.3x sooner; pm there,
+    /// with 0-2 contributions per phase, had pinned N_L at 16 N_E on one noisy reading.)
+    static constexpr double kTailFactor = 3;
 
   private:
     uint64_t m_cameraSamples, m_next;
@@ -62,6 +70,7 @@ class LightPathBalance {
     // light side per path).
     int m_phases = 0;
     double m_a = 0, m_b = 0, m_te = 0, m_tl = 0, m_ratio = 0;
+    double m_events = 0;  // running mean of the light side's contributions per phase
 };
 
 }  // namespace imphoton

@@ -384,7 +384,11 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     expectFiniteImage(cpim.render);
     EXPECT_LE(std::fabs(cpim.mean - pt.mean), 4 * std::hypot(cpim.se, pt.se))
         << "cpim " << cpim.mean << " +- " << cpim.se << ", pt " << pt.mean << " +- " << pt.se;
-    int continued = 0;
-    for (const PhaseRecord& p : cpim.render.phases) continued += p.stats.cameraContinues ? 1 : 0;
-    EXPECT_GE(continued, 56);  // all but the first phase and one probe in 16
+    int continued = 0, probes = 0;
+    for (const PhaseRecord& p : cpim.render.phases) {
+        continued += p.stats.cameraContinues ? 1 : 0;
+        probes += p.stats.cameraContinues && p.stats.imphotons > 0 ? 1 : 0;
+    }
+    EXPECT_EQ(continued, 63);  // all but the first; the probes (one in 16) go on too
+    EXPECT_EQ(probes, 3);      // phases 17, 33, 49: imphotons stored, their hits counted
 }

@@ -105,12 +105,12 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                                         : cameraSamples;
     const double invNL = nL ? 1.0 / static_cast<double>(nL) : 0.0;
     const int mergeDepth = std::max(2, ctx.photon.mergeDepth);
-    // Starved imphotons (cpim.h): the camera paths go on past x_k, but for one phase in
-    // kStarvedProbe, which tries the imphoton map again.
-    const bool cameraContinues =
-        doImphotons && m_imphotonsStarved && ++m_phasesSinceProbe < kStarvedProbe;
-    if (!cameraContinues) m_phasesSinceProbe = 0;
-    const bool storeImphotons = doImphotons && !cameraContinues;
+    // Starved imphotons (cpim.h): the camera paths go on past x_k; one phase in kStarvedProbe
+    // also stores imphotons and counts their hits, without using them.
+    const bool cameraContinues = doImphotons && m_imphotonsStarved;
+    const bool probe = cameraContinues && ++m_phasesSinceProbe >= kStarvedProbe;
+    if (!cameraContinues || probe) m_phasesSinceProbe = 0;
+    const bool storeImphotons = doImphotons && (!cameraContinues || probe);
     PhaseStats st;
     st.cameraContinues = cameraContinues;
     st.lightPaths = nL;
@@ -306,10 +306,11 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             });
             for (size_t k = 0; k < splats.size(); ++k) {
                 st.rays += waveRays[k];
+                imphotonHits += splats[k].size();
+                if (probe) continue;  // counted, not used (cpim.h)
                 continuationRays += static_cast<double>(waveRays[k]);
                 splatCandidates += waveCandidates[k];
                 st.lightEvents += splats[k].size();
-                imphotonHits += splats[k].size();
                 for (const auto& [tagged, v] : splats[k]) {
                     double* ph = &phi[tagged & ~kLightHalfBit][3 * (tagged >> 31)];
                     ph[0] += double{v.r};
@@ -342,10 +343,16 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
                                   double{halves[l].luminance() * invSpp});
     }
     st.continuationS = secondsSince(t0);
-    // Starved: not one hit on a map of at least kStarvedMinImphotons (fewer may go unhit by
-    // chance in an ordinary scene).
-    if (storeImphotons && !aborted)
-        m_imphotonsStarved = m_imphotons.size() >= kStarvedMinImphotons && imphotonHits == 0;
+    // Starved: a map of at least kStarvedMinImphotons (fewer may go unhit by chance in an
+    // ordinary scene) whose imphotons get fewer than kStarvedHitRate hits each, counted as if
+    // there were as many light paths as camera samples (the balance may have made them few).
+    if (storeImphotons && !aborted) {
+        const double hitRate = static_cast<double>(imphotonHits) * invNL *
+                               static_cast<double>(cameraSamples) /
+                               std::max<double>(1, static_cast<double>(m_imphotons.size()));
+        m_imphotonsStarved =
+            m_imphotons.size() >= kStarvedMinImphotons && hitRate < kStarvedHitRate;
+    }
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
     t0 = Clock::now();

@@ -36,9 +36,11 @@
 // its light is missing from every image one can afford. After a phase whose imphotons
 // received nothing, the following phases store none and their camera paths go on past x_k
 // instead, direct light by MIS at every non-delta vertex as the path tracer does (the rows
-// above without the imphoton row, with k unbounded: again a complete partition), and one
-// phase in kStarvedProbe tries imphotons again. The choice rests on earlier phases only, so
-// each phase stays an unbiased estimate; the log's `camera_continues` marks such phases.
+// above without the imphoton row, with k unbounded: again a complete partition). One
+// phase in kStarvedProbe also stores imphotons and traces the forward states into them, but
+// only counts their hits: their light is the continued camera paths' in that phase too. The
+// choice rests on earlier phases only, so each phase stays an unbiased estimate; the log's
+// `camera_continues` marks such phases.
 #include <vector>
 
 #include "imphoton/integrators/first_vertex_filter.h"
@@ -56,6 +58,10 @@ class Cpim final : public Integrator {
     /// Phases between two tries of the imphoton map while it is starved.
     static constexpr int kStarvedProbe = 16;
     static constexpr size_t kStarvedMinImphotons = 64;
+    /// Fewer hits than this per imphoton and N_E light paths: starved. (The glass sphere gets
+    /// about 1, the Cornell box 4.5, the mirror room 25; the HUD's probes 0.02 — a rare-event
+    /// estimate that would spike the image's error whenever it is used.)
+    static constexpr double kStarvedHitRate = 0.1;
 
   private:
     bool m_imphotonsStarved = false;

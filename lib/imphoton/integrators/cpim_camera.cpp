@@ -35,7 +35,7 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
     float pathLength = 0, prevPdf = 0, etaScale = 1.f;
     Vec3 prevP;  // the last non-delta vertex, and its BSDF pdf above
     int diffuse = 0;
-    bool lastNonDelta = false;
+    bool lastNonDelta = false, probed = false;
     WindowChain window;
     for (int depth = 0; depth < m_set.maxDepth; ++depth) {
         SurfaceHit hit;
@@ -71,12 +71,19 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
                 m_lightOut[1] += beta * parts[1];
             }
             const float rImphoton = m_set.radii.at(m_set.imphotonFactor, pathLength);
-            if (!m_set.continuePastMerge &&
+            // The merge vertex; in a probe phase (continuing, yet storing) the imphoton is
+            // only counted and the path goes on.
+            const bool merge = !m_set.continuePastMerge || (m_set.storeImphotons && !probed);
+            if (merge &&
                 storeImphotonHere(mat, diffuse, m_set.mergeDepth, hit.p, rImphoton, m_set.lights)) {
-                *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
-                                                      TransportMode::Radiance, false, &m_row.rays);
                 storeImphoton(hit, wo, beta, rImphoton);
-                break;
+                if (!m_set.continuePastMerge) {
+                    *m_cameraOut +=
+                        beta * estimateDirect(scene, hit, bsdf, wo, m_rng, TransportMode::Radiance,
+                                              false, &m_row.rays);
+                    break;
+                }
+                probed = true;
             }
             *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
                                                   TransportMode::Radiance, true, &m_row.rays);

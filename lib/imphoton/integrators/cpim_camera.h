@@ -87,7 +87,8 @@ struct CpimCameraSettings {
     float filterFactor;  ///< 0: no filtering
     int maxDepth, mergeDepth;
     bool storeImphotons;
-    bool continuePastMerge;  ///< starved imphotons (cpim.h): no merge vertex, the path goes on
+    bool continuePastMerge;  ///< starved imphotons (cpim.h): the path goes on past the merge
+                             ///< vertex (with storeImphotons, a probe: stored, counted only)
     const std::vector<LightBound>& lights;  ///< for the depth rule
 };
 

@@ -360,6 +360,28 @@ TEST_P(Windows, SunThroughAGlassPane) {
     }
 }
 
+TEST_P(Windows, SunThroughAPileOfPanesBeyondTheShadowRaysReach) {
+    // Five panes (n = 1.5) stacked: ten faces, more than a shadow ray follows (kMaxWindowFaces
+    // 8), so all of this light is the photons' (a caustic), none next-event estimation's; a
+    // pile of N plates transmits (1 - R1) / (1 + (2N - 1) R1) at normal incidence, all the
+    // reflections between them included (Stokes).
+    SceneDescription d = sunThroughPane(6, 1.5f, 3);
+    for (int k = 1; k < 5; ++k) {
+        ObjectDesc more = d.objects[1];
+        more.mesh = makeBox({0, 0, 2.0025 + 0.1 * k}, {6, 6, 0.005}, 0);
+        d.objects.push_back(more);
+    }
+    const double r1 = 0.04, whole = (1 - r1) / (1 + 9 * r1);
+    const double L = 0.5 / kPiD * 1e5;
+    if (std::string(GetParam()) == "pt") {  // finds it only by hitting the disc: not twice
+        const RegionResult r = renderRegion(d, "pt", 16, 8);
+        expectFiniteImage(r.render);
+        EXPECT_LE(r.mean, L * whole + 4 * r.se);
+    } else {
+        expectClose(renderRegion(d, GetParam(), 32, 8, 0, -1, 0, -1, 16384, 64), L * whole, 1e-4);
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, Windows, ::testing::Values("pt", "pm", "cpim"));
 
 TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {

@@ -41,13 +41,17 @@ inline bool sameDirection(Vec3 a, Vec3 b) {
 /// light at infinity (a light path): whether they form a window chain so far.
 struct WindowChain {
     Vec3 w;             ///< the direction it left in
-    bool open = false;  ///< only delta transmissions since then
+    bool open = false;  ///< only delta transmissions since then, at most kMaxWindowFaces
+    int faces = 0;
     void start(Vec3 d) {
         w = d;
         open = true;
+        faces = 0;
     }
     void stop() { open = false; }
-    void deltaEvent(bool transmission) { open = open && transmission; }
+    void deltaEvent(bool transmission) {
+        open = open && transmission && ++faces <= kMaxWindowFaces;
+    }
     /// Whether a ray along d now has come by a window chain: a camera ray leaving the scene
     /// (the BSDF half of next-event estimation), a light ray at its first non-delta hit
     /// (no photon: next-event estimation has it).

@@ -235,3 +235,33 @@ TEST(HudMetrics, LedRangeIsConsistentWithVisibility) {
     ASSERT_TRUE(m.ledMinForSymbol.has_value());
     EXPECT_LT(*m.ledMinForSymbol, *m.ledMaxForSpot);
 }
+
+// With the environment off the world's share of the symbol is ~0, and the render's noise can
+// put the measured symbol a little below the LED's share: the symbol's LED range must not
+// then start where that negative remainder is overcome.
+TEST(HudMetrics, NoiseBelowTheLedShareDoesNotRaiseTheSymbolsLedMinimum) {
+    hud::HudRegions reg;
+    reg.width = 4;
+    reg.height = 1;
+    reg.symbol = {1, 0, 0, 0};
+    reg.spot = {0, 1, 0, 0};
+    reg.background = {0, 0, 1, 1};
+    reg.chainFactor = {0.1f, 0.1f, 0, 0};
+    reg.symbolArcmin = 60;
+    reg.spotArcmin = 200;
+    hud::HudParams p;
+    p.ledLuminance = 100;
+    p.contrastRatio = 1000;
+    const float world = 1e-3f;
+    const std::vector<float> exact = {world + 10.f, world + 0.01f, world, world},
+                             noisy = {world + 9.8f, world + 0.0099f, world, world}, se(4, 0.f);
+    const hud::HudMetrics a = hud::measureHud(exact, se, reg, p, 0, {}, {});
+    const hud::HudMetrics b = hud::measureHud(noisy, se, reg, p, 0, {}, {});
+    ASSERT_TRUE(a.ledMinForSymbol.has_value());
+    ASSERT_TRUE(b.ledMinForSymbol.has_value());
+    // Unclamped, the noisy symbol would need 0.2 / 0.1 = 2 cd/m² of LED just to reach zero;
+    // clamped, it only loses the world's 0.001 cd/m² that the noise hid.
+    EXPECT_LT(*a.ledMinForSymbol, 0.02);
+    EXPECT_GE(*b.ledMinForSymbol, *a.ledMinForSymbol);
+    EXPECT_LT(*b.ledMinForSymbol, 0.05);
+}

@@ -87,12 +87,15 @@ HudMetrics measureHud(const std::vector<float>& Y, const std::vector<float>& std
     m.spotPerLed = maskMean(regions.chainFactor, regions.spot) * black;
 
     const double led0 = params.ledLuminance;
-    // The environment's share of symbol and spot: what is left without the LED's light.
-    const double bSym = m.symbol.mean - m.symbolPerLed * led0;
-    const double bSpot = m.spot.mean - m.spotPerLed * led0;
+    // The environment's share of symbol and spot: what is left without the LED's light. It
+    // cannot be negative; where the world adds nearly nothing (the environment off) the
+    // render's noise can make the difference so, and extrapolated to a dim LED it would
+    // darken the symbol below zero.
+    const double bSym = std::max(0.0, m.symbol.mean - m.symbolPerLed * led0);
+    const double bSpot = std::max(0.0, m.spot.mean - m.spotPerLed * led0);
     const double lBg = m.background.mean + veilingCdM2;
     // Symbol: seen against its surround, the spot. The model a * L_LED + b reproduces the
-    // measured means at the rendered LED luminance by construction.
+    // measured means at the rendered LED luminance by construction (but for that clamp).
     auto symbolAt = [&](double led) { return m.symbolPerLed * led + bSym + veilingCdM2; };
     auto spotAt = [&](double led) { return m.spotPerLed * led + bSpot + veilingCdM2; };
     auto symbolCrAt = [&](double led) {

@@ -202,9 +202,11 @@ TEST(HudRender, SpotScalesWithLedAndBlackLevel) {
     EXPECT_NEAR(sym3.mean / sym1.mean, 0.25, 4 * ratioSe(sym3, sym1));
 }
 
-// The metrics' LED range follows from linearity: at the LED luminance where the spot starts
-// to be noticed, its visibility level is the criterion.
-TEST(HudMetrics, LedRangeIsConsistentWithVisibility) {
+namespace {
+
+// Four pixels: a symbol, a spot and two of background; the optics pass 0.1 of the LED to
+// symbol and spot.
+hud::HudRegions fourPixelRegions() {
     hud::HudRegions reg;
     reg.width = 4;
     reg.height = 1;
@@ -214,9 +216,23 @@ TEST(HudMetrics, LedRangeIsConsistentWithVisibility) {
     reg.chainFactor = {0.1f, 0.1f, 0, 0};
     reg.symbolArcmin = 60;
     reg.spotArcmin = 200;
+    return reg;
+}
+
+hud::HudParams ledAndContrast(double led, double contrastRatio) {
     hud::HudParams p;
-    p.ledLuminance = 100;
-    p.contrastRatio = 1000;
+    p.ledLuminance = led;
+    p.contrastRatio = contrastRatio;
+    return p;
+}
+
+}  // namespace
+
+// The metrics' LED range follows from linearity: at the LED luminance where the spot starts
+// to be noticed, its visibility level is the criterion.
+TEST(HudMetrics, LedRangeIsConsistentWithVisibility) {
+    const hud::HudRegions reg = fourPixelRegions();
+    const hud::HudParams p = ledAndContrast(100, 1000);
     // World 1 cd/m² everywhere; symbol +10, spot +0.01 from the LED.
     const std::vector<float> Y = {11.f, 1.01f, 1.f, 1.f}, se(4, 0.f);
     const hud::HudMetrics m = hud::measureHud(Y, se, reg, p, 0, {}, {});
@@ -240,18 +256,8 @@ TEST(HudMetrics, LedRangeIsConsistentWithVisibility) {
 // put the measured symbol a little below the LED's share: the symbol's LED range must not
 // then start where that negative remainder is overcome.
 TEST(HudMetrics, NoiseBelowTheLedShareDoesNotRaiseTheSymbolsLedMinimum) {
-    hud::HudRegions reg;
-    reg.width = 4;
-    reg.height = 1;
-    reg.symbol = {1, 0, 0, 0};
-    reg.spot = {0, 1, 0, 0};
-    reg.background = {0, 0, 1, 1};
-    reg.chainFactor = {0.1f, 0.1f, 0, 0};
-    reg.symbolArcmin = 60;
-    reg.spotArcmin = 200;
-    hud::HudParams p;
-    p.ledLuminance = 100;
-    p.contrastRatio = 1000;
+    const hud::HudRegions reg = fourPixelRegions();
+    const hud::HudParams p = ledAndContrast(100, 1000);
     const float world = 1e-3f;
     const std::vector<float> exact = {world + 10.f, world + 0.01f, world, world},
                              noisy = {world + 9.8f, world + 0.0099f, world, world}, se(4, 0.f);

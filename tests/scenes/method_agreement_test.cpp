@@ -50,6 +50,48 @@ std::vector<Block> blocks(int w, int h, const auto& meanAt, const auto& seAt) {
 
 class MethodAgreement : public ::testing::TestWithParam<std::tuple<Case, const char*>> {};
 
+// Renders `scene` briefly with `method` and compares its 4 x 4 block means with those of
+// the reference, within 4 combined standard errors.
+void expectBlocksMatch(const std::string& scenePath, const std::string& refPath, int width,
+                       int height, int phases, const char* method) {
+    io::SceneFile sf = io::loadSceneFile(scenePath, {});
+    sf.scene.camera.width = width;
+    sf.scene.camera.height = height;
+    auto scene = Scene::build(sf.scene);
+    RenderSettings s;
+    s.method = method;
+    s.phases = phases;
+    s.samplesPerPhase = 4;
+    s.seed = 3;
+    // Kernel and boundary bias of the density estimates (and of cpim's filter) grows like r² and is
+    // not part of the noise-only error estimate; half-footprint radii keep it well below the noise
+    // of these short runs (it then falls further as the radii shrink from phase to phase).
+    s.photon.radiusFactor = 0.5f;
+    s.photon.causticRadiusFactor = 0.5f;
+    s.photon.imphotonRadiusFactor = 0.5f;
+    s.photon.filterRadiusFactor = 0.5f;  // cpim's path-space filter: the same kind of blur
+    const RenderResult r = render(*scene, s);
+    EXPECT_EQ(r.droppedSamples, 0u);
+
+    const io::ExrLuminance ref = io::readExrLuminance(refPath);
+    ASSERT_EQ(ref.width, width);
+    ASSERT_EQ(ref.height, height);
+    const auto a = blocks(
+        width, height, [&](size_t i) { return r.film.meanY(i); },
+        [&](size_t i) { return r.film.stdErrY(i); });
+    const auto b = blocks(
+        width, height, [&](size_t i) { return double{ref.Y[i]}; },
+        [&](size_t i) { return double{ref.Ystderr[i]}; });
+    for (int k = 0; k < 16; ++k) {
+        if (b[k].mean <= 0) continue;
+        const double sigma = std::sqrt(a[k].se * a[k].se + b[k].se * b[k].se);
+        // 4 sigma over 16 blocks x 14 cases: a false alarm about once in 700 runs.
+        EXPECT_LE(std::fabs(a[k].mean - b[k].mean), 4 * sigma)
+            << scenePath << " " << method << " block " << k << ": " << a[k].mean << " +- "
+            << a[k].se << " vs reference " << b[k].mean << " +- " << b[k].se;
+    }
+}
+
 }  // namespace
 
 TEST_P(MethodAgreement, BlocksMatchThePathTracedReference) {
@@ -62,43 +104,24 @@ TEST_P(MethodAgreement, BlocksMatchThePathTracedReference) {
                         "agrees with pm and cpim here and with its previous 480 s version "
                         "within 0.2 % per block)";
     const std::string data = IMPHOTON_DATA_DIR;
-    io::SceneFile sf = io::loadSceneFile(data + "/scenes/" + c.scene + ".json", {});
-    sf.scene.camera.width = c.width;
-    sf.scene.camera.height = c.height;
-    auto scene = Scene::build(sf.scene);
-    RenderSettings s;
-    s.method = method;
-    s.phases = c.phases;
-    s.samplesPerPhase = 4;
-    s.seed = 3;
-    // Kernel and boundary bias of the density estimates (and of cpim's filter) grows like r² and is not part of
-    // the noise-only error estimate; half-footprint radii keep it well below the noise of
-    // these short runs (it then falls further as the radii shrink from phase to phase).
-    s.photon.radiusFactor = 0.5f;
-    s.photon.causticRadiusFactor = 0.5f;
-    s.photon.imphotonRadiusFactor = 0.5f;
-    s.photon.filterRadiusFactor = 0.5f;  // cpim's path-space filter: the same kind of blur
-    const RenderResult r = render(*scene, s);
-    EXPECT_EQ(r.droppedSamples, 0u);
-
-    const io::ExrLuminance ref = io::readExrLuminance(data + "/references/" + c.scene + "_pt.exr");
-    ASSERT_EQ(ref.width, c.width);
-    ASSERT_EQ(ref.height, c.height);
-    const auto a = blocks(
-        c.width, c.height, [&](size_t i) { return r.film.meanY(i); },
-        [&](size_t i) { return r.film.stdErrY(i); });
-    const auto b = blocks(
-        c.width, c.height, [&](size_t i) { return double{ref.Y[i]}; },
-        [&](size_t i) { return double{ref.Ystderr[i]}; });
-    for (int k = 0; k < 16; ++k) {
-        if (b[k].mean <= 0) continue;
-        const double sigma = std::sqrt(a[k].se * a[k].se + b[k].se * b[k].se);
-        // 4 sigma over 16 blocks x 12 cases: a false alarm about once in 800 runs.
-        EXPECT_LE(std::fabs(a[k].mean - b[k].mean), 4 * sigma)
-            << c.scene << " " << method << " block " << k << ": " << a[k].mean << " +- " << a[k].se
-            << " vs reference " << b[k].mean << " +- " << b[k].se;
-    }
+    expectBlocksMatch(data + "/scenes/" + c.scene + ".json",
+                      data + "/references/" + c.scene + "_pt.exr", c.width, c.height, c.phases,
+                      method);
 }
+
+// The head-up display in daylight (data/hud/hud.json, its own 240 x 120 view): the sunlit
+// dashboard seen in the windshield comes through the window chains of every method, the
+// road's indirect light through cpim's continued paths (its imphotons are starved). pm is not
+// held to it: its photons, spread over a kilometre, reach the view as rare heavy blobs.
+class HudAgreement : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HudAgreement, BlocksMatchTheHudReference) {
+    const std::string data = IMPHOTON_DATA_DIR;
+    expectBlocksMatch(data + "/hud/hud.json", data + "/references/hud_pt.exr", 240, 120, 12,
+                      GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, HudAgreement, ::testing::Values("pt", "cpim"));
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MethodAgreement,
                          ::testing::Combine(::testing::Values(Case{"single_plane", 128, 96, 8},

@@ -29,7 +29,7 @@ struct DielectricBsdf {
         return BsdfSample{t->wi, t->weight / c, T, true, true, t->etaRel};
     }
     /// The refracted branch alone, followed deterministically: what a shadow ray toward a
-    /// light at infinity carries through a window (integrators/glass_chain.h).
+    /// light at infinity carries through a window (integrators/window_chain.h).
     std::optional<DeltaTransmission> transmit(Vec3 wo, TransportMode mode) const {
         const float T = 1.f - fresnelDielectric(wo.z, eta);
         if (T <= 0.f) return std::nullopt;

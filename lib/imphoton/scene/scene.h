@@ -70,7 +70,7 @@ class Scene {
     float deltaRadius() const { return m_deltaRadius; }
     Vec3 deltaCenter() const { return m_deltaCenter; }
     /// Whether some surface is glass or a transmitting coating: then light from infinity
-    /// reaches a point through windows as well (integrators/glass_chain.h).
+    /// reaches a point through windows as well (integrators/window_chain.h).
     bool hasWindows() const { return m_windows; }
     /// World position of the render-coordinate origin.
     Vec3d origin() const { return m_origin; }

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-# C is needed as soon as VTK pulls in its MPI-aware components (VTK-NOTES pitfall 10).
+# C is needed as soon as VTK pulls in its MPI-aware components (FindMPI's C component).
 project(imphoton VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -47,8 +47,8 @@ find_package(OpenEXR 3.1 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-# Debian ships only a Find module for GeographicLib, off the default path, without a target
-# (VTK-NOTES.md pitfall 18): wrap it.
+# Debian ships only a Find module for GeographicLib, off the default path, without a target:
+# wrap it.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 if (NOT TARGET GeographicLib::GeographicLib)
@@ -58,11 +58,12 @@ if (NOT TARGET GeographicLib::GeographicLib)
 endif ()
 
 if (IMPHOTON_VTK)
-  # ParaView 5.11 bundles VTK 9.2; its CMake package lives beside ParaView's (VTK-NOTES).
+  # ParaView 5.11 bundles VTK 9.2; its CMake package lives beside ParaView's.
   if (NOT VTK_DIR AND EXISTS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
     set(VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
   endif ()
-  # Debian's /usr/bin/python3, whose vtkmodules are ParaView's (VTK-NOTES pitfall 14); found
+  # Debian's /usr/bin/python3, whose vtkmodules are ParaView's (a python3 earlier on PATH may
+  # have no VTK); found
   # before VTK, whose Python target links Python3::Module.
   if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with ParaView's vtkmodules")
@@ -73,7 +74,7 @@ if (IMPHOTON_VTK)
                WrappingPythonCore)
   # ParaView's server-manager layer for the plugin, found here so that its imported targets
   # (VTK::mpi and MPI::MPI_C among them) are visible in every directory. It needs MPI's and
-  # a few libraries' -dev packages (scripts/deps.sh); components keep Qt out (VTK-NOTES 3).
+  # a few libraries' -dev packages (scripts/deps.sh); components keep Qt out (find_package(ParaView) without components wants Qt5's CMake files).
   find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager)
   if (NOT DEFINED IMPHOTON_PARAVIEW_PLUGIN)
     set(IMPHOTON_PARAVIEW_PLUGIN ${ParaView_FOUND})

@@ -273,3 +273,14 @@ add_test(NAME cli.contrast_no_luminance COMMAND imphoton contrast ${CMAKE_CURREN
   --target ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/depth_only.exr --background ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/depth_only.exr)
 set_tests_properties(cli.contrast_no_luminance PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "imphoton: error: .*depth_only.exr: has no Y channel \\(nor R, G, B to compute it from\\)")
+
+# Bit-identical images: a fixed list of renders against the digests recorded before a change
+# that must not alter them (scripts/image_digests.sh records them).
+add_executable(imphoton_digest_tests cli/image_digest_test.cpp)
+target_link_libraries(imphoton_digest_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_compile_definitions(imphoton_digest_tests PRIVATE IMPHOTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IMPHOTON_CLI="$<TARGET_FILE:imphoton>"
+  IMPHOTON_DIGESTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/baselines/image_digests.tsv")
+add_dependencies(imphoton_digest_tests imphoton)
+gtest_discover_tests(imphoton_digest_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS digest)

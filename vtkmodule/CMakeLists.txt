@@ -49,7 +49,8 @@ vtk_module_wrap_python(
   CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imphoton
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
-# VTK 9.1 wants the package's __init__.py written by the project (VTK-NOTES pitfall 12).
+# VTK 9.1 wants the package's __init__.py written by the project (its vtk_module_wrap_python
+# needs PYTHON_PACKAGE and writes none).
 configure_file(python/__init__.py
   ${CMAKE_BINARY_DIR}/${IMPHOTON_PYTHON_DESTINATION}/imphoton/__init__.py COPYONLY)
 install(FILES python/__init__.py DESTINATION ${IMPHOTON_PYTHON_DESTINATION}/imphoton)

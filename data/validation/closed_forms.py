@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The closed-form values of cases.json, recomputed (python3 closed_forms.py).
 
-Formulas: ../shared/REFERENCE.md §6.1 (configuration factors, CIE 171:2006-style cases),
+Formulas: the configuration factors of rectangles (Howell's catalogue, as CIE 171:2006 uses them),
 checked here against the Lambert contour integral E = (L/2) sum_i theta_i (n . g_i).
 """
 import math
@@ -39,7 +39,7 @@ def rect_solid_angle(x1, x2, y1, y2, h):
     return F(x2, y2) - F(x1, y2) - F(x2, y1) + F(x1, y1)
 
 
-# Reference values of REFERENCE.md.
+# Published values of the rectangle-to-point configuration factors (Howell's catalogue).
 assert abs(f_parallel(1, 1, 1) - 0.138532) < 1e-6
 assert abs(f_perpendicular(1, 1, 1) - 0.055734) < 1e-6
 assert abs(f_perpendicular(2, 1, 3) - 0.147825) < 1e-6

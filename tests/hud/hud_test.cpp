@@ -84,7 +84,7 @@ TEST(HudOptics, MirrorEquationAndCentralRay) {
 TEST(HudOptics, FresnelOfTheWindshield) {
     // The renderer's Fresnel (materials/fresnel.h), which the windshield and the HUD's optics
     // factor both use.
-    // REFERENCE.md §5.2, n = 1.52: 4.26 % at normal incidence, 9.25 % at 60°, 12.40 % at 65°.
+    // Fresnel's equations, n = 1.52: 4.26 % at normal incidence, 9.25 % at 60°, 12.40 % at 65°.
     EXPECT_NEAR(fresnelDielectric(1.f, 1.52f), 0.0426, 5e-5);
     EXPECT_NEAR(fresnelDielectric(std::cos(60 * kPi / 180), 1.52f), 0.0925, 5e-5);
     EXPECT_NEAR(fresnelDielectric(std::cos(65 * kPi / 180), 1.52f), 0.1240, 5e-5);

@@ -62,7 +62,7 @@ TEST(Fresnel, MatchesClosedFormFromBothSides) {
 
 TEST(Fresnel, PublishedValuesForCrownGlass) {
     // n = 1.52: 4.26 % at normal incidence; at 60° R_s = 18.34 %, R_p = 0.153 %, so the
-    // unpolarised mean is 9.25 % (ALGORITHMS.md §4.5 rounds it to 9.3 %).
+    // unpolarised mean is 9.25 % (Rs 18.34 %, Rp 0.15 %).
     EXPECT_NEAR(fresnelDielectric(1.f, 1.52f), 0.0426f, 5e-5f);
     EXPECT_NEAR(fresnelDielectric(std::cos(degToRad(60.f)), 1.52f), 0.0925f, 1e-4f);
 }

@@ -1,5 +1,6 @@
-// Glare metrics against hand-computed values (REFERENCE.md §3–4) and a synthetic image of a
-// disk source on a uniform background, whose metrics have closed forms.
+// Glare metrics against values computed by hand from their sources (DGP: Wienold &
+// Christoffersen 2006; UGR: CIE 117-1995; DGI: Hopkinson; veiling luminance: CIE 146:2002)
+// and a synthetic image of a disk source on a uniform background, whose metrics have closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // NREL SPA against the published worked example (Reda & Andreas 2004, Table A5.1; spa_tester)
-// and further published reference values (REFERENCE.md §1.1).
+// and further reference values computed with the NREL SPA reference code.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -173,7 +173,7 @@ TEST(Spa, InvalidSiteNamesTheField) {
 }
 
 TEST(Daylight, KastenYoungAirMassMatchesTabulatedValues) {
-    // REFERENCE.md §2.5, computed from the published formula.
+    // Computed from the published formula.
     EXPECT_NEAR(airMassKastenYoung(0), 0.9997, 1e-4);
     EXPECT_NEAR(airMassKastenYoung(30), 1.1540, 1e-4);
     EXPECT_NEAR(airMassKastenYoung(60), 1.9943, 1e-4);
@@ -197,7 +197,7 @@ TEST(Daylight, ClearSkySunAtTheZenithIsAbout1point5e9CandelaPerSquareMetre) {
 }
 
 TEST(CieSky, ZenithToHorizontalRatiosMatchTheRegressionValues) {
-    // REFERENCE.md §2.1 (180 x 360 midpoint quadrature, +-1e-4).
+    // ISO 15469 (180 x 360 midpoint quadrature, +-1e-4).
     EXPECT_NEAR(cieZenithToHorizontal(1, 30), 0.4082, 2e-4);
     EXPECT_NEAR(cieZenithToHorizontal(5, 50), 1 / std::numbers::pi, 2e-4);
     EXPECT_NEAR(cieZenithToHorizontal(12, 30), 0.1564, 2e-4);
@@ -259,7 +259,7 @@ TEST(SiteFrame, GeodesicDistanceAndRouteHeadings) {
 }
 
 TEST(Spa, ExtraRegressionValuesMidnightSunPolarNightAntarcticaSydney) {
-    // REFERENCE.md §1.1: computed with the NREL reference code, P = 1013.25 mbar,
+    // Computed with the NREL SPA reference code (Reda & Andreas 2008), P = 1013.25 mbar,
     // refraction 0.5667°. Tolerance: the algorithm's stated accuracy, 0.0003°.
     struct Row {
         const char* time;

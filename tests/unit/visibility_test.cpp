@@ -1,5 +1,5 @@
-// Adrian's threshold model against values computed from the published fits (REFERENCE.md
-// §4.2), within the 2 %, and the contrast measures on a synthetic target.
+// Adrian's threshold model against values computed from the published fits (Adrian 1989,
+// Lighting Res. Technol. 21(4):181, as used in ANSI/IES RP-8), within 2 %, and the contrast measures on a synthetic target.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // Contrast of a target against its background in a luminance image, for the HUD question
-// "is the symbol clearly seen, is the bright spot noticeable" (REFERENCE.md §4.3):
+// "is the symbol clearly seen, is the bright spot noticeable":
 // Weber C = (Lt - Lb) / Lb, Michelson M = (Lmax - Lmin) / (Lmax + Lmin), ratio Lmax / Lmin,
 // with a veiling luminance (disability glare) added to both target and background, and the
 // visibility level VL = |Lt - Lb| / dL_th of Adrian's model.

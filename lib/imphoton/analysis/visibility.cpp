@@ -59,7 +59,7 @@ double thresholdDeltaL(const VisibilityParams& p) {
     const double t = p.targetArcmin < 60 ? p.exposureS : 1e9;
     const double dl = positive(p.targetArcmin, p.backgroundCdM2, p.ageYears, t, p.k);
     if (!p.negativeContrast) return dl;
-    // Negative contrast (REFERENCE.md §4.2): F_cp = 1 - m alpha^(-beta) / (2.4 dL_pos(t = 2 s)),
+    // Negative contrast (Adrian 1989, Lighting Res. Technol. 21(4):181): F_cp = 1 - m alpha^(-beta) / (2.4 dL_pos(t = 2 s)),
     // clamped, as RP-8 implementations do, so that it stays positive.
     const double lb = p.backgroundCdM2, lg = std::log10(lb);
     const double beta = 0.6 * std::pow(lb, -0.1488);

@@ -1,6 +1,6 @@
 #pragma once
 // Linear Rec.709 RGB scaled photometrically: luminance() is cd/m² for radiance, lx for
-// illuminance, lm for flux, cd for intensity (DESIGN.md "Units and frames").
+// illuminance, lm for flux, cd for intensity (docs/architecture.md, "Units").
 #include <cmath>
 
 #include "imphoton/core/math.h"

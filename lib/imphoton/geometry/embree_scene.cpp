@@ -151,7 +151,7 @@ EmbreeScene::EmbreeScene() : m_impl(std::make_unique<Impl>()) {
     rtcSetDeviceErrorFunction(m_impl->device, errorCallback, &m_impl->error);
     m_impl->scene = rtcNewScene(m_impl->device);
     // ROBUST: no rays slipping through shared edges of neighbouring triangles (glass and
-    // mirrors leak caustics otherwise; ALGORITHMS.md §2.5).
+    // mirrors leak caustics otherwise; Embree 3 API manual, RTC_SCENE_FLAG_ROBUST).
     rtcSetSceneFlags(m_impl->scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Self-intersection without a global epsilon (ALGORITHMS.md §4.1, after pbrt-v4).
+// Self-intersection without a global epsilon (after pbrt-v4, Pharr, Jakob & Humphreys, "Physically Based Rendering", 4th ed., §6.8.6).
 //
 // Every hit point carries a conservative per-axis error bound `err`. A secondary ray starts
 // at p moved along the geometric normal by |n|·err toward the side it leaves through, then

@@ -25,7 +25,7 @@ struct Observer {
 
 struct Criteria {
     double symbolMinContrastRatio = 1.5;  ///< "just visible" for projected symbols (TI DLPA116)
-    double symbolMinVl = 7;               ///< comfortable (REFERENCE.md §4.2)
+    double symbolMinVl = 7;               ///< comfortable for night driving (Adrian 1989)
     double spotMaxVl = 1;                 ///< VL 1 = 50 % detection threshold (k = 1)
 };
 

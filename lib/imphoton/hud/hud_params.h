@@ -2,7 +2,7 @@
 // Parameters of the parametric head-up-display model (the scene file's "hud" block; keys in
 // brackets). Vehicle frame: X right, Y forward, Z up, metres, origin on the road below the
 // eyebox centre — the frame of an "environment" block with "vehicle_heading_deg".
-// Defaults are a conventional windshield HUD (REFERENCE.md §5.2): virtual image 2.5 m ahead,
+// Defaults are a conventional windshield HUD (industry-typical values, not a standard): virtual image 2.5 m ahead,
 // 6° x 2.5°, 4.5° look-down, windshield raked 30° (about 64° incidence), LCD 1000:1.
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's method: bidirectional ray tracing with a caustic photon map and an imphoton
-// map (Cpim), in phases of six steps (DESIGN.md "The method"):
+// map (Cpim), in phases of six steps (the paper's section 3; docs/architecture.md):
 //   1. forward rays from the lights, traced through delta events to the first non-delta
 //      hit y_f; their states there are kept;
 //   2. caustic photons = those hits y_f reached after at least one delta event; grid built;

@@ -1,5 +1,5 @@
 #pragma once
-// The scene file (DESIGN.md "Scene file"): strict JSON. Every key is checked; unknown keys,
+// The scene file (README.md, "Scene file"): strict JSON. Every key is checked; unknown keys,
 // wrong types and invalid values are InputErrors of the form "FILE: key.path: what is wrong".
 #include <functional>
 #include <optional>

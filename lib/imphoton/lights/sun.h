@@ -1,5 +1,5 @@
 #pragma once
-// The sun as a uniform disk at infinity of angular diameter 0.533° (REFERENCE.md §2.4),
+// The sun as a uniform disk at infinity of angular diameter 0.533° (the mean; 0.524°–0.542° over the year),
 // given by its direction and the illuminance it produces on a surface normal to it.
 // For a uniform disk of angular radius a, E_normal = L * pi * sin²(a), so
 // L = E_normal / (pi sin²a): about 1.5e9 cd/m² for 100 klx.

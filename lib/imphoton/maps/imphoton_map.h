@@ -3,7 +3,7 @@
 // fall inside them (the paper's "visibility map"). Radii vary by decades (they grow with
 // the camera path length), so spheres go into one hash grid per octave of radius, each with
 // cells of twice the largest radius of its octave; a query visits 2x2x2 cells per non-empty
-// level (ALGORITHMS.md §1.9). build() sorts the spheres by level and, within a level, by
+// level (docs/architecture.md, "Maps"). build() sorts the spheres by level and, within a level, by
 // grid bucket: a cell's spheres are contiguous and no index array is kept.
 //
 // Record: 16 bytes hot (centre, radius) + 36 bytes cold (pixel 4, weight RGB 12, geometric

@@ -44,7 +44,7 @@ class Film {
 
     /// Image error: RMS over pixels that carry light of SE / max(mean, floor), with floor =
     /// 1% of the mean image luminance so that near-black pixels do not dominate
-    /// (ALGORITHMS.md §3.1). A noise-only estimate: photon-map bias is not in it.
+    /// (docs/architecture.md, "Error"). A noise-only estimate: photon-map bias is not in it.
     double relativeError() const;
     /// Fraction of light-carrying pixels whose relative error exceeds `target`.
     double fractionAbove(double target) const;

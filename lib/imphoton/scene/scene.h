@@ -2,7 +2,7 @@
 // The render-ready scene: geometry in an Embree BVH, materials, lights and the camera, all in
 // render coordinates = world coordinates translated so that the camera sits at the origin
 // (pbrt-v4's camera-world space). Floats are densest near zero, so the geometry closest to
-// the eye — the optics of a HUD — gets the finest precision (ALGORITHMS.md §4.2).
+// the eye — the optics of a HUD — gets the finest precision.
 #include <deque>
 #include <memory>
 #include <optional>

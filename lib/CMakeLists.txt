@@ -69,22 +69,41 @@ target_link_libraries(imphoton_hud PUBLIC imphoton_core imphoton_analysis PRIVAT
 target_include_directories(imphoton_hud PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# ... and its I/O: scene JSON, EXR, PNG, convergence log. Third-party formats stay here.
+# File formats: EXR (OpenEXR only here), PNG (OpenCV's codecs), text files, the convergence
+# log, SVG plots and markup text. Nothing below render depends on them.
 add_library(imphoton_io STATIC
-  imphoton/io/scene_json.cpp
-  imphoton/io/hud_json.cpp
-  imphoton/io/study.cpp
-  imphoton/io/study_report.cpp
   imphoton/io/text_file.cpp
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp
   imphoton/io/svg_plot.cpp
-  imphoton/io/report.cpp
-  imphoton/io/analysis_input.cpp
-  imphoton/io/validation.cpp)
+  imphoton/io/markup.cpp
+  imphoton/io/analysis_input.cpp)
 add_library(imphoton::io ALIAS imphoton_io)
 target_include_directories(imphoton_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_sky imphoton_analysis imphoton_hud
+target_link_libraries(imphoton_io PUBLIC imphoton_core imphoton_analysis
   PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR ${OpenCV_LIBS} imphoton_warnings)
 set_target_properties(imphoton_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The scene file: strict JSON, one file per block, into scene descriptions (nlohmann-json here).
+add_library(imphoton_scenefile STATIC
+  imphoton/scenefile/scene_file.cpp
+  imphoton/scenefile/hud_block.cpp)
+add_library(imphoton::scenefile ALIAS imphoton_scenefile)
+target_include_directories(imphoton_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_scenefile PUBLIC imphoton_io imphoton_core imphoton_sky imphoton_hud
+  PRIVATE nlohmann_json::nlohmann_json imphoton_warnings)
+set_target_properties(imphoton_scenefile PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Studies, validation runs and HTML reports: the application layer under apps/ and the VTK
+# module.
+add_library(imphoton_study STATIC
+  imphoton/study/study.cpp
+  imphoton/study/study_report.cpp
+  imphoton/study/report.cpp
+  imphoton/study/validation.cpp)
+add_library(imphoton::study ALIAS imphoton_study)
+target_include_directories(imphoton_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_study PUBLIC imphoton_scenefile imphoton_io imphoton_hud
+  imphoton_analysis imphoton_core PRIVATE nlohmann_json::nlohmann_json imphoton_warnings)
+set_target_properties(imphoton_study PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -44,7 +44,7 @@ gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 
 # Scene files and bad input: exact messages.
 add_executable(imphoton_io_tests cli/scene_file_test.cpp cli/exr_test.cpp)
-target_link_libraries(imphoton_io_tests PRIVATE imphoton_io OpenEXR::OpenEXR GTest::gtest_main imphoton_test_warnings)
+target_link_libraries(imphoton_io_tests PRIVATE imphoton_scenefile imphoton_io OpenEXR::OpenEXR GTest::gtest_main imphoton_test_warnings)
 if (IMPHOTON_VTK)
   target_sources(imphoton_io_tests PRIVATE cli/mesh_file_test.cpp)
   target_link_libraries(imphoton_io_tests PRIVATE imphoton_vtk_meshio)
@@ -80,14 +80,14 @@ gtest_discover_tests(imphoton_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS c
 # pt, pm and cpim against the committed path-traced references.
 add_executable(imphoton_method_tests scenes/method_agreement_test.cpp scenes/environment_test.cpp
   scenes/light_balance_test.cpp)
-target_link_libraries(imphoton_method_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_link_libraries(imphoton_method_tests PRIVATE imphoton_scenefile imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_method_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(imphoton_method_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS method)
 
 # The parametric HUD: optics, bad parameters, rendered symbol and spot.
 add_executable(imphoton_hud_tests hud/hud_test.cpp)
-target_link_libraries(imphoton_hud_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_link_libraries(imphoton_hud_tests PRIVATE imphoton_study imphoton_scenefile imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_hud_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_hud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hud)
 

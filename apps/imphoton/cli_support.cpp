@@ -18,7 +18,7 @@ void emitJson(const std::string& json, const std::string& path) {
     f << json;
 }
 
-io::MeshLoader meshLoader() {
+scenefile::MeshLoader meshLoader() {
 #ifdef IMPHOTON_HAVE_VTK
     return [](const std::string& path) { return vtkio::readMesh(path); };
 #else

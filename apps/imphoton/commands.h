@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-#include "imphoton/io/scene_json.h"
+#include "imphoton/scenefile/scene_file.h"
 
 namespace imphoton::cli {
 
@@ -25,6 +25,6 @@ Runner addStudyCommand(CLI::App& app);
 void emitJson(const std::string& json, const std::string& path);
 
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
-io::MeshLoader meshLoader();
+scenefile::MeshLoader meshLoader();
 
 }  // namespace imphoton::cli

@@ -29,7 +29,7 @@ nlohmann::json rect(const hud::Rect& r) {
 }
 
 int run(const HudOptions& o) {
-    io::SceneFile sf = io::loadSceneFile(o.scene, meshLoader());
+    scenefile::SceneFile sf = scenefile::loadSceneFile(o.scene, meshLoader());
     if (!sf.hud) throw InputError(o.scene + ": no 'hud' block");
     auto scene = Scene::build(sf.scene);
     // The description is printed also when the check fails: it shows where the parts are.

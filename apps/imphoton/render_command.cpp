@@ -39,7 +39,7 @@ std::string replaceExtension(const std::string& path, const std::string& ext) {
 }
 
 int run(const RenderOptions& o) {
-    io::SceneFile sf = io::loadSceneFile(o.scene, meshLoader());
+    scenefile::SceneFile sf = scenefile::loadSceneFile(o.scene, meshLoader());
     if (o.width > 0) sf.scene.camera.width = o.width;
     if (o.height > 0) sf.scene.camera.height = o.height;
     RenderSettings s = sf.render;

@@ -4,12 +4,12 @@
 #include <memory>
 
 #include "commands.h"
-#include "imphoton/io/report.h"
+#include "imphoton/study/report.h"
 
 namespace imphoton::cli {
 
 Runner addReportCommand(CLI::App& app) {
-    auto o = std::make_shared<io::ReportOptions>();
+    auto o = std::make_shared<study::ReportOptions>();
     auto out = std::make_shared<std::string>("report.html");
     CLI::App* c = app.add_subcommand(
         "report",
@@ -30,7 +30,7 @@ Runner addReportCommand(CLI::App& app) {
     c->add_option("--age", o->ageYears, "Observer age in years (default 25)");
     c->add_option("--title", o->title, "Page title");
     return [o, out] {
-        const std::string html = io::makeReport(*o);
+        const std::string html = study::makeReport(*o);
         std::ofstream f(*out);
         if (!f) throw std::runtime_error(*out + ": cannot write");
         f << html;

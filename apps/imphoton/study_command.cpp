@@ -13,8 +13,8 @@
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
-#include "imphoton/io/study_report.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/study/study_report.h"
 #include "interrupt.h"
 #include "progress.h"
 
@@ -55,17 +55,18 @@ analysis::LuminanceImage luminance(const Film& f) {
 }
 
 int run(const StudyOptions& o) {
-    const io::Study st = io::loadStudy(o.study);
+    const study::Study st = study::loadStudy(o.study);
     const fs::path out(o.output);
     fs::create_directories(out);
     const double timeS = o.timeS > 0 ? o.timeS : st.timeS;
-    std::vector<io::StudyResult> results;
+    std::vector<study::StudyResult> results;
     InterruptFlags flags;
     InterruptGuard guard(&flags);
 
     for (size_t ci = 0; ci < st.conditions.size() && !flags.stop; ++ci) {
-        const io::StudyCondition& c = st.conditions[ci];
-        io::SceneFile sf = io::parseScene(c.sceneText, c.label, st.baseDir, meshLoader());
+        const study::StudyCondition& c = st.conditions[ci];
+        scenefile::SceneFile sf =
+            scenefile::parseScene(c.sceneText, c.label, st.baseDir, meshLoader());
         if (!sf.hud) throw InputError(c.label + ": the scene has no 'hud' block");
         auto scene = Scene::build(sf.scene);
         hud::verifyHud(*scene, *sf.hud, c.label);
@@ -109,7 +110,7 @@ int run(const StudyOptions& o) {
 
         const std::string stem =
             (ci + 1 < 10 ? "0" : "") + std::to_string(ci + 1) + "-" + slug(c.name);
-        io::StudyResult res;
+        study::StudyResult res;
         res.name = c.name;
         res.image = stem + ".exr";
         res.falseColor = stem + ".png";
@@ -143,12 +144,12 @@ int run(const StudyOptions& o) {
         results.push_back(std::move(res));
 
         io::writeTextFileAtomically((out / "summary.json").string(),
-                                    io::studySummaryJson(st, results), "study summary");
+                                    study::studySummaryJson(st, results), "study summary");
         io::writeTextFileAtomically((out / "report.html").string(),
-                                    io::studyReportHtml(st, results), "study report");
+                                    study::studyReportHtml(st, results), "study report");
         if (!o.quiet)
             std::fprintf(stderr, "imphoton: study: %s\n",
-                         io::studyFindings(st, {results.back()}).front().c_str());
+                         study::studyFindings(st, {results.back()}).front().c_str());
     }
     if (results.empty()) {
         std::fprintf(stderr,

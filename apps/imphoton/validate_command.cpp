@@ -9,8 +9,8 @@
 
 #include "commands.h"
 #include "imphoton/core/error.h"
-#include "imphoton/io/validation.h"
 #include "imphoton/render/renderer.h"
+#include "imphoton/study/validation.h"
 
 namespace imphoton::cli {
 
@@ -24,8 +24,9 @@ struct ValidateOptions {
     std::string markdown, json;
 };
 
-io::ValidationRow runCase(const io::ValidationCase& c, const std::string& method, double timeS) {
-    io::SceneFile sf = io::loadSceneFile(c.scene, meshLoader());
+study::ValidationRow runCase(const study::ValidationCase& c, const std::string& method,
+                             double timeS) {
+    scenefile::SceneFile sf = scenefile::loadSceneFile(c.scene, meshLoader());
     auto scene = Scene::build(sf.scene);
     RenderSettings s = sf.render;
     s.method = method;
@@ -58,7 +59,7 @@ io::ValidationRow runCase(const io::ValidationCase& c, const std::string& method
     for (double v : perPhase) mean += v / p;
     for (double v : perPhase) ss += (v - mean) * (v - mean);
     const double se = p > 1 ? std::sqrt(ss / (p - 1) / p) : std::numeric_limits<double>::infinity();
-    io::ValidationRow row;
+    study::ValidationRow row;
     row.caseName = c.name;
     row.method = r.method;
     row.computed = mean;
@@ -73,8 +74,8 @@ io::ValidationRow runCase(const io::ValidationCase& c, const std::string& method
 }
 
 int run(const ValidateOptions& o) {
-    const auto cases = io::readValidationCases(o.cases);
-    std::vector<io::ValidationRow> rows;
+    const auto cases = study::readValidationCases(o.cases);
+    std::vector<study::ValidationRow> rows;
     for (const auto& c : cases) {
         bool selected = o.only.empty();
         for (const std::string& s : o.only) selected |= c.name.find(s) != std::string::npos;
@@ -86,10 +87,10 @@ int run(const ValidateOptions& o) {
                          r.pass ? "pass" : "FAIL", 100 * r.relativeError);
         }
     }
-    const std::string md = io::validationMarkdown(rows);
+    const std::string md = study::validationMarkdown(rows);
     std::fputs(md.c_str(), stdout);
     if (!o.markdown.empty()) std::ofstream(o.markdown) << md;
-    if (!o.json.empty()) std::ofstream(o.json) << io::validationJson(rows);
+    if (!o.json.empty()) std::ofstream(o.json) << study::validationJson(rows);
     int failed = 0;
     for (const auto& r : rows) failed += !r.pass;
     std::printf("%zu passed, %d failed\n", rows.size() - failed, failed);

@@ -19,9 +19,9 @@
 #include "imphoton/core/rng.h"
 #include "imphoton/core/sampling.h"
 #include "imphoton/integrators/photon_common.h"
-#include "imphoton/io/scene_json.h"
 #include "imphoton/maps/imphoton_map.h"
 #include "imphoton/maps/photon_map.h"
+#include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;
 
@@ -38,8 +38,8 @@ struct Workload {
     std::vector<Vec3> photons, gathers, imphotons, hits;
     std::vector<float> gatherRadius, imphotonRadius;
     Workload() {
-        io::SceneFile sf =
-            io::loadSceneFile(std::string(IMPHOTON_DATA_DIR) + "/scenes/cornell.json", {});
+        scenefile::SceneFile sf =
+            scenefile::loadSceneFile(std::string(IMPHOTON_DATA_DIR) + "/scenes/cornell.json", {});
         sf.scene.camera.width = sf.scene.camera.height = 128;
         const auto scene = Scene::build(sf.scene);
         const Camera& cam = scene->camera();

@@ -13,7 +13,7 @@
 #include "imphoton/core/sampling.h"
 #include "imphoton/geometry/offset.h"
 #include "imphoton/integrators/path_tracer.h"
-#include "imphoton/io/scene_json.h"
+#include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;
 
@@ -23,8 +23,8 @@ struct Fixture {
     std::unique_ptr<Scene> scene;
     std::vector<Ray> rays;  // camera rays and one cosine-distributed bounce from each hit
     Fixture() {
-        io::SceneFile sf =
-            io::loadSceneFile(std::string(IMPHOTON_DATA_DIR) + "/scenes/cornell.json", {});
+        scenefile::SceneFile sf =
+            scenefile::loadSceneFile(std::string(IMPHOTON_DATA_DIR) + "/scenes/cornell.json", {});
         sf.scene.camera.width = sf.scene.camera.height = 256;
         scene = Scene::build(sf.scene);
         const Camera& cam = scene->camera();

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "imphoton/core/error.h"
-#include "imphoton/io/scene_json.h"
+#include "imphoton/scenefile/scene_file.h"
 #include "meshio/polydata_mesh.h"
 #include "meshio/vtk_mesh_reader.h"
 
@@ -30,7 +30,7 @@ TEST(MeshFile, ObjQuadsAreTriangulated) {
     std::ofstream(dir / "scene.json") << R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0]},
         "materials": {"w": {"type": "diffuse", "reflectance": 0.5}},
         "objects": [{"mesh": "quad.obj", "material": "w", "scale": 2, "translate": [0, 0, 1]}]})";
-    const auto sf = io::loadSceneFile((dir / "scene.json").string(), vtkio::readMesh);
+    const auto sf = scenefile::loadSceneFile((dir / "scene.json").string(), vtkio::readMesh);
     ASSERT_EQ(sf.scene.objects.size(), 1u);
     double maxX = 0, z = 0;
     for (const auto& p : sf.scene.objects[0].mesh.positions) maxX = std::max(maxX, p.x), z = p.z;

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "imphoton/core/error.h"
-#include "imphoton/io/scene_json.h"
+#include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;
 
@@ -15,9 +15,9 @@ namespace {
 
 const std::string kCamera = R"("camera": {"position": [0, -3, 1], "look_at": [0, 0, 0]})";
 
-std::string messageOf(const std::string& text, const io::MeshLoader& loader = {}) {
+std::string messageOf(const std::string& text, const scenefile::MeshLoader& loader = {}) {
     try {
-        io::parseScene(text, "scene.json", "/scenes", loader);
+        scenefile::parseScene(text, "scene.json", "/scenes", loader);
     } catch (const InputError& e) {
         return e.what();
     }
@@ -34,7 +34,7 @@ const std::string kLight =
 }  // namespace
 
 TEST(SceneFile, ParsesTheDesignExampleSubset) {
-    const auto sf = io::parseScene(withBody(R"(
+    const auto sf = scenefile::parseScene(withBody(R"(
         "materials": {"white": {"type": "diffuse", "reflectance": 0.8},
                       "glass": {"type": "dielectric", "ior": 1.52},
                       "combiner": {"type": "coated", "reflectance": 0.25, "transmittance": 0.70},
@@ -47,7 +47,7 @@ TEST(SceneFile, ParsesTheDesignExampleSubset) {
                    {"type": "sun", "direction": [0.3, 0.2, 0.9], "illuminance": 100000},
                    {"type": "sky", "model": "uniform", "luminance": 5000}],
         "render": {"method": "auto", "time": 60, "target_error": 0.02, "seed": 1})"),
-                                   "scene.json", ".", {});
+                                          "scene.json", ".", {});
     EXPECT_EQ(sf.scene.materials.size(), 4u);
     EXPECT_EQ(sf.scene.objects.size(), 4u);
     EXPECT_EQ(sf.scene.objects[2].mesh.triangles.size(), 12u);
@@ -138,7 +138,7 @@ TEST(SceneFile, EmptySceneAndMissingCamera) {
 }
 
 TEST(SceneFile, MissingFiles) {
-    const io::MeshLoader loader = [](const std::string&) -> MeshD {
+    const scenefile::MeshLoader loader = [](const std::string&) -> MeshD {
         throw InputError("unreachable");
     };
     EXPECT_EQ(
@@ -192,13 +192,13 @@ TEST(SceneFile, TheCommittedScenesParse) {
     for (const char* name : {"cornell.json", "analytic/point_plane.json", "analytic/sky_plane.json",
                              "analytic/furnace_099.json", "analytic/tiny_optic.json"}) {
         const std::string path = std::string(IMPHOTON_DATA_DIR) + "/scenes/" + name;
-        EXPECT_NO_THROW(io::loadSceneFile(path, {})) << path;
+        EXPECT_NO_THROW(scenefile::loadSceneFile(path, {})) << path;
     }
 }
 
 TEST(SceneFile, UnreadableFile) {
     try {
-        io::loadSceneFile("/nonexistent/scene.json", {});
+        scenefile::loadSceneFile("/nonexistent/scene.json", {});
         FAIL();
     } catch (const InputError& e) {
         EXPECT_STREQ(e.what(), "/nonexistent/scene.json: cannot open the scene file");

@@ -9,9 +9,9 @@
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_metrics.h"
 #include "imphoton/hud/hud_regions.h"
-#include "imphoton/io/scene_json.h"
 #include "imphoton/materials/fresnel.h"
 #include "imphoton/render/renderer.h"
+#include "imphoton/scenefile/scene_file.h"
 #include "support/stats.h"
 
 using namespace imphoton;
@@ -25,13 +25,13 @@ std::string hudScene(const std::string& pgu, const std::string& extraHud = "",
            R"(}, "render": {"method": "pt", "seed": 3}})";
 }
 
-io::SceneFile load(const std::string& text) {
-    return io::parseScene(text, "hud.json", ".", {});
+scenefile::SceneFile load(const std::string& text) {
+    return scenefile::parseScene(text, "hud.json", ".", {});
 }
 
 std::string errorOf(const std::string& text) {
     try {
-        io::SceneFile sf = load(text);
+        scenefile::SceneFile sf = load(text);
         auto scene = Scene::build(sf.scene);
         hud::verifyHud(*scene, *sf.hud, "hud.json");
     } catch (const InputError& e) {
@@ -40,7 +40,7 @@ std::string errorOf(const std::string& text) {
     return "no error";
 }
 
-Film renderHud(const io::SceneFile& sf, int phases) {
+Film renderHud(const scenefile::SceneFile& sf, int phases) {
     auto scene = Scene::build(sf.scene);
     RenderSettings s = sf.render;
     s.phases = phases;
@@ -132,7 +132,8 @@ TEST(HudParameters, ImpossibleOnesAreClearErrors) {
 // The symbol as rendered equals the LED luminance times the optics' factor, per pixel
 // (mirror reflectances x the windshield's inner-surface Fresnel reflection plus its ghost).
 TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
-    const io::SceneFile sf = load(hudScene(R"({"led_luminance": 5000, "symbols": "full-white"})"));
+    const scenefile::SceneFile sf =
+        load(hudScene(R"({"led_luminance": 5000, "symbols": "full-white"})"));
     auto scene = Scene::build(sf.scene);
     hud::verifyHud(*scene, *sf.hud, "hud.json");
     const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
@@ -156,7 +157,7 @@ TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
 
 // The coated combiner has no ghost: its factor is exactly R_concave R_fold R_coating.
 TEST(HudRender, CoatedCombinerFactor) {
-    const io::SceneFile sf = load(hudScene(
+    const scenefile::SceneFile sf = load(hudScene(
         R"({"led_luminance": 1000, "symbols": "full-white"})",
         R"(, "windshield": {"model": "coated", "reflectance": 0.25, "transmittance": 0.7})"));
     auto scene = Scene::build(sf.scene);
@@ -174,7 +175,7 @@ TEST(HudRender, CoatedCombinerFactor) {
 TEST(HudRender, SpotScalesWithLedAndBlackLevel) {
     auto spotAndSymbol = [](const std::string& pgu) {
         // 5 arcmin pixels: the symbols' strokes keep an interior.
-        const io::SceneFile sf =
+        const scenefile::SceneFile sf =
             load(hudScene(pgu, "", R"({"fov_deg": 8, "width": 200, "height": 96})"));
         auto scene = Scene::build(sf.scene);
         const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "imphoton/core/error.h"
-#include "imphoton/io/scene_json.h"
 #include "imphoton/render/renderer.h"
+#include "imphoton/scenefile/scene_file.h"
 #include "imphoton/sky/daylight.h"
 #include "imphoton/sky/solar_position.h"
 #include "support/stats.h"
@@ -30,7 +30,7 @@ const char* kSite = R"("site": {"latitude": 48.14, "longitude": 11.58, "elevatio
                                  "time": "2026-06-21T10:00:00+02:00"})";
 
 test::RegionEstimate renderPlane(const std::string& env, int phases = 8) {
-    io::SceneFile sf = io::parseScene(planeScene(env), "scene.json", ".", {});
+    scenefile::SceneFile sf = scenefile::parseScene(planeScene(env), "scene.json", ".", {});
     auto scene = Scene::build(sf.scene);
     RenderSettings s;
     s.method = "pt";
@@ -91,7 +91,7 @@ TEST(Environment, ClearSkyAndSunTogether) {
 TEST(Environment, BadInputNamesTheKey) {
     auto msg = [](const std::string& env) {
         try {
-            io::parseScene(planeScene(env), "scene.json", ".", {});
+            scenefile::parseScene(planeScene(env), "scene.json", ".", {});
         } catch (const InputError& e) {
             return std::string(e.what());
         }
@@ -141,7 +141,7 @@ TEST(Environment, SunInViewNextToADarkObjectConverges) {
         "environment": {)" +
         kSite +
         R"(, "sky": "cie-clear", "diffuse_horizontal_illuminance": 0, "night_sky_luminance": 0}})";
-    io::SceneFile sf = io::parseScene(text, "scene.json", ".", {});
+    scenefile::SceneFile sf = scenefile::parseScene(text, "scene.json", ".", {});
     auto scene = Scene::build(sf.scene);
     RenderSettings st;
     st.method = "pt";
@@ -200,7 +200,7 @@ TEST(Environment, ObjectsPlacedByLatitudeLongitudeAndHeight) {
                      "geo": {"latitude": 48.1445, "longitude": 11.58, "height": 550}}],
         "environment": {"site": {"latitude": 48.14, "longitude": 11.58, "elevation": 520,
                                  "time": "2026-06-21T12:00:00+02:00"}, "sky": "cie-overcast"}})";
-    const io::SceneFile sf = io::parseScene(text, "scene.json", ".", {});
+    const scenefile::SceneFile sf = scenefile::parseScene(text, "scene.json", ".", {});
     ASSERT_EQ(sf.scene.objects.size(), 1u);
     const Vec3d c = sf.scene.objects[0].center;
     EXPECT_NEAR(c.x, 0.0, 1e-6);
@@ -214,7 +214,7 @@ TEST(Environment, RouteHeadingTurnsTheSceneLikeAnExplicitHeading) {
             std::string(R"({"camera": {"position": [0, 0, 2], "look_at": [0, 1, 2]},
             "environment": {)") +
             kSite + R"(, "sky": "cie-clear", )" + extra + "}}";
-        const io::SceneFile sf = io::parseScene(text, "scene.json", ".", {});
+        const scenefile::SceneFile sf = scenefile::parseScene(text, "scene.json", ".", {});
         for (const LightDesc& l : sf.scene.lights)
             if (l.type == LightDesc::Type::Sun) return l.direction;
         return Vec3d{};

@@ -8,16 +8,16 @@
 #include <cmath>
 
 #include "imphoton/integrators/integrator.h"
-#include "imphoton/io/scene_json.h"
 #include "imphoton/render/light_path_balance.h"
+#include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;
 
 namespace {
 
 std::unique_ptr<Scene> glassSphere() {
-    io::SceneFile sf =
-        io::loadSceneFile(std::string(IMPHOTON_DATA_DIR) + "/scenes/glass_sphere.json", {});
+    scenefile::SceneFile sf =
+        scenefile::loadSceneFile(std::string(IMPHOTON_DATA_DIR) + "/scenes/glass_sphere.json", {});
     sf.scene.camera.width = 64;
     sf.scene.camera.height = 48;
     return Scene::build(sf.scene);

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "imphoton/io/exr.h"
-#include "imphoton/io/scene_json.h"
 #include "imphoton/render/renderer.h"
+#include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;
 
@@ -54,7 +54,7 @@ class MethodAgreement : public ::testing::TestWithParam<std::tuple<Case, const c
 // the reference, within 4 combined standard errors.
 void expectBlocksMatch(const std::string& scenePath, const std::string& refPath, int width,
                        int height, int phases, const char* method) {
-    io::SceneFile sf = io::loadSceneFile(scenePath, {});
+    scenefile::SceneFile sf = scenefile::loadSceneFile(scenePath, {});
     sf.scene.camera.width = width;
     sf.scene.camera.height = height;
     auto scene = Scene::build(sf.scene);

@@ -10,5 +10,5 @@ vtk_module_add_module(Imphoton::ImphotonFilters
   SOURCES scene_assembly.cxx image_input.cxx
   PRIVATE_HEADERS scene_assembly.h image_input.h table_output.h)
 vtk_module_link(Imphoton::ImphotonFilters
-  PRIVATE imphoton_io imphoton_hud imphoton_sky imphoton_analysis imphoton_core
+  PRIVATE imphoton_study imphoton_scenefile imphoton_io imphoton_hud imphoton_sky imphoton_analysis imphoton_core
           imphoton_vtk_meshio nlohmann_json::nlohmann_json)

@@ -288,7 +288,7 @@ AssembledScene assembleScene(const RendererProperties& p, vtkDataObject* input, 
         doc["camera"] = cameraJson(p.camera);
     }
 
-    io::MeshLoader loader;
+    scenefile::MeshLoader loader;
     if (loadGeometry) {
         loader = [](const std::string& path) { return vtkio::readMesh(path); };
     } else {
@@ -299,8 +299,8 @@ AssembledScene assembleScene(const RendererProperties& p, vtkDataObject* input, 
             if (doc.contains(key)) sizeOnly[key] = doc[key];
         doc = std::move(sizeOnly);
     }
-    out.file = io::parseScene(doc.dump(), out.label, baseDir, loader, false);
-    io::SceneFile& sf = out.file;
+    out.file = scenefile::parseScene(doc.dump(), out.label, baseDir, loader, false);
+    scenefile::SceneFile& sf = out.file;
     if (p.width > 0) sf.scene.camera.width = p.width;
     if (p.height > 0) sf.scene.camera.height = p.height;
     RenderSettings& s = sf.render;

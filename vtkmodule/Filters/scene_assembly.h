@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "imphoton/io/scene_json.h"
+#include "imphoton/scenefile/scene_file.h"
 
 class vtkDataObject;
 
@@ -34,7 +34,7 @@ struct RendererProperties {
 };
 
 struct AssembledScene {
-    io::SceneFile file;
+    scenefile::SceneFile file;
     std::string label;  ///< how messages name the source
     size_t inputTriangles = 0;
 };

@@ -19,13 +19,4 @@ double centralPixelAngle(const ExrLuminance& e, const std::string& image, std::s
 analysis::ContrastInput contrastInput(const ExrLuminance& e, const Mask& target,
                                       const Mask& background, double pixelAngle);
 
-/// A number for a report's text with `digits` significant digits; "–" when not finite.
-std::string formatNumber(double v, int digits);
-
-/// Base64 of bytes (for images inlined in HTML reports).
-std::string base64(const std::vector<unsigned char>& in);
-
-/// Escapes &, <, > and " for HTML and SVG text.
-std::string escapeMarkup(const std::string& s);
-
 }  // namespace imphoton::io

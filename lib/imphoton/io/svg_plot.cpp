@@ -1,6 +1,6 @@
 #include "imphoton/io/svg_plot.h"
 
-#include "imphoton/io/analysis_input.h"
+#include "imphoton/io/markup.h"
 
 #include <algorithm>
 #include <cmath>

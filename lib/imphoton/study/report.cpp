@@ -1,4 +1,4 @@
-#include "imphoton/io/report.h"
+#include "imphoton/study/report.h"
 
 #include <cmath>
 #include <filesystem>
@@ -12,19 +12,25 @@
 #include "imphoton/io/analysis_input.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
+#include "imphoton/io/markup.h"
 #include "imphoton/io/png.h"
 #include "imphoton/io/svg_plot.h"
 
-namespace imphoton::io {
+namespace imphoton::study {
+
+using io::ExrLuminance;
+using io::LogSeries;
+using io::Mask;
+using io::PlotSeries;
 
 namespace {
 
 std::string esc(const std::string& s) {
-    return escapeMarkup(s);
+    return io::escapeMarkup(s);
 }
 
 std::string num(double v, int p = 4) {
-    return formatNumber(v, p);
+    return io::formatNumber(v, p);
 }
 
 }  // namespace
@@ -44,7 +50,7 @@ std::string makeReport(const ReportOptions& opt) {
       << esc(opt.title) << "</h1>\n";
     std::vector<PlotSeries> series;
     for (const std::string& logPath : opt.logs) {
-        const LogSeries log = readConvergenceLog(logPath);
+        const LogSeries log = io::readConvergenceLog(logPath);
         PlotSeries p;
         p.label = log.method + " (" + std::filesystem::path(log.scene).stem().string() + ")";
         p.x = log.timeS;
@@ -63,7 +69,7 @@ std::string makeReport(const ReportOptions& opt) {
               << "</p></div>\n";
             continue;
         }
-        const ExrLuminance e = readExrLuminance(log.output);
+        const ExrLuminance e = io::readExrLuminance(log.output);
         analysis::LuminanceImage img{e.width, e.height, e.Y};
         const auto proj = e.attrs.strings.find("imphoton:projection");
         const bool fisheye = proj != e.attrs.strings.end() && proj->second != "perspective";
@@ -81,7 +87,7 @@ std::string makeReport(const ReportOptions& opt) {
         analysis::FalseColorOptions fc;
         fc.glare = glare ? &*glare : nullptr;
         h << "<img alt=\"false-colour luminance\" src=\"data:image/png;base64,"
-          << base64(analysis::falseColorPng(img, fc)) << "\">\n";
+          << io::base64(analysis::falseColorPng(img, fc)) << "\">\n";
         if (glare) {
             h << "<h3>Glare</h3><table><tr><th>Ev "
                  "(lx)</th><th>DGP</th><th>UGR</th><th>DGI</th><th>veiling luminance "
@@ -105,11 +111,11 @@ std::string makeReport(const ReportOptions& opt) {
             }
         }
         if (!opt.targetMask.empty() && !opt.backgroundMask.empty()) {
-            const Mask t = readMask(opt.targetMask), b = readMask(opt.backgroundMask);
+            const Mask t = io::readMask(opt.targetMask), b = io::readMask(opt.backgroundMask);
             if (t.width == e.width && t.height == e.height && b.width == e.width &&
                 b.height == e.height) {
                 analysis::ContrastInput in =
-                    contrastInput(e, t, b, centralPixelAngle(e, log.output, "", 0));
+                    io::contrastInput(e, t, b, io::centralPixelAngle(e, log.output, "", 0));
                 in.veilingCdM2 = glare ? glare->veilingLuminanceCdM2 : 0;
                 in.ageYears = opt.ageYears;
                 const analysis::ContrastResult c = analysis::analyseContrast(in);
@@ -130,9 +136,9 @@ std::string makeReport(const ReportOptions& opt) {
         h << "</div>\n";
     }
     h << "<h2>Error against run time</h2>\n"
-      << logLogPlotSvg(series, "Error against run time", "wall time (s)", "relative error")
+      << io::logLogPlotSvg(series, "Error against run time", "wall time (s)", "relative error")
       << "</body></html>\n";
     return h.str();
 }
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 struct ValidationCase {
     std::string name, scene, formula;  ///< scene resolved against the list's folder
@@ -26,4 +26,4 @@ std::string validationJson(const std::vector<ValidationRow>& rows);
 /// A Markdown table of the rows.
 std::string validationMarkdown(const std::vector<ValidationRow>& rows);
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

@@ -1,13 +1,13 @@
-#include "imphoton/io/study_report.h"
+#include "imphoton/study/study_report.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "imphoton/analysis/false_color.h"
-#include "imphoton/io/analysis_input.h"
+#include "imphoton/io/markup.h"
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 namespace {
 
@@ -18,7 +18,7 @@ json opt(const std::optional<double>& v) {
 }
 
 std::string num(double v, int p = 3) {
-    return formatNumber(v, p);
+    return io::formatNumber(v, p);
 }
 std::string num(const std::optional<double>& v, int p = 3) {
     return v ? num(*v, p) : "–";
@@ -111,15 +111,15 @@ std::vector<std::string> studyFindings(const Study& study,
 std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& results) {
     std::ostringstream h;
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>HUD study: "
-      << escapeMarkup(study.path)
+      << io::escapeMarkup(study.path)
       << "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1300px}"
          "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px "
          "6px;text-align:right}th{background:#eee}td:first-child{text-align:left}"
          ".grid{display:flex;flex-wrap:wrap;gap:12px}.cond{width:400px}"
          ".cond img{width:100%;image-rendering:pixelated}.bad{color:#b00}.good{color:#060}"
          "</style></head><body>\n";
-    h << "<h1>HUD study</h1>\n<p>Study <code>" << escapeMarkup(study.path)
-      << "</code> on the base scene <code>" << escapeMarkup(study.basePath)
+    h << "<h1>HUD study</h1>\n<p>Study <code>" << io::escapeMarkup(study.path)
+      << "</code> on the base scene <code>" << io::escapeMarkup(study.basePath)
       << "</code>. The driver's view through the windshield, false colour in cd/m² (log "
          "scale). Symbol = the LCD's lit pixels seen through the optics; spot = its black "
          "pixels, lit by the backlight through the panel's finite contrast; background = the "
@@ -132,10 +132,10 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
       << num(study.criteria.spotMaxVl) << ".</p>\n<div class=\"grid\">\n";
     for (const StudyResult& r : results) {
         analysis::FalseColorOptions fc;
-        h << "<div class=\"cond\"><h3>" << escapeMarkup(r.name) << "</h3>";
+        h << "<div class=\"cond\"><h3>" << io::escapeMarkup(r.name) << "</h3>";
         if (!r.view.Y.empty())
-            h << "<img alt=\"" << escapeMarkup(r.name) << "\" src=\"data:image/png;base64,"
-              << base64(analysis::falseColorPng(r.view, fc)) << "\">";
+            h << "<img alt=\"" << io::escapeMarkup(r.name) << "\" src=\"data:image/png;base64,"
+              << io::base64(analysis::falseColorPng(r.view, fc)) << "\">";
         h << "<p>LED " << num(r.ledLuminance) << " cd/m² · symbol " << num(r.metrics.symbol.mean)
           << " · spot " << num(r.metrics.spot.mean) << " · background "
           << num(r.metrics.background.mean) << " cd/m²</p></div>\n";
@@ -149,18 +149,18 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
         auto withSe = [](const hud::RegionLuminance& x) {
             return num(x.mean) + " ± " + num(x.standardError, 2);
         };
-        h << "<tr><td>" << escapeMarkup(r.name) << "</td><td>" << num(r.ledLuminance) << "</td><td>"
-          << withSe(m.background) << "</td><td>" << withSe(m.symbol) << "</td><td>"
+        h << "<tr><td>" << io::escapeMarkup(r.name) << "</td><td>" << num(r.ledLuminance)
+          << "</td><td>" << withSe(m.background) << "</td><td>" << withSe(m.symbol) << "</td><td>"
           << withSe(m.spot) << "</td><td>" << num(m.symbolContrastRatio) << "</td><td class=\""
           << (m.symbolPasses ? "good" : "bad") << "\">" << num(m.symbolVl) << "</td><td>"
           << num(m.spotContrastRatio) << "</td><td class=\"" << (m.spotNoticed ? "bad" : "good")
           << "\">" << num(m.spotVl) << "</td><td>" << num(r.dgp) << "</td><td>"
-          << escapeMarkup(ledRange(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
+          << io::escapeMarkup(ledRange(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
           << num(100 * r.estimatedError, 2) << " %</td></tr>\n";
     }
     h << "</table>\n<h2>What the study shows</h2>\n<ul>\n";
     for (const std::string& f : studyFindings(study, results))
-        h << "<li>" << escapeMarkup(f) << "</li>\n";
+        h << "<li>" << io::escapeMarkup(f) << "</li>\n";
     h << "</ul>\n<p>The LED range follows from linearity: each region's luminance is "
          "a·L<sub>LED</sub> + b, a from the optics (mirror reflectances × windshield "
          "reflection, per pixel), b what the render shows beyond it (the world, the veiling "
@@ -168,4 +168,4 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
     return h.str();
 }
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

@@ -1,4 +1,4 @@
-#include "imphoton/io/validation.h"
+#include "imphoton/study/validation.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 
 #include "imphoton/core/error.h"
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 std::vector<ValidationCase> readValidationCases(const std::string& path) {
     std::ifstream f(path);
@@ -78,4 +78,4 @@ std::string validationMarkdown(const std::vector<ValidationRow>& rows) {
     return o.str();
 }
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

@@ -1,4 +1,4 @@
-#include "imphoton/io/scene_json.h"
+#include "imphoton/scenefile/scene_file.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -10,16 +10,16 @@
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_build.h"
 #include "imphoton/io/exr.h"
-#include "imphoton/io/hud_json.h"
-#include "imphoton/io/json_node.h"
 #include "imphoton/io/png.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/scenefile/hud_block.h"
+#include "imphoton/scenefile/json_node.h"
 #include "imphoton/sky/cie_sky.h"
 #include "imphoton/sky/daylight.h"
 #include "imphoton/sky/site_frame.h"
 #include "imphoton/sky/solar_position.h"
 
-namespace imphoton::io {
+namespace imphoton::scenefile {
 
 namespace {
 
@@ -130,7 +130,7 @@ Material parseMaterial(Node n, const std::string& name, const Ctx& ctx) {
         if (n.has("texture")) {
             const std::string file = ctx.resolve(n.string("texture"));
             try {
-                m.texture = std::make_shared<ImageRgb>(readImage(file));
+                m.texture = std::make_shared<ImageRgb>(io::readImage(file));
             } catch (const InputError& e) {
                 n.failAt(n.keyPath("texture"), e.what());
             }
@@ -266,7 +266,7 @@ LightDesc parseLight(Node n, const Ctx& ctx) {
         l.type = LightDesc::Type::EnvMap;
         const std::string file = ctx.resolve(n.string("file"));
         try {
-            l.envmap = std::make_shared<ImageRgb>(readExrRgb(file));
+            l.envmap = std::make_shared<ImageRgb>(io::readExrRgb(file));
         } catch (const InputError& e) {
             n.failAt(n.keyPath("file"), e.what());
         }
@@ -514,7 +514,7 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
         std::shared_ptr<const ImageRgb> picture;
         if (!hp.imagePath.empty()) {
             try {
-                picture = std::make_shared<ImageRgb>(readImage(hp.imagePath));
+                picture = std::make_shared<ImageRgb>(io::readImage(hp.imagePath));
             } catch (const InputError& e) {
                 throw InputError(label + ": hud.pgu.image: " + e.what());
             }
@@ -540,9 +540,9 @@ SceneFile parseScene(const std::string& text, const std::string& label, const st
 }
 
 SceneFile loadSceneFile(const std::string& path, const MeshLoader& meshLoader) {
-    const std::string text = readTextFile(path, "scene file");
+    const std::string text = io::readTextFile(path, "scene file");
     const fs::path base = fs::path(path).parent_path();
     return parseScene(text, path, base.empty() ? "." : base.string(), meshLoader);
 }
 
-}  // namespace imphoton::io
+}  // namespace imphoton::scenefile

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 struct ReportOptions {
     std::vector<std::string> logs;  ///< convergence logs of 'imphoton render' (they name their EXR)
@@ -18,4 +18,4 @@ struct ReportOptions {
 /// The page's HTML. Throws InputError naming the file at fault.
 std::string makeReport(const ReportOptions& opt);
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

@@ -14,7 +14,7 @@
 
 #include "imphoton/hud/hud_metrics.h"
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 struct StudyCondition {
     std::string name;
@@ -40,4 +40,4 @@ Study loadStudy(const std::string& path);
 std::string applyOverride(const std::string& jsonText, const std::string& path,
                           const std::string& valueJson);
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

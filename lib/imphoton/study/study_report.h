@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "imphoton/analysis/glare.h"
-#include "imphoton/io/study.h"
+#include "imphoton/study/study.h"
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 struct StudyResult {
     std::string name;
@@ -26,4 +26,4 @@ std::string studySummaryJson(const Study& study, const std::vector<StudyResult>&
 std::vector<std::string> studyFindings(const Study& study, const std::vector<StudyResult>& results);
 std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& results);
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

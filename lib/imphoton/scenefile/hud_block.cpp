@@ -1,6 +1,6 @@
-#include "imphoton/io/hud_json.h"
+#include "imphoton/scenefile/hud_block.h"
 
-namespace imphoton::io::detail {
+namespace imphoton::scenefile::detail {
 
 namespace {
 
@@ -93,4 +93,4 @@ hud::HudParams parseHudBlock(Node n,
     return p;
 }
 
-}  // namespace imphoton::io::detail
+}  // namespace imphoton::scenefile::detail

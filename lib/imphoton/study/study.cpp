@@ -1,17 +1,17 @@
-#include "imphoton/io/study.h"
+#include "imphoton/study/study.h"
 
 #include <filesystem>
 
-#include "imphoton/io/json_node.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/scenefile/json_node.h"
 
-namespace imphoton::io {
+namespace imphoton::study {
 
 namespace {
 
-using detail::json;
-using detail::Node;
-using detail::parseJsonText;
+using scenefile::detail::json;
+using scenefile::detail::Node;
+using scenefile::detail::parseJsonText;
 namespace fs = std::filesystem;
 
 // Splits "a.b[2].c" into keys and indices; throws std::invalid_argument on bad syntax.
@@ -100,7 +100,7 @@ std::string applyOverride(const std::string& jsonText, const std::string& path,
 Study loadStudy(const std::string& path) {
     Study st;
     st.path = path;
-    const json j = parseJsonText(readTextFile(path, "study file"), path);
+    const json j = parseJsonText(io::readTextFile(path, "study file"), path);
     Node root(j, "", &st.path);
     const fs::path dir = fs::path(path).parent_path();
     const fs::path base(root.string("base"));
@@ -140,7 +140,7 @@ Study loadStudy(const std::string& path) {
     const json& conds = root.get("conditions");
     if (!conds.is_array() || conds.empty())
         root.failAt("conditions", "must be a non-empty array of {\"name\", \"set\"}");
-    const json baseJson = parseJsonText(readTextFile(st.basePath, "base scene"), st.basePath);
+    const json baseJson = parseJsonText(io::readTextFile(st.basePath, "base scene"), st.basePath);
     for (size_t i = 0; i < conds.size(); ++i) {
         const std::string where = "conditions[" + std::to_string(i) + "]";
         Node c(conds[i], where, &st.path);
@@ -170,4 +170,4 @@ Study loadStudy(const std::string& path) {
     return st;
 }
 
-}  // namespace imphoton::io
+}  // namespace imphoton::study

@@ -10,7 +10,7 @@
 #include "imphoton/render/renderer.h"
 #include "imphoton/scene/description.h"
 
-namespace imphoton::io {
+namespace imphoton::scenefile {
 
 /// Reads a mesh file into arrays; throws InputError (message without the file prefix is
 /// fine: the caller adds the key path). Supplied by the VTK layer; may be empty.
@@ -35,4 +35,4 @@ SceneFile loadSceneFile(const std::string& path, const MeshLoader& meshLoader);
 SceneFile parseScene(const std::string& text, const std::string& label, const std::string& baseDir,
                      const MeshLoader& meshLoader, bool requireContent = true);
 
-}  // namespace imphoton::io
+}  // namespace imphoton::scenefile

@@ -1,8 +1,8 @@
 #pragma once
-// Reading one JSON object of the scene file strictly: every key asked for is remembered so
+// Reading one JSON object of a scene or study file strictly: every key asked for is remembered so
 // that finish() can reject the rest (Mitsuba's unqueried-key rule), and every message is
 // prefixed with the file and the key path ("scene.json: materials.glass.ior: must be > 1").
-// Internal to imphoton_io.
+// Used by the scene-file and study-file readers.
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -14,7 +14,7 @@
 #include "imphoton/core/rgb.h"
 #include "imphoton/core/vec.h"
 
-namespace imphoton::io::detail {
+namespace imphoton::scenefile::detail {
 
 using json = nlohmann::json;
 
@@ -145,4 +145,4 @@ class Node {
     std::set<std::string> m_used;
 };
 
-}  // namespace imphoton::io::detail
+}  // namespace imphoton::scenefile::detail

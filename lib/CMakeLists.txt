@@ -9,6 +9,7 @@ add_library(imphoton_core STATIC
   imphoton/lights/emission.cpp
   imphoton/lights/light_selector.cpp
   imphoton/scene/camera.cpp
+  imphoton/scene/description.cpp
   imphoton/scene/scene.cpp
   imphoton/integrators/direct_lighting.cpp
   imphoton/integrators/integrator.cpp
@@ -36,7 +37,8 @@ add_library(imphoton_sky STATIC
   imphoton/sky/solar_position.cpp
   imphoton/sky/daylight.cpp
   imphoton/sky/cie_sky.cpp
-  imphoton/sky/site_frame.cpp)
+  imphoton/sky/site_frame.cpp
+  imphoton/sky/environment.cpp)
 add_library(imphoton::sky ALIAS imphoton_sky)
 target_include_directories(imphoton_sky PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_sky PRIVATE GeographicLib::GeographicLib imphoton_warnings)
@@ -87,8 +89,15 @@ set_target_properties(imphoton_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The scene file: strict JSON, one file per block, into scene descriptions (nlohmann-json here).
 add_library(imphoton_scenefile STATIC
+  imphoton/scenefile/scene_builder.cpp
   imphoton/scenefile/scene_file.cpp
-  imphoton/scenefile/hud_block.cpp)
+  imphoton/scenefile/camera_block.cpp
+  imphoton/scenefile/material_block.cpp
+  imphoton/scenefile/object_block.cpp
+  imphoton/scenefile/light_block.cpp
+  imphoton/scenefile/environment_block.cpp
+  imphoton/scenefile/hud_block.cpp
+  imphoton/scenefile/render_block.cpp)
 add_library(imphoton::scenefile ALIAS imphoton_scenefile)
 target_include_directories(imphoton_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_scenefile PUBLIC imphoton_io imphoton_core imphoton_sky imphoton_hud

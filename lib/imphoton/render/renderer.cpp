@@ -16,31 +16,6 @@ namespace imphoton {
 
 namespace {
 
-void validate(const RenderSettings& s) {
-    if (s.timeS < 0 || !std::isfinite(s.timeS))
-        throw InputError("render.time: must be >= 0 seconds");
-    if (s.targetError < 0 || !std::isfinite(s.targetError))
-        throw InputError("render.target_error: must be >= 0");
-    if (s.spp < 0) throw InputError("render.spp: must be >= 0");
-    if (s.phases < 0) throw InputError("render.phases: must be >= 0");
-    if (s.samplesPerPhase < 1) throw InputError("render.samples_per_phase: must be >= 1");
-    if (s.phaseStride < 1 || s.phaseOffset >= s.phaseStride)
-        throw InputError("render: phase offset " + std::to_string(s.phaseOffset) +
-                         " must be below the phase stride " + std::to_string(s.phaseStride));
-    if (s.threads < 0) throw InputError("render.threads: must be >= 0");
-    if (s.maxDepth < 1) throw InputError("render.max_depth: must be >= 1");
-    if (!(s.photon.radiusFactor > 0)) throw InputError("render.radius_factor: must be > 0");
-    if (!(s.photon.imphotonRadiusFactor > 0))
-        throw InputError("render.imphoton_radius_factor: must be > 0");
-    if (!(s.photon.causticRadiusFactor > 0))
-        throw InputError("render.caustic_radius_factor: must be > 0");
-    if (!(s.photon.filterRadiusFactor >= 0))
-        throw InputError("render.filter_radius_factor: must be >= 0 (0: no filtering)");
-    if (!(s.photon.alpha > 0 && s.photon.alpha <= 1))
-        throw InputError("render.alpha: must be in (0, 1]");
-    if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
-}
-
 std::vector<PassInfo> describePasses(const std::string& method, const TransportAnalysis& t) {
     const bool any = t.caustics || t.indirect;
     if (method == "pt")
@@ -100,6 +75,31 @@ void compareWithReference(const Film& film, const std::vector<float>& ref,
 
 }  // namespace
 
+void checkRenderSettings(const RenderSettings& s) {
+    if (s.timeS < 0 || !std::isfinite(s.timeS))
+        throw InputError("render.time: must be >= 0 seconds");
+    if (s.targetError < 0 || !std::isfinite(s.targetError))
+        throw InputError("render.target_error: must be >= 0");
+    if (s.spp < 0) throw InputError("render.spp: must be >= 0");
+    if (s.phases < 0) throw InputError("render.phases: must be >= 0");
+    if (s.samplesPerPhase < 1) throw InputError("render.samples_per_phase: must be >= 1");
+    if (s.phaseStride < 1 || s.phaseOffset >= s.phaseStride)
+        throw InputError("render: phase offset " + std::to_string(s.phaseOffset) +
+                         " must be below the phase stride " + std::to_string(s.phaseStride));
+    if (s.threads < 0) throw InputError("render.threads: must be >= 0");
+    if (s.maxDepth < 1) throw InputError("render.max_depth: must be >= 1");
+    if (!(s.photon.radiusFactor > 0)) throw InputError("render.radius_factor: must be > 0");
+    if (!(s.photon.imphotonRadiusFactor > 0))
+        throw InputError("render.imphoton_radius_factor: must be > 0");
+    if (!(s.photon.causticRadiusFactor > 0))
+        throw InputError("render.caustic_radius_factor: must be > 0");
+    if (!(s.photon.filterRadiusFactor >= 0))
+        throw InputError("render.filter_radius_factor: must be >= 0 (0: no filtering)");
+    if (!(s.photon.alpha > 0 && s.photon.alpha <= 1))
+        throw InputError("render.alpha: must be in (0, 1]");
+    if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
+}
+
 double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
     if (r.phases.empty()) return -1;
     const PhaseRecord& last = r.phases.back();
@@ -122,7 +122,7 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
 
 RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
                     const PhaseCallback& onPhase) {
-    validate(settings);
+    checkRenderSettings(settings);
     if (settings.referenceY &&
         settings.referenceY->size() !=
             static_cast<size_t>(scene.camera().width()) * scene.camera().height())

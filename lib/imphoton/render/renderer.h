@@ -44,6 +44,10 @@ struct RenderSettings {
     double referenceTarget = 0;
 };
 
+/// The checks of render settings, with the scene file's key paths in the message:
+/// "render.time: must be >= 0 seconds". Throws InputError. render() makes them too.
+void checkRenderSettings(const RenderSettings& s);
+
 struct PhaseRecord {
     int phase = 0;     ///< 1-based
     double timeS = 0;  ///< wall time since the render started

@@ -1,6 +1,6 @@
 #pragma once
-// The plain-data scene description: what io/scene_json.cpp produces from a scene file and
-// what tests and the VTK layer build directly in C++. World coordinates in metres (double),
+// The plain-data scene description: what the scene-file builder (scenefile/) produces and
+// what tests build directly in C++. World coordinates in metres (double),
 // Z up; angles in degrees, as in the file. Scene::build turns it into render objects.
 #include <cstdint>
 #include <memory>
@@ -49,6 +49,12 @@ struct LightDesc {
     std::shared_ptr<const ImageRgb> envmap;
     double scale = 1;
 };
+
+/// The checks of a camera, with the scene file's key paths in the message: "camera.fov_deg:
+/// must be in (0, 179]". Throws InputError.
+void checkCameraDesc(const CameraDesc& c);
+/// The checks of a light; `where` is its key path ("lights[2]"). Throws InputError.
+void checkLightDesc(const LightDesc& l, const std::string& where);
 
 struct SceneDescription {
     CameraDesc camera;

@@ -14,20 +14,7 @@ bool finite(Vec3d v) {
 }
 
 Camera buildCamera(const CameraDesc& c, Vec3d origin) {
-    if (c.width <= 0 || c.height <= 0)
-        throw InputError("camera: image size must be positive, got " + std::to_string(c.width) +
-                         " x " + std::to_string(c.height));
-    if (!finite(c.position) || !finite(c.lookAt) || !finite(c.up))
-        throw InputError("camera: position, look_at and up must be finite");
-    const Vec3d fwd = c.lookAt - c.position;
-    if (length(fwd) == 0) throw InputError("camera: look_at equals position");
-    if (length(cross(normalize(fwd), normalize(c.up))) < 1e-6)
-        throw InputError("camera: up is parallel to the view direction");
-    const double maxFov = c.type == CameraType::Perspective ? 179.0 : 360.0;
-    if (!(c.fovDeg > 0 && c.fovDeg <= maxFov))
-        throw InputError("camera.fov_deg: must be in (0, " +
-                         std::to_string(static_cast<int>(maxFov)) + "], got " +
-                         std::to_string(c.fovDeg));
+    checkCameraDesc(c);
     return Camera(c.type, toFloat(c.position - origin), toFloat(c.lookAt - origin), toFloat(c.up),
                   static_cast<float>(c.fovDeg), c.width, c.height, c.projection);
 }
@@ -208,17 +195,13 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
 
     for (size_t i = 0; i < desc.lights.size(); ++i) {
         const LightDesc& l = desc.lights[i];
-        const std::string where = "lights[" + std::to_string(i) + "]";
+        checkLightDesc(l, "lights[" + std::to_string(i) + "]");
         switch (l.type) {
             case LightDesc::Type::Point:
                 s->m_lights.emplace_back(
                     PointLight{toFloat(l.position - s->m_origin), l.intensity});
                 break;
             case LightDesc::Type::Spot: {
-                if (length(l.direction) == 0)
-                    throw InputError(where + ".direction: must not be zero");
-                if (!(l.innerDeg >= 0 && l.innerDeg <= l.outerDeg && l.outerDeg <= 180))
-                    throw InputError(where + ": need 0 <= inner_deg <= outer_deg <= 180");
                 SpotLight sp{toFloat(l.position - s->m_origin), toFloat(normalize(l.direction)),
                              l.intensity, static_cast<float>(std::cos(degToRad(l.innerDeg))),
                              static_cast<float>(std::cos(degToRad(l.outerDeg)))};
@@ -226,8 +209,6 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
                 break;
             }
             case LightDesc::Type::Sun:
-                if (length(l.direction) == 0)
-                    throw InputError(where + ".direction: must not be zero");
                 s->m_lights.emplace_back(SunLight::make(toFloat(normalize(l.direction)),
                                                         l.illuminance, l.angularDiameterDeg));
                 break;

@@ -1,0 +1,54 @@
+// "materials": named materials (diffuse, mirror, dielectric, coated, glossy, emitter, absorber).
+#include "imphoton/core/error.h"
+#include "imphoton/io/png.h"
+#include "imphoton/scenefile/blocks.h"
+
+namespace imphoton::scenefile::detail {
+
+Material parseMaterial(Node n, const std::string& name, const ParseContext& ctx) {
+    const std::string type = n.string("type");
+    Material m;
+    if (type == "diffuse") {
+        m = Material::diffuse(n.rgb("reflectance", 0, 1));
+    } else if (type == "mirror") {
+        m = Material::mirror(n.rgb("reflectance", 0, 1, Rgb(1.f)));
+    } else if (type == "dielectric") {
+        const double ior = n.number("ior", 1.5);
+        if (!(ior > 1)) n.failAt(n.keyPath("ior"), "must be > 1");
+        m = Material::dielectric(static_cast<float>(ior));
+    } else if (type == "coated") {
+        const Rgb r = n.rgb("reflectance", 0, 1), t = n.rgb("transmittance", 0, 1);
+        for (int i = 0; i < 3; ++i)
+            if (r[i] + t[i] > 1.f + 1e-6f) n.fail("reflectance + transmittance must not exceed 1");
+        m = Material::coated(r, t);
+    } else if (type == "glossy") {
+        const double rough = n.number("roughness", 0.2);
+        if (!(rough > 0 && rough <= 1)) n.failAt(n.keyPath("roughness"), "must be in (0, 1]");
+        m = Material::glossy(n.rgb("reflectance", 0, 1, Rgb(0.9f)), static_cast<float>(rough));
+    } else if (type == "emitter") {
+        m = Material::emitter(n.rgb("luminance", 0, kInf), n.rgb("reflectance", 0, 1, Rgb(0.f)));
+        m.twoSided = n.boolean("two_sided", false);
+        m.blackLevel = static_cast<float>(n.number("black_level", 0.0));
+        if (m.blackLevel < 0 || m.blackLevel > 1)
+            n.failAt(n.keyPath("black_level"), "must be in [0, 1]");
+        if (n.has("texture")) {
+            const std::string file = ctx.resolve(n.string("texture"));
+            try {
+                m.texture = std::make_shared<ImageRgb>(io::readImage(file));
+            } catch (const InputError& e) {
+                n.failAt(n.keyPath("texture"), e.what());
+            }
+        }
+    } else if (type == "absorber") {
+    } else {
+        n.failAt(
+            n.keyPath("type"),
+            "unknown material type '" + type +
+                "' (expected diffuse, mirror, dielectric, coated, glossy, emitter or absorber)");
+    }
+    m.name = name;
+    n.finish();
+    return m;
+}
+
+}  // namespace imphoton::scenefile::detail

@@ -109,6 +109,7 @@ set_target_properties(imphoton_scenefile PROPERTIES POSITION_INDEPENDENT_CODE ON
 add_library(imphoton_study STATIC
   imphoton/study/study.cpp
   imphoton/study/study_report.cpp
+  imphoton/study/run_study.cpp
   imphoton/study/report.cpp
   imphoton/study/validation.cpp)
 add_library(imphoton::study ALIAS imphoton_study)

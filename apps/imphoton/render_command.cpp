@@ -10,6 +10,7 @@
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
+#include "imphoton/render/render_overrides.h"
 #include "interrupt.h"
 #include "progress.h"
 
@@ -21,11 +22,8 @@ struct RenderOptions {
     std::string scene;
     std::string output;
     std::string log;
-    std::string method;
-    double timeS = -1, targetError = -1;
-    int spp = -1, phases = -1, samplesPerPhase = -1, threads = 0, width = 0, height = 0;
-    int64_t seed = -1;
-    int64_t lightPaths = -1;
+    RenderOverrides render;
+    int width = 0, height = 0;
     std::string reference;
     double referenceTarget = 0;
     bool quiet = false;
@@ -43,15 +41,7 @@ int run(const RenderOptions& o) {
     if (o.width > 0) sf.scene.camera.width = o.width;
     if (o.height > 0) sf.scene.camera.height = o.height;
     RenderSettings s = sf.render;
-    if (!o.method.empty()) s.method = o.method;
-    if (o.timeS >= 0) s.timeS = o.timeS;
-    if (o.targetError >= 0) s.targetError = o.targetError;
-    if (o.spp >= 0) s.spp = o.spp;
-    if (o.phases >= 0) s.phases = o.phases;
-    if (o.samplesPerPhase > 0) s.samplesPerPhase = o.samplesPerPhase;
-    if (o.seed >= 0) s.seed = static_cast<uint64_t>(o.seed);
-    if (o.threads > 0) s.threads = o.threads;
-    if (o.lightPaths >= 0) s.photon.lightPathsPerPhase = static_cast<uint64_t>(o.lightPaths);
+    applyOverrides(o.render, &s);
     if (!o.reference.empty()) {
         const io::ExrLuminance ref = io::readExrLuminance(o.reference);
         if (ref.width != sf.scene.camera.width || ref.height != sf.scene.camera.height)
@@ -149,34 +139,35 @@ Runner addRenderCommand(CLI::App& app) {
                   "Output EXR (default: SCENE-STEM.exr in the current folder)");
     c->add_option("--log", o->log, "Convergence log JSON (default: OUT.log.json)");
     c->add_option(
-         "--method", o->method,
+         "--method", o->render.method,
          "Integrator: auto (default), pt (path tracer), pm (single photon map, the baseline) or "
          "cpim (caustic photon map + imphoton map, the paper's method)")
         ->check(CLI::IsMember({"auto", "pt", "pm", "cpim"}));
-    c->add_option("--light-paths", o->lightPaths,
+    c->add_option("--light-paths", o->render.lightPaths,
                   "pm/cpim: light paths per phase; 0 (the default) = auto: balanced every phase "
                   "against the camera samples from each side's measured variance and cost "
                   "(the log's light_balance; needs >= 2 samples per phase, else N_L = camera "
                   "samples)")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--time", o->timeS, "Wall-time budget in seconds (no new phase starts past it)")
+    c->add_option("--time", o->render.timeS,
+                  "Wall-time budget in seconds (no new phase starts past it)")
         ->check(CLI::NonNegativeNumber);
     c->add_option(
-         "--target-error", o->targetError,
+         "--target-error", o->render.targetError,
          "Stop when the image's relative standard error (RMS over lit pixels) falls to this, "
          "e.g. 0.01 for 1 %")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--spp", o->spp, "Stop after this many samples per pixel in total")
+    c->add_option("--spp", o->render.spp, "Stop after this many samples per pixel in total")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--phases", o->phases, "Stop after this many phases")
+    c->add_option("--phases", o->render.phases, "Stop after this many phases")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--samples-per-phase", o->samplesPerPhase,
+    c->add_option("--samples-per-phase", o->render.samplesPerPhase,
                   "Samples per pixel in each phase (default 4)")
         ->check(CLI::PositiveNumber);
-    c->add_option("--seed", o->seed,
+    c->add_option("--seed", o->render.seed,
                   "Random seed (same seed, same image, whatever the thread count)")
         ->check(CLI::NonNegativeNumber);
-    c->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+    c->add_option("--threads", o->render.threads, "Worker threads (default: all cores)")
         ->check(CLI::PositiveNumber);
     c->add_option("--width", o->width, "Image width in pixels (overrides the scene)")
         ->check(CLI::PositiveNumber);

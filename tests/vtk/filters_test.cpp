@@ -401,6 +401,88 @@ TEST(VtkSun, ReproducesTheSpaWorkedExampleAndLightsTheRenderer) {
         << m.first << " +- " << m.second << " vs " << exact;
 }
 
+TEST(VtkSun, LightsTheRendererExactlyAsTheSameEnvironmentBlockDoes) {
+    // The sun input's fields and a scene's "environment" block with the same values go
+    // through the same builder: the images agree bit for bit.
+    vtkNew<vtkImphotonSun> sun;
+    sun->SetLatitude(48.137);
+    sun->SetLongitude(11.575);
+    sun->SetElevation(520);
+    sun->SetTime("2026-06-21T17:00:00+02:00");
+    sun->SetSky("cie-intermediate");
+    sun->SetTurbidity(3.5);
+    auto render = [](vtkImphotonRenderer* r) {
+        r->SetInputData(plane(-50, 50, -50, 50, "grey"));
+        r->SetMaterialsJson(R"({"grey": {"type": "diffuse", "reflectance": 0.5}})");
+        r->SetCameraPosition(0, -3, 2);
+        r->SetFocalPoint(0, 0, 0);
+        r->SetWidth(12);
+        r->SetHeight(8);
+        r->SetMethod("pt");
+        r->SetPhases(2);
+        r->Update();
+        return r->GetOutput()->GetPointData()->GetArray("Luminance");
+    };
+    vtkNew<vtkImphotonRenderer> a;
+    a->SetInputConnection(1, sun->GetOutputPort());
+    vtkNew<vtkImphotonRenderer> b;
+    b->SetSceneJson(R"({"environment": {"site": {"latitude": 48.137, "longitude": 11.575,
+        "elevation": 520, "time": "2026-06-21T17:00:00+02:00"}, "sky": "cie-intermediate",
+        "turbidity": 3.5}})");
+    vtkDataArray* ya = render(a);
+    vtkDataArray* yb = render(b);
+    ASSERT_EQ(ya->GetNumberOfTuples(), 96);
+    ASSERT_EQ(yb->GetNumberOfTuples(), 96);
+    for (vtkIdType i = 0; i < 96; ++i) {
+        ASSERT_GT(ya->GetTuple1(i), 0) << i;
+        ASSERT_EQ(ya->GetTuple1(i), yb->GetTuple1(i)) << i;
+    }
+}
+
+TEST(VtkRenderer, SamplesPerPixelAndLightPathsOverrideTheScene) {
+    vtkNew<vtkImphotonRenderer> r;
+    r->SetInputData(plane(-1, 1, -1, 1, "grey"));
+    pointPlaneSetup(r);
+    r->SetMaterialsJson(R"({"grey": {"type": "diffuse", "reflectance": 0.5}})");
+    r->SetSceneJson(R"({"render": {"phases": 6, "samples_per_phase": 2}})");
+    r->SetSamplesPerPixel(6);  // 3 phases of 2 samples, before the scene's 6 phases
+    r->Update();
+    EXPECT_EQ(r->GetLastPhases(), 3);
+    r->SetSamplesPerPixel(-1);
+    r->Update();
+    EXPECT_EQ(r->GetLastPhases(), 6);
+
+    // The light-path property means what the scene's light_paths_per_phase means: the same
+    // pm image for the same count, another for another count.
+    auto pm = [](int64_t property, int scene) {
+        // A floor and a wall: light that bounces between them is the photon map's.
+        const std::string json =
+            R"({"camera": {"position": [0.5, -2, 1], "look_at": [0.5, 0.5, 0.3]},
+            "materials": {"white": {"type": "diffuse", "reflectance": 0.7}},
+            "objects": [{"shape": "rectangle", "corner": [0, 0, 0], "u": [1, 0, 0], "v": [0, 1, 0], "material": "white"},
+                        {"shape": "rectangle", "corner": [0, 1, 0], "u": [1, 0, 0], "v": [0, 0, 1], "material": "white"}],
+            "lights": [{"type": "point", "position": [0.5, 0.3, 0.8], "intensity": 10}],
+            "render": {"light_paths_per_phase": )" +
+            std::to_string(scene) + "}}";
+        vtkNew<vtkImphotonRenderer> r;
+        r->SetSceneJson(json.c_str());
+        r->SetWidth(16);
+        r->SetHeight(16);
+        r->SetMethod("pm");
+        r->SetPhases(2);
+        r->SetLightPathsPerPhase(property);
+        r->Update();
+        vtkDataArray* y = r->GetOutput()->GetPointData()->GetArray("Luminance");
+        std::vector<double> v;
+        for (vtkIdType i = 0; y && i < y->GetNumberOfTuples(); ++i) v.push_back(y->GetTuple1(i));
+        return v;
+    };
+    const auto fromScene = pm(-1, 3000), fromProperty = pm(3000, 50), other = pm(5000, 3000);
+    ASSERT_EQ(fromScene.size(), 16u * 16u);
+    EXPECT_EQ(fromScene, fromProperty);
+    EXPECT_NE(fromScene, other);
+}
+
 TEST(VtkSun, BadTimeIsAnError) {
     vtkNew<vtkImphotonSun> sun;
     ErrorLog errors(sun);

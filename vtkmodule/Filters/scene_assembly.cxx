@@ -19,7 +19,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "imphoton/core/error.h"
 #include "imphoton/io/text_file.h"
@@ -30,63 +29,17 @@ namespace imphoton::vtkfilters {
 
 namespace {
 
-using json = nlohmann::json;
 const std::string kWho = "vtkImphotonRenderer: ";
 
-json parseProperty(const std::string& text, const std::string& property) {
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw InputError(kWho + property + ": not valid JSON (" + e.what() + ")");
-    }
-}
-
-// MaterialsJson: an object of named materials (as the scene file's "materials"), or an array
-// of materials each with a "name" — then numeric material ids index that array.
+// MaterialsJson's materials by their position (numeric material ids), when given as an array.
 struct MaterialTable {
-    json byName = json::object();
     std::vector<std::string> idNames;
 };
-
-MaterialTable parseMaterials(const std::string& text) {
-    MaterialTable t;
-    if (text.empty()) return t;
-    const json j = parseProperty(text, "MaterialsJson");
-    if (j.is_object()) {
-        t.byName = j;
-    } else if (j.is_array()) {
-        for (size_t i = 0; i < j.size(); ++i) {
-            if (!j[i].is_object() || !j[i].contains("name") || !j[i]["name"].is_string())
-                throw InputError(kWho + "MaterialsJson[" + std::to_string(i) +
-                                 "]: must be a material object with a string 'name'");
-            json m = j[i];
-            const std::string name = m["name"].get<std::string>();
-            m.erase("name");
-            t.idNames.push_back(name);
-            t.byName[name] = m;
-        }
-    } else {
-        throw InputError(kWho +
-                         "MaterialsJson: must be an object of named materials or an array of "
-                         "materials with a 'name' each");
-    }
-    return t;
-}
 
 std::string numberText(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", v);
     return b;
-}
-
-json cameraJson(const CameraDesc& c) {
-    return {{"type", c.type == CameraType::Fisheye ? "fisheye" : "perspective"},
-            {"position", {c.position.x, c.position.y, c.position.z}},
-            {"look_at", {c.lookAt.x, c.lookAt.y, c.lookAt.z}},
-            {"up", {c.up.x, c.up.y, c.up.z}},
-            {"fov_deg", c.fovDeg},
-            {"width", c.width},
-            {"height", c.height}};
 }
 
 struct Block {
@@ -243,7 +196,7 @@ MeshD subMesh(const MeshD& m, const std::vector<uint32_t>& mats, uint32_t which)
 
 AssembledScene assembleScene(const RendererProperties& p, vtkDataObject* input, bool loadGeometry) {
     AssembledScene out;
-    std::string text = "{}", baseDir = ".";
+    std::string text, baseDir = ".";
     if (!p.sceneFile.empty()) {
         if (!p.sceneJson.empty())
             throw InputError(kWho + "give SceneFileName or SceneJson, not both");
@@ -257,60 +210,59 @@ AssembledScene assembleScene(const RendererProperties& p, vtkDataObject* input, 
     } else {
         out.label = "vtkImphotonRenderer";
     }
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw InputError(out.label + ": not valid JSON (" + e.what() + ")");
-    }
-    if (!doc.is_object()) throw InputError(out.label + ": must be a JSON object");
 
-    const MaterialTable table = parseMaterials(p.materialsJson);
-    if (!table.byName.empty()) {
-        if (!doc.contains("materials")) doc["materials"] = json::object();
-        for (auto it = table.byName.begin(); it != table.byName.end(); ++it)
-            doc["materials"][it.key()] = it.value();
+    scenefile::SceneBuilder b(out.label);
+    scenefile::ReadOptions read;
+    // Image size only: the camera (or the HUD, whose eye is the camera) decides it; the rest
+    // would read meshes, textures and environment maps and build a sky for nothing.
+    read.sizeOnly = !loadGeometry;
+    read.cameraOptional = true;
+    if (loadGeometry) read.environment = p.environment;
+    if (!text.empty()) {
+        const scenefile::MeshLoader loader = [](const std::string& path) {
+            return vtkio::readMesh(path);
+        };
+        scenefile::readScene(text, baseDir, loadGeometry ? loader : scenefile::MeshLoader{}, b,
+                             read);
+    } else if (read.environment) {
+        b.setEnvironment(*read.environment);
     }
-    if (!p.pointLights.empty() || p.skyLuminance > 0) {
-        if (!doc.contains("lights")) doc["lights"] = json::array();
-        for (const auto& l : p.pointLights)
-            doc["lights"].push_back(
-                {{"type", "point"}, {"position", {l[0], l[1], l[2]}}, {"intensity", l[3]}});
-        if (p.skyLuminance > 0)
-            doc["lights"].push_back({{"type", "sky"}, {"luminance", p.skyLuminance}});
+
+    MaterialTable table;
+    if (loadGeometry) {
+        if (!p.materialsJson.empty()) {
+            const scenefile::MaterialList list = scenefile::readMaterialList(
+                p.materialsJson, kWho + "MaterialsJson", out.label, baseDir);
+            for (const Material& m : list.materials) {
+                if (list.byPosition) table.idNames.push_back(m.name);
+                b.setMaterial(m);
+            }
+        }
+        for (const auto& l : p.pointLights) {
+            LightDesc d;
+            d.type = LightDesc::Type::Point;
+            d.position = {l[0], l[1], l[2]};
+            d.intensity = Rgb(static_cast<float>(l[3]));
+            b.addLight(d);
+        }
+        if (p.skyLuminance > 0) {
+            LightDesc d;
+            d.type = LightDesc::Type::UniformSky;
+            d.luminance = Rgb(static_cast<float>(p.skyLuminance));
+            b.addLight(d);
+        }
     }
-    if (!p.environmentJson.empty())
-        doc["environment"] = parseProperty(p.environmentJson, "the sun input's Environment");
-    if (p.cameraOverridesScene || (!doc.contains("camera") && !doc.contains("hud"))) {
-        if (doc.contains("hud"))
+    if (p.cameraOverridesScene || (!b.hasCamera() && !b.hasHud())) {
+        if (b.hasHud())
             throw InputError(kWho +
                              "a HUD scene's camera is the driver's eye: do not set a vtkCamera");
-        doc["camera"] = cameraJson(p.camera);
+        b.setCamera(p.camera);
     }
-
-    scenefile::MeshLoader loader;
-    if (loadGeometry) {
-        loader = [](const std::string& path) { return vtkio::readMesh(path); };
-    } else {
-        // Image size only: the camera (or the HUD, whose eye is the camera) decides it; the
-        // rest would read meshes, textures and environment maps and build a sky for nothing.
-        json sizeOnly = json::object();
-        for (const char* key : {"camera", "hud"})
-            if (doc.contains(key)) sizeOnly[key] = doc[key];
-        doc = std::move(sizeOnly);
-    }
-    out.file = scenefile::parseScene(doc.dump(), out.label, baseDir, loader, false);
+    out.file = b.finish(false);
     scenefile::SceneFile& sf = out.file;
     if (p.width > 0) sf.scene.camera.width = p.width;
     if (p.height > 0) sf.scene.camera.height = p.height;
-    RenderSettings& s = sf.render;
-    if (!p.method.empty()) s.method = p.method;
-    if (p.timeS >= 0) s.timeS = p.timeS;
-    if (p.targetError >= 0) s.targetError = p.targetError;
-    if (p.phases >= 0) s.phases = p.phases;
-    if (p.samplesPerPhase > 0) s.samplesPerPhase = p.samplesPerPhase;
-    if (p.seed >= 0) s.seed = static_cast<uint64_t>(p.seed);
-    if (p.threads > 0) s.threads = p.threads;
+    applyOverrides(p.render, &sf.render);
     if (!loadGeometry) return out;
 
     std::map<std::string, uint32_t> index;

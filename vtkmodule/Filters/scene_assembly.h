@@ -1,13 +1,14 @@
 #pragma once
 // What vtkImphotonRenderer renders: its properties, an optional scene file (or JSON text)
 // for materials, lights, environment and camera, and its input geometry, assembled into one
-// libimphoton scene through the scene-file parser itself — so a VTK pipeline and the CLI
-// read the same file the same way. Plain C++ (not wrapped).
+// libimphoton scene through the scene builder that the scene-file reader fills too — so a
+// VTK pipeline and the CLI read the same file the same way. Plain C++ (not wrapped).
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "imphoton/render/render_overrides.h"
 #include "imphoton/scenefile/scene_file.h"
 
 class vtkDataObject;
@@ -26,11 +27,10 @@ struct RendererProperties {
     int width = 0, height = 0;                       ///< > 0: override the scene's image size
     std::vector<std::array<double, 4>> pointLights;  ///< x, y, z, intensity (cd)
     double skyLuminance = 0;                         ///< uniform sky, cd/m²; 0 = none
-    std::string environmentJson;                     ///< an "environment" block (second input)
-    // Render settings: negative / empty = the scene file's (or the renderer's defaults).
-    std::string method;
-    double timeS = -1, targetError = -1;
-    int phases = -1, samplesPerPhase = -1, seed = -1, threads = 0;
+    /// The sun input's environment (second input); replaces the scene file's.
+    std::optional<sky::EnvironmentDesc> environment;
+    /// Render settings: negative / empty = the scene file's (or the renderer's defaults).
+    RenderOverrides render;
 };
 
 struct AssembledScene {

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "environment_fields.h"
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/convergence_log.h"
@@ -187,26 +188,30 @@ imphoton::vtkfilters::RendererProperties properties(vtkImphotonRenderer* f,
     p.height = f->GetHeight();
     p.pointLights = l;
     p.skyLuminance = f->GetSkyLuminance();
-    p.method = str(f->GetMethod());
-    p.timeS = f->GetTimeBudget();
-    p.targetError = f->GetTargetError();
-    p.phases = f->GetPhases();
-    p.samplesPerPhase = f->GetSamplesPerPhase();
-    p.seed = f->GetSeed();
-    p.threads = f->GetThreads();
+    RenderOverrides& r = p.render;
+    r.method = str(f->GetMethod());
+    r.timeS = f->GetTimeBudget();
+    r.targetError = f->GetTargetError();
+    r.spp = f->GetSamplesPerPixel();
+    r.phases = f->GetPhases();
+    r.samplesPerPhase = f->GetSamplesPerPhase();
+    r.seed = f->GetSeed();
+    r.threads = f->GetThreads();
+    r.lightPaths = f->GetLightPathsPerPhase();
     return p;
 }
 
-std::string environmentOf(vtkInformationVector* in) {
-    if (!in || in->GetNumberOfInformationObjects() == 0) return {};
+std::optional<sky::EnvironmentDesc> environmentOf(vtkInformationVector* in) {
+    if (!in || in->GetNumberOfInformationObjects() == 0) return std::nullopt;
     vtkTable* t = vtkTable::GetData(in);
-    if (!t) return {};
-    auto* a = vtkStringArray::SafeDownCast(t->GetFieldData()->GetAbstractArray("Environment"));
-    if (!a || a->GetNumberOfValues() == 0)
-        throw InputError(
-            "vtkImphotonRenderer: the second input is not a vtkImphotonSun table (it has no "
-            "'Environment' field data)");
-    return a->GetValue(0);
+    if (!t) return std::nullopt;
+    const std::string who = "vtkImphotonRenderer: ";
+    auto e = imphoton::vtkfilters::readEnvironmentFields(t->GetFieldData(), who);
+    if (!e)
+        throw InputError(who +
+                         "the second input is not a vtkImphotonSun table (it has no "
+                         "'EnvironmentSite' field data)");
+    return e;
 }
 
 }  // namespace
@@ -271,7 +276,7 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
     std::string failure;
     try {
         auto p = properties(this, this->Internal->pointLights);
-        p.environmentJson = environmentOf(inputVector[1]);
+        p.environment = environmentOf(inputVector[1]);
         as = imphoton::vtkfilters::assembleScene(p, vtkDataObject::GetData(inputVector[0]), true);
         scene = Scene::build(as.file.scene, &report);
         if (as.file.hud) hud::verifyHud(*scene, *as.file.hud, as.label);
@@ -427,6 +432,8 @@ void vtkImphotonRenderer::PrintSelf(ostream& os, vtkIndent indent) {
     os << indent << "TargetError: " << this->TargetError << "\n";
     os << indent << "Phases: " << this->Phases << "\n";
     os << indent << "SamplesPerPhase: " << this->SamplesPerPhase << "\n";
+    os << indent << "SamplesPerPixel: " << this->SamplesPerPixel << "\n";
+    os << indent << "LightPathsPerPhase: " << this->LightPathsPerPhase << "\n";
     os << indent << "Seed: " << this->Seed << "\n";
     os << indent << "Threads: " << this->Threads << "\n";
     os << indent << "SplitPhasesAcrossProcesses: " << this->SplitPhasesAcrossProcesses << "\n";

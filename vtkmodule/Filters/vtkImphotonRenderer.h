@@ -124,6 +124,13 @@ class IMPHOTONFILTERS_EXPORT vtkImphotonRenderer : public vtkImageAlgorithm {
     /// Samples per pixel in one phase; 0 or negative (default): the scene file's (4).
     vtkSetMacro(SamplesPerPhase, int);
     vtkGetMacro(SamplesPerPhase, int);
+    /// Stop after this many samples per pixel in total; negative (default): the scene file's.
+    vtkSetMacro(SamplesPerPixel, int);
+    vtkGetMacro(SamplesPerPixel, int);
+    /// pm and cpim: light paths per phase; 0: balanced against the camera samples every
+    /// phase; negative (default): the scene file's.
+    vtkSetMacro(LightPathsPerPhase, vtkIdType);
+    vtkGetMacro(LightPathsPerPhase, vtkIdType);
     /// Random seed; negative (default): the scene file's (1).
     vtkSetMacro(Seed, int);
     vtkGetMacro(Seed, int);
@@ -170,7 +177,8 @@ class IMPHOTONFILTERS_EXPORT vtkImphotonRenderer : public vtkImageAlgorithm {
     double SkyLuminance = 0;
     char* Method = nullptr;
     double TimeBudget = -1, TargetError = -1;
-    int Phases = -1, SamplesPerPhase = -1, Seed = -1, Threads = 0;
+    int Phases = -1, SamplesPerPhase = -1, SamplesPerPixel = -1, Seed = -1, Threads = 0;
+    vtkIdType LightPathsPerPhase = -1;
     bool SplitPhasesAcrossProcesses = true;
     double LastRelativeError = 0, LastTime = 0;
     int LastPhases = 0;

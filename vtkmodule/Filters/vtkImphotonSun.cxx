@@ -10,10 +10,10 @@
 #include <vtkTable.h>
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "environment_fields.h"
 #include "imphoton/core/error.h"
 #include "imphoton/sky/cie_sky.h"
 #include "imphoton/sky/civil_time.h"
@@ -108,20 +108,8 @@ int vtkImphotonSun::RequestData(vtkInformation*, vtkInformationVector**,
         this->SunDirection[1] = n[0];
         this->SunDirection[2] = u[0];
 
-        const nlohmann::json env = {{"site",
-                                     {{"latitude", this->Latitude},
-                                      {"longitude", this->Longitude},
-                                      {"elevation", this->Elevation},
-                                      {"pressure", this->Pressure},
-                                      {"temperature", this->Temperature},
-                                      {"delta_t", this->DeltaT},
-                                      {"time", timeText}}},
-                                    {"sky", skyName},
-                                    {"turbidity", this->Turbidity}};
-        vtkNew<vtkStringArray> envArray;
-        envArray->SetName("Environment");
-        envArray->InsertNextValue(env.dump());
-        out->GetFieldData()->AddArray(envArray);
+        vtkfilters::writeEnvironmentFields(site, timeText, skyName, this->Turbidity,
+                                           out->GetFieldData());
         vtkNew<vtkDoubleArray> dir;
         dir->SetName("SunDirection");
         dir->SetNumberOfComponents(3);

@@ -10,9 +10,11 @@
  * NREL SPA (Reda & Andreas 2004) for the position; the clear-sky models of imphoton's
  * sky library for the magnitudes — the same numbers as `imphoton sun`.
  *
- * Field data: "Environment", the scene file's environment block for the first instant (so
- * that connected to vtkImphotonRenderer's second input it lights the scene with this sun
- * and the CIE sky), and "SunDirection" (3 components).
+ * Field data: the environment of the first instant — "EnvironmentSite" (latitude,
+ * longitude, elevation, pressure, temperature, delta T), "EnvironmentTime", "EnvironmentSky"
+ * and "EnvironmentTurbidity", the values of a scene file's environment block, so that
+ * connected to vtkImphotonRenderer's second input it lights the scene with this sun and the
+ * CIE sky — and "SunDirection" (3 components).
  */
 #ifndef vtkImphotonSun_h
 #define vtkImphotonSun_h

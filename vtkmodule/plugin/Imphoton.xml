@@ -79,6 +79,12 @@
         <Documentation>Total number of phases; negative: the scene file's.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SamplesPerPhase" command="SetSamplesPerPhase" number_of_elements="1" default_values="-1"/>
+      <IntVectorProperty name="SamplesPerPixel" command="SetSamplesPerPixel" number_of_elements="1" default_values="-1">
+        <Documentation>Stop after this many samples per pixel in total; negative: the scene file's.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="LightPathsPerPhase" command="SetLightPathsPerPhase" number_of_elements="1" default_values="-1">
+        <Documentation>pm and cpim: light paths per phase; 0: balanced every phase; negative: the scene file's.</Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="-1"/>
       <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1" default_values="0"/>
       <IntVectorProperty name="SplitPhasesAcrossProcesses" command="SetSplitPhasesAcrossProcesses"

@@ -43,7 +43,9 @@ void readScene(const std::string& text, const std::string& baseDir, const MeshLo
         json size = json::object();
         for (const char* key : {"camera", "hud"})
             if (j.is_object() && j.contains(key)) size[key] = j[key];
-        return readScene(size.dump(), baseDir, {}, b, {});
+        ReadOptions sizeOptions;
+        sizeOptions.cameraOptional = options.cameraOptional;
+        return readScene(size.dump(), baseDir, {}, b, sizeOptions);
     }
     const detail::ParseContext ctx{baseDir, &meshLoader};
     Node root(j, "", &label);
@@ -54,7 +56,8 @@ void readScene(const std::string& text, const std::string& baseDir, const MeshLo
         root.failAt("camera",
                     "not allowed with a 'hud' block (the driver's eye is the camera; "
                     "set hud.view and hud.eye instead)");
-    if (!hasHud) b.setCamera(detail::parseCamera(root.child("camera")));
+    if (!hasHud && (root.has("camera") || !options.cameraOptional))
+        b.setCamera(detail::parseCamera(root.child("camera")));
 
     // The environment first: geo-placed objects need its site.
     if (options.environment) {

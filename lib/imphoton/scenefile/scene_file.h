@@ -23,6 +23,8 @@ struct ReadOptions {
     bool sizeOnly = false;
     /// Replaces the file's "environment" block (the VTK sun filter's environment).
     std::optional<sky::EnvironmentDesc> environment;
+    /// A file without "camera" (and without "hud") is fine: the caller sets the camera.
+    bool cameraOptional = false;
 };
 
 /// Reads a scene file's text into `b` (which the caller may add to, then finishes). Relative

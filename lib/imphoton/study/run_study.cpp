@@ -1,0 +1,165 @@
+#include "imphoton/study/run_study.h"
+
+#include <cctype>
+#include <filesystem>
+
+#include "imphoton/analysis/false_color.h"
+#include "imphoton/analysis/glare.h"
+#include "imphoton/core/error.h"
+#include "imphoton/hud/hud_regions.h"
+#include "imphoton/io/convergence_log.h"
+#include "imphoton/io/exr.h"
+#include "imphoton/io/text_file.h"
+
+namespace imphoton::study {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slug(const std::string& s) {
+    std::string o;
+    for (unsigned char c : s) {
+        if (std::isalnum(c))
+            o += static_cast<char>(std::tolower(c));
+        else if (!o.empty() && o.back() != '-')
+            o += '-';
+    }
+    while (!o.empty() && o.back() == '-') o.pop_back();
+    return o.empty() ? "condition" : o.substr(0, 48);
+}
+
+analysis::LuminanceImage luminance(const Film& f) {
+    analysis::LuminanceImage img;
+    img.width = f.width();
+    img.height = f.height();
+    img.Y.resize(static_cast<size_t>(img.width) * img.height);
+    for (size_t i = 0; i < img.Y.size(); ++i)
+        img.Y[i] = static_cast<float>(std::max(0.0, f.meanY(i)));
+    return img;
+}
+
+// One condition's two renders: the driver's view and the fisheye from the eye.
+struct ConditionRenders {
+    scenefile::SceneFile file;
+    std::unique_ptr<Scene> scene, fishScene;
+    RenderSettings settings, fishSettings;
+    RenderResult view, fish;
+    hud::HudRegions regions;
+};
+
+// False when interrupted before either render had a phase.
+bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
+                     const StudyRunOptions& o, ConditionRenders* cr) {
+    cr->file = scenefile::parseScene(c.sceneText, c.label, st.baseDir, o.meshLoader);
+    const scenefile::SceneFile& sf = cr->file;
+    if (!sf.hud) throw InputError(c.label + ": the scene has no 'hud' block");
+    cr->scene = Scene::build(sf.scene);
+    hud::verifyHud(*cr->scene, *sf.hud, c.label);
+    cr->regions = hud::traceRegions(*cr->scene, *sf.hud);
+    if (o.onMessage)
+        o.onMessage("[" + std::to_string(index + 1) + "/" + std::to_string(st.conditions.size()) +
+                    "] " + c.name +
+                    (sf.environmentSummary.empty() ? "" : " — " + sf.environmentSummary));
+
+    // The study's time alone stops each render.
+    const double timeS = o.timeS > 0 ? o.timeS : st.timeS;
+    RenderOverrides ov = o.render;
+    ov.targetError = 0;
+    ov.spp = 0;
+    ov.phases = 0;
+    ov.timeS = timeS * (1 - st.glareTimeFraction);
+    cr->settings = sf.render;
+    applyOverrides(ov, &cr->settings);
+    cr->view = render(*cr->scene, cr->settings, o.interrupt, o.onPhase);
+    if (o.onRenderEnd) o.onRenderEnd();
+    if (cr->view.phases.empty()) return false;
+
+    // Glare from the eye: a fisheye along the look-down ray.
+    SceneDescription fish = sf.scene;
+    fish.camera.type = CameraType::Fisheye;
+    fish.camera.projection = FisheyeProjection::Equidistant;
+    fish.camera.fovDeg = 180;
+    fish.camera.width = fish.camera.height = st.fisheyeSize;
+    cr->fishScene = Scene::build(fish);
+    cr->fishSettings = cr->settings;
+    cr->fishSettings.timeS = timeS * st.glareTimeFraction;
+    cr->fish = render(*cr->fishScene, cr->fishSettings, o.interrupt);
+    return !cr->fish.phases.empty();
+}
+
+StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t index,
+                             const ConditionRenders& cr) {
+    analysis::GlareOptions go;
+    go.projection = analysis::Projection::Equidistant;
+    go.fovDeg = 180;
+    go.ageYears = st.observer.ageYears;
+    const analysis::GlareResult glare = analysis::analyseGlare(luminance(cr.fish.film), go);
+
+    const scenefile::SceneFile& sf = cr.file;
+    const std::string stem =
+        (index + 1 < 10 ? "0" : "") + std::to_string(index + 1) + "-" + slug(c.name);
+    StudyResult res;
+    res.name = c.name;
+    res.image = stem + ".exr";
+    res.falseColor = stem + ".png";
+    res.fisheyeImage = stem + "-fisheye.exr";
+    res.method = cr.view.method;
+    res.environment = sf.environmentSummary.empty() ? "none" : sf.environmentSummary;
+    res.ledLuminance = sf.hud->params.ledLuminance;
+    res.blackLevel = 1.0 / sf.hud->params.contrastRatio;
+    res.timeS = cr.view.totalTimeS + cr.fish.totalTimeS;
+    res.estimatedError = cr.view.phases.back().estimatedError;
+    res.dgp = glare.dgp;
+    res.evLx = glare.evLx;
+    res.view = luminance(cr.view.film);
+    std::vector<float> se(res.view.Y.size());
+    for (size_t i = 0; i < se.size(); ++i) se[i] = static_cast<float>(cr.view.film.stdErrY(i));
+    res.metrics = hud::measureHud(res.view.Y, se, cr.regions, sf.hud->params,
+                                  glare.veilingLuminanceCdM2, st.observer, st.criteria);
+    return res;
+}
+
+void writeCondition(const fs::path& out, const StudyCondition& c, const StudyResult& res,
+                    const ConditionRenders& cr) {
+    const std::string stem = fs::path(res.image).stem().string();
+    io::writeFilmExr((out / res.image).string(), cr.view.film,
+                     io::renderAttributes(cr.view, cr.settings, cr.scene->camera(), c.label));
+    io::writeFilmExr(
+        (out / res.fisheyeImage).string(), cr.fish.film,
+        io::renderAttributes(cr.fish, cr.fishSettings, cr.fishScene->camera(), c.label));
+    analysis::writeFalseColorPng((out / res.falseColor).string(), res.view, {});
+    const Camera& cam = cr.scene->camera();
+    io::LogContext lc{c.label,      (out / res.image).string(), cam.width(),
+                      cam.height(), cr.scene->triangleCount(),  cr.scene->lights().size()};
+    io::writeConvergenceLog((out / (stem + ".log.json")).string(), cr.view, cr.settings, lc);
+}
+
+}  // namespace
+
+StudyRun runStudy(const std::string& studyPath, const StudyRunOptions& o) {
+    StudyRun run;
+    run.study = loadStudy(studyPath);
+    const Study& st = run.study;
+    const fs::path out(o.outputDir);
+    fs::create_directories(out);
+    run.summaryPath = (out / "summary.json").string();
+    run.reportPath = (out / "report.html").string();
+    for (size_t ci = 0; ci < st.conditions.size(); ++ci) {
+        if (o.interrupt && o.interrupt->stop) break;
+        const StudyCondition& c = st.conditions[ci];
+        ConditionRenders cr;
+        if (!renderCondition(st, c, ci, o, &cr)) break;
+        StudyResult res = measureCondition(st, c, ci, cr);
+        writeCondition(out, c, res, cr);
+        run.results.push_back(std::move(res));
+        io::writeTextFileAtomically(run.summaryPath, studySummaryJson(st, run.results),
+                                    "study summary");
+        io::writeTextFileAtomically(run.reportPath, studyReportHtml(st, run.results),
+                                    "study report");
+        if (o.onMessage) o.onMessage(studyFindings(st, {run.results.back()}).front());
+    }
+    return run;
+}
+
+}  // namespace imphoton::study

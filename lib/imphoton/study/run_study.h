@@ -1,0 +1,40 @@
+#pragma once
+// Runs a HUD study: for each condition the driver's view (EXR, false-colour PNG, convergence
+// log), a fisheye from the eye for glare, and the HUD metrics; summary.json and report.html
+// are rewritten after every condition, so an interrupted study keeps what it did. Called by
+// `imphoton study` and by the VTK layer (vtkImphotonStudy, and so from Python).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "imphoton/render/render_overrides.h"
+#include "imphoton/scenefile/scene_file.h"
+#include "imphoton/study/study_report.h"
+
+namespace imphoton::study {
+
+struct StudyRunOptions {
+    std::string outputDir;
+    /// Render time per condition in seconds, view and fisheye together; <= 0: the study's.
+    double timeS = -1;
+    /// Method, seed and threads over the scene's (the stopping rule is the study's time).
+    RenderOverrides render;
+    scenefile::MeshLoader meshLoader;
+    InterruptFlags* interrupt = nullptr;
+    /// Progress: a line per condition ("[1/8] day, LED 10000 — sun zenith ...") and one per
+    /// result (its findings); after every phase of a view render; at the end of one.
+    std::function<void(const std::string&)> onMessage;
+    PhaseCallback onPhase;
+    std::function<void()> onRenderEnd;
+};
+
+struct StudyRun {
+    Study study;
+    std::vector<StudyResult> results;  ///< fewer than the conditions when interrupted
+    std::string summaryPath, reportPath;
+};
+
+/// Throws InputError for a bad study file or condition (naming the file and the key).
+StudyRun runStudy(const std::string& studyPath, const StudyRunOptions& options);
+
+}  // namespace imphoton::study

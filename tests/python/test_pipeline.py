@@ -1,12 +1,15 @@
 """imphoton's VTK filters from Debian's /usr/bin/python3 (ParaView's vtkmodules).
 
 Reads an OBJ with vtkOBJReader, renders the point-source plane and checks it against the
-closed form; renders a fisheye of a lit room corner and computes glare; checks that bad input
-gives a VTK error and an empty output. Run by ctest with PYTHONPATH set to the build tree.
+closed form; renders a fisheye of a lit room corner and computes glare; runs a HUD study;
+checks that bad input gives a VTK error and an empty output. Run by ctest with PYTHONPATH set to the build tree.
 """
+import json
 import math
 import os
+import shutil
 import sys
+import tempfile
 import unittest
 
 from vtkmodules.vtkCommonCore import vtkStringArray
@@ -17,7 +20,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_STRING
 
 from imphoton import (vtkImphotonContrast, vtkImphotonGlare, vtkImphotonRenderer,
-                      vtkImphotonSun)
+                      vtkImphotonStudy, vtkImphotonSun)
 
 DATA = os.environ.get("IMPHOTON_TEST_DATA", os.path.join(os.path.dirname(__file__), "..", "vtk", "data"))
 
@@ -188,6 +191,42 @@ class Pipeline(unittest.TestCase):
         renderer.Update()
         self.assertIn("unknown material 'steel' (known: grey)", errors.text())
         self.assertEqual(renderer.GetOutput().GetNumberOfPoints(), 0)
+
+    def test_study_runs_from_python(self):
+        # Two night conditions of the HUD (as the command line's study test): at night the
+        # spot of a 200 cd/m² LED is noticed, that of a 6 cd/m² LED is not.
+        study_file = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cli", "data",
+                                  "hud_night_study.json")
+        out = tempfile.mkdtemp(prefix="imphoton_py_study_")
+        study = vtkImphotonStudy()
+        study.SetStudyFileName(study_file)
+        study.SetOutputDirectory(out)
+        study.SetTimeBudget(3)
+        study.Update()
+        table = study.GetOutput()
+        self.assertEqual(table.GetNumberOfRows(), 2)
+        self.assertEqual(table.GetValueByName(0, "Name").ToString(), "night, LED 200")
+        self.assertEqual(table.GetValueByName(0, "LedLuminance").ToDouble(), 200)
+        self.assertEqual(table.GetValueByName(0, "SpotNoticed").ToDouble(), 1)
+        self.assertEqual(table.GetValueByName(1, "SpotNoticed").ToDouble(), 0)
+        self.assertGreater(table.GetValueByName(0, "SpotVisibilityLevel").ToDouble(), 1)
+        self.assertLess(table.GetValueByName(1, "SpotVisibilityLevel").ToDouble(), 1)
+        summary = table.GetFieldData().GetAbstractArray("SummaryPath").GetValue(0)
+        with open(summary) as f:
+            conditions = json.load(f)["conditions"]
+        self.assertEqual([c["name"] for c in conditions], ["night, LED 200", "night, LED 6"])
+        self.assertAlmostEqual(conditions[1]["spot_visibility_level"],
+                               table.GetValueByName(1, "SpotVisibilityLevel").ToDouble(), places=9)
+        self.assertTrue(os.path.getsize(os.path.join(out, conditions[0]["image"])) > 0)
+        shutil.rmtree(out)
+
+    def test_study_without_a_file_is_a_vtk_error(self):
+        study = vtkImphotonStudy()
+        errors = Errors(study)
+        study.SetOutputDirectory(tempfile.gettempdir())
+        study.Update()
+        self.assertIn("vtkImphotonStudy: StudyFileName: not set", errors.text())
+        self.assertEqual(study.GetOutput().GetNumberOfRows(), 0)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,8 @@ set(classes
   vtkImphotonRenderer
   vtkImphotonSun
   vtkImphotonGlare
-  vtkImphotonContrast)
+  vtkImphotonContrast
+  vtkImphotonStudy)
 vtk_module_add_module(Imphoton::ImphotonFilters
   CLASSES ${classes}
   SOURCES scene_assembly.cxx image_input.cxx environment_fields.cxx

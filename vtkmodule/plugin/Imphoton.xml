@@ -159,5 +159,19 @@
       <DoubleVectorProperty name="Turbidity" command="SetTurbidity" number_of_elements="1" default_values="2.5"/>
       <Hints><ShowInMenu category="imphoton"/></Hints>
     </SourceProxy>
+    <SourceProxy name="ImphotonStudy" class="vtkImphotonStudy" label="ImphotonStudy">
+      <Documentation short_help="Runs a HUD study file: one row of metrics per condition, images in OutputDirectory."/>
+      <StringVectorProperty name="StudyFileName" command="SetStudyFileName" number_of_elements="1">
+        <FileListDomain name="files"/>
+      </StringVectorProperty>
+      <StringVectorProperty name="OutputDirectory" command="SetOutputDirectory" number_of_elements="1" default_values=""/>
+      <DoubleVectorProperty name="TimeBudget" command="SetTimeBudget" number_of_elements="1" default_values="-1">
+        <Documentation>Seconds per condition (view and fisheye); 0 or negative: the study's.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values=""/>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="-1"/>
+      <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1" default_values="0"/>
+      <Hints><ShowInMenu category="imphoton"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

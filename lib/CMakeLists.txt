@@ -12,7 +12,7 @@ add_library(imphoton_core STATIC
   imphoton/scene/description.cpp
   imphoton/scene/scene.cpp
   imphoton/integrators/direct_lighting.cpp
-  imphoton/integrators/integrator.cpp
+  imphoton/integrators/method_registry.cpp
   imphoton/integrators/path_tracer.cpp
   imphoton/integrators/photon_common.cpp
   imphoton/integrators/photon_mapper.cpp

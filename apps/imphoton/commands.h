@@ -24,6 +24,12 @@ Runner addStudyCommand(CLI::App& app);
 /// Prints a JSON document and, when `path` is not empty, also writes it there.
 void emitJson(const std::string& json, const std::string& path);
 
+/// "Integrator: auto (default), pt (path tracer, the reference), ... or cpim (...)", from the
+/// method registry.
+std::string methodHelp();
+/// The names --method accepts (auto and every method's).
+std::vector<std::string> methodChoices();
+
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 scenefile::MeshLoader meshLoader();
 

@@ -138,11 +138,8 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option("-o,--output", o->output,
                   "Output EXR (default: SCENE-STEM.exr in the current folder)");
     c->add_option("--log", o->log, "Convergence log JSON (default: OUT.log.json)");
-    c->add_option(
-         "--method", o->render.method,
-         "Integrator: auto (default), pt (path tracer), pm (single photon map, the baseline) or "
-         "cpim (caustic photon map + imphoton map, the paper's method)")
-        ->check(CLI::IsMember({"auto", "pt", "pm", "cpim"}));
+    c->add_option("--method", o->render.method, methodHelp())
+        ->check(CLI::IsMember(methodChoices()));
     c->add_option("--light-paths", o->render.lightPaths,
                   "pm/cpim: light paths per phase; 0 (the default) = auto: balanced every phase "
                   "against the camera samples from each side's measured variance and cost "

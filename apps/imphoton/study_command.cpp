@@ -77,8 +77,8 @@ Runner addStudyCommand(CLI::App& app) {
                   "Render time per condition in seconds, view and fisheye together (default: "
                   "the study's \"time\", else 20)")
         ->check(CLI::PositiveNumber);
-    c->add_option("--method", o->render.method, "Integrator: auto (default), pt, pm or cpim")
-        ->check(CLI::IsMember({"auto", "pt", "pm", "cpim"}));
+    c->add_option("--method", o->render.method, methodHelp())
+        ->check(CLI::IsMember(methodChoices()));
     c->add_option("--seed", o->render.seed, "Random seed (default: the scene's)")
         ->check(CLI::NonNegativeNumber);
     c->add_option("--threads", o->render.threads, "Worker threads (default: all cores)")

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "imphoton/core/error.h"
+#include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/study/validation.h"
 
@@ -18,7 +19,7 @@ namespace {
 
 struct ValidateOptions {
     std::string cases = IMPHOTON_VALIDATION_CASES;
-    std::vector<std::string> methods = {"pt", "pm", "cpim"};
+    std::vector<std::string> methods = methodNames(false);
     std::vector<std::string> only;
     double timeS = 5;
     std::string markdown, json;
@@ -110,8 +111,9 @@ Runner addValidateCommand(CLI::App& app) {
     c->add_option("--cases", o->cases,
                   "Case list (default: the repository's data/validation/cases.json)")
         ->check(CLI::ExistingFile);
-    c->add_option("--method", o->methods, "Methods to run (default: pt pm cpim)")
-        ->check(CLI::IsMember({"pt", "pm", "cpim", "auto"}));
+    c->add_option("--method", o->methods,
+                  "Methods to run, repeatable: " + methodNameList() + " (default: every method)")
+        ->check(CLI::IsMember(methodChoices()));
     c->add_option("--case", o->only, "Only cases whose name contains this text (repeatable)");
     c->add_option("--time", o->timeS, "Render time per case and method in seconds (default 5)")
         ->check(CLI::PositiveNumber);

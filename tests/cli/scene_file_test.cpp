@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "imphoton/core/error.h"
+#include "imphoton/integrators/method_registry.h"
 #include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;
@@ -186,6 +187,20 @@ TEST(SceneFile, RenderBlockAndEnvironment) {
               "scene.json: render.filter_radius_factor: must be >= 0 (0: no filtering)");
     EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"filter_radius_factor": 0})")),
               "(no error)");
+}
+
+TEST(SceneFile, EverySettingAMethodDeclaresIsARenderKey) {
+    // The registry's list of what each method reads names keys of the "render" block (a
+    // value may be out of range, the key is known).
+    auto message = [](std::string_view method, std::string_view key) {
+        return messageOf(withBody(kLight + R"(, "render": {"method": ")" + std::string(method) +
+                                  R"(", ")" + std::string(key) + R"(": 2})"));
+    };
+    EXPECT_EQ(message("pm", "bogus"), "scene.json: render.bogus: unknown key");
+    for (const Method* m : methods())
+        for (std::string_view key : m->settings)
+            EXPECT_EQ(message(m->name, key).find("unknown key"), std::string::npos)
+                << m->name << ": " << key;
 }
 
 TEST(SceneFile, TheCommittedScenesParse) {

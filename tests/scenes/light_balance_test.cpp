@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
 #include "imphoton/scenefile/scene_file.h"
 

@@ -372,4 +372,50 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     return st;
 }
 
+const Method& cpimMethod() {
+    static const Method m{
+        "cpim",
+        "caustic photon map + imphoton map, the paper's method",
+        [] { return std::unique_ptr<Integrator>(std::make_unique<Cpim>()); },
+        {"light_paths_per_phase", "imphoton_radius_factor", "caustic_radius_factor",
+         "filter_radius_factor", "alpha", "merge_depth"},
+        true,
+        [](const TransportAnalysis& t) {
+            const bool any = t.caustics || t.indirect;
+            return std::vector<PassInfo>{
+                {"forward", any,
+                 any ? "light paths to their first non-delta hit"
+                     : "skipped: neither caustic nor indirect light"},
+                {"caustic_map", t.caustics,
+                 t.caustics ? "hits after at least one delta event (" + t.causticsReason + ")"
+                            : "skipped: " + t.causticsReason},
+                {"backward", true,
+                 "direct light by MIS, caustic gathering, imphotons at a later non-delta vertex"},
+                {"imphoton_map", t.indirect,
+                 t.indirect ? "spheres at the camera vertices, per radius octave (" +
+                                  t.indirectReason + ")"
+                            : "skipped: " + t.indirectReason},
+                {"continuation", t.indirect,
+                 t.indirect ? "the forward rays continue and hit the imphoton spheres"
+                            : "skipped: no imphoton map"}};
+        },
+        [](const PhaseStats& s, double) {
+            return std::vector<PhaseStat>{{"light_paths", s.lightPaths},
+                                          {"caustic_photons", s.causticPhotons},
+                                          {"imphotons", s.imphotons},
+                                          {"map_bytes", s.mapBytes},
+                                          {"filter_samples", s.filterSamples},
+                                          {"filter_groups", s.filterGroups},
+                                          {"filter_bytes", s.filterBytes},
+                                          {"camera_continues", s.cameraContinues},
+                                          {"steps.forward_s", s.forwardS},
+                                          {"steps.map_build_s", s.mapBuildS},
+                                          {"steps.backward_s", s.backwardS},
+                                          {"steps.imphoton_build_s", s.imphotonBuildS},
+                                          {"steps.continuation_s", s.continuationS},
+                                          {"steps.filter_s", s.filterS}};
+        }};
+    return m;
+}
+
 }  // namespace imphoton

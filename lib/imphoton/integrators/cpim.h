@@ -44,7 +44,7 @@
 #include <vector>
 
 #include "imphoton/integrators/first_vertex_filter.h"
-#include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/method.h"
 #include "imphoton/maps/imphoton_map.h"
 #include "imphoton/maps/photon_map.h"
 
@@ -52,7 +52,6 @@ namespace imphoton {
 
 class Cpim final : public Integrator {
   public:
-    std::string name() const override { return "cpim"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 
     /// Phases between two tries of the imphoton map while it is starved.
@@ -70,5 +69,8 @@ class Cpim final : public Integrator {
     ImphotonMap m_imphotons;
     FilterGroups m_filter;
 };
+
+/// cpim as the method registry lists it.
+const Method& cpimMethod();
 
 }  // namespace imphoton

@@ -84,14 +84,11 @@ struct PhaseImage {
     std::vector<float> quarters;
 };
 
+/// A rendering method's phase (its name, passes and statistics: method.h).
 class Integrator {
   public:
     virtual ~Integrator() = default;
-    virtual std::string name() const = 0;
     virtual PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) = 0;
 };
-
-/// The only factory: "pt", "pm" or "cpim"; nullptr for an unknown name.
-std::unique_ptr<Integrator> makeIntegrator(const std::string& method);
 
 }  // namespace imphoton

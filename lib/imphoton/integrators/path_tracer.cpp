@@ -130,4 +130,26 @@ PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, Pha
     return st;
 }
 
+const Method& pathTracerMethod() {
+    static const Method m{
+        "pt",
+        "path tracer, the reference",
+        [] { return std::unique_ptr<Integrator>(std::make_unique<PathTracer>()); },
+        {},
+        false,
+        [](const TransportAnalysis& t) {
+            return std::vector<PassInfo>{
+                {"path_tracing", true, "next-event estimation and BSDF sampling with MIS"},
+                {"caustic_map", false,
+                 "not part of path tracing (caustics: " + t.causticsReason + ")"},
+                {"imphoton_map", false,
+                 "not part of path tracing (indirect light: " + t.indirectReason + ")"}};
+        },
+        // The whole phase is the camera pass.
+        [](const PhaseStats&, double phaseTimeS) {
+            return std::vector<PhaseStat>{{"steps.backward_s", phaseTimeS}};
+        }};
+    return m;
+}
+
 }  // namespace imphoton

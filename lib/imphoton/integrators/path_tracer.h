@@ -10,13 +10,12 @@
 // 0.99 then keeps beta near 1 and paths average ~100 vertices with no truncation bias; maxDepth is
 // only a safety net, and paths that reach it are counted.
 #include "imphoton/core/rng.h"
-#include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/method.h"
 
 namespace imphoton {
 
 class PathTracer final : public Integrator {
   public:
-    std::string name() const override { return "pt"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 
     /// Radiance along one camera ray whose first hit is known (nullptr: it escapes). With
@@ -25,5 +24,8 @@ class PathTracer final : public Integrator {
     static Rgb Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, const Rgb* firstDirect,
                   Pcg32& rng, int maxDepth, uint64_t* rays, bool* truncated);
 };
+
+/// The path tracer as the method registry lists it.
+const Method& pathTracerMethod();
 
 }  // namespace imphoton

@@ -188,4 +188,32 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     return st;
 }
 
+const Method& photonMapperMethod() {
+    static const Method m{
+        "pm",
+        "single photon map, the baseline",
+        [] { return std::unique_ptr<Integrator>(std::make_unique<PhotonMapper>()); },
+        {"light_paths_per_phase", "radius_factor", "alpha"},
+        true,
+        [](const TransportAnalysis& t) {
+            const bool any = t.caustics || t.indirect;
+            return std::vector<PassInfo>{
+                {"forward_photons", any,
+                 any ? "photons at every non-delta light-path hit after the first"
+                     : "skipped: no caustic (" + t.causticsReason + ") and no indirect light (" +
+                           t.indirectReason + ")"},
+                {"photon_map", any,
+                 any ? "one map for caustic and indirect light" : "skipped: no photons"},
+                {"backward", true,
+                 "direct light by MIS and the photon estimate at the first non-delta vertex"}};
+        },
+        [](const PhaseStats& s, double) {
+            return std::vector<PhaseStat>{
+                {"light_paths", s.lightPaths},      {"photons", s.photons},
+                {"map_bytes", s.mapBytes},          {"steps.forward_s", s.forwardS},
+                {"steps.map_build_s", s.mapBuildS}, {"steps.backward_s", s.backwardS}};
+        }};
+    return m;
+}
+
 }  // namespace imphoton

@@ -9,18 +9,20 @@
 //   L (S|D)+ D_x1 S* E  the photon map at x1: photons are stored at every non-delta
 //                       light-path hit except the first (that one is direct light)
 // The three sets are disjoint and cover every path; the camera path ends at x1.
-#include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/method.h"
 #include "imphoton/maps/photon_map.h"
 
 namespace imphoton {
 
 class PhotonMapper final : public Integrator {
   public:
-    std::string name() const override { return "pm"; }
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
 
   private:
     PhotonMap m_map;  // kept between phases only to reuse its memory
 };
+
+/// The photon mapper as the method registry lists it.
+const Method& photonMapperMethod();
 
 }  // namespace imphoton

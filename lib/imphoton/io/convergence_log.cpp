@@ -4,8 +4,10 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <variant>
 
 #include "imphoton/core/error.h"
+#include "imphoton/integrators/method_registry.h"
 #include "imphoton/io/text_file.h"
 
 namespace imphoton::io {
@@ -42,37 +44,31 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
     j["truncated_paths"] = r.truncatedPaths;
     j["warnings"] = r.warnings;
     j["error_kind"] = "relative RMS standard error over light-carrying pixels (noise only)";
+    const Method* method = findMethod(r.method);
     json phases = json::array();
     for (const PhaseRecord& p : r.phases) {
-        phases.push_back({{"phase", p.phase},
-                          {"time_s", p.timeS},
-                          {"phase_time_s", p.phaseTimeS},
-                          {"estimated_error", finiteOrNull(p.estimatedError)},
-                          {"reference_error", finiteOrNull(p.referenceError)},
-                          {"reference_relmse", finiteOrNull(p.referenceRelMse)},
-                          {"reference_relmse_excess", finiteOrNull(p.referenceRelMseExcess)},
-                          {"fraction_above_target", p.fractionAboveTarget},
-                          {"samples_per_pixel", p.samplesPerPixel},
-                          {"paths", p.stats.paths},
-                          {"rays", p.stats.rays},
-                          {"light_paths", p.stats.lightPaths},
-                          {"photons", p.stats.photons},
-                          {"caustic_photons", p.stats.causticPhotons},
-                          {"imphotons", p.stats.imphotons},
-                          {"map_bytes", p.stats.mapBytes},
-                          {"filter_samples", p.stats.filterSamples},
-                          {"filter_groups", p.stats.filterGroups},
-                          {"camera_continues", p.stats.cameraContinues},
-                          {"filter_bytes", p.stats.filterBytes},
-                          {"dropped_samples", p.stats.droppedSamples},
-                          {"truncated_paths", p.stats.truncatedPaths},
-                          {"steps",
-                           {{"forward_s", p.stats.forwardS},
-                            {"map_build_s", p.stats.mapBuildS},
-                            {"backward_s", r.method == "pt" ? p.phaseTimeS : p.stats.backwardS},
-                            {"imphoton_build_s", p.stats.imphotonBuildS},
-                            {"continuation_s", p.stats.continuationS},
-                            {"filter_s", p.stats.filterS}}}});
+        json ph = {{"phase", p.phase},
+                   {"time_s", p.timeS},
+                   {"phase_time_s", p.phaseTimeS},
+                   {"estimated_error", finiteOrNull(p.estimatedError)},
+                   {"reference_error", finiteOrNull(p.referenceError)},
+                   {"reference_relmse", finiteOrNull(p.referenceRelMse)},
+                   {"reference_relmse_excess", finiteOrNull(p.referenceRelMseExcess)},
+                   {"fraction_above_target", p.fractionAboveTarget},
+                   {"samples_per_pixel", p.samplesPerPixel},
+                   {"paths", p.stats.paths},
+                   {"rays", p.stats.rays},
+                   {"dropped_samples", p.stats.droppedSamples},
+                   {"truncated_paths", p.stats.truncatedPaths}};
+        // The method's own statistics; "steps.x" goes into the phase's "steps" object.
+        if (method)
+            for (const PhaseStat& st : method->phaseStats(p.stats, p.phaseTimeS)) {
+                const auto dot = st.key.find('.');
+                json& into = dot == std::string::npos ? ph : ph[st.key.substr(0, dot)];
+                const std::string key = dot == std::string::npos ? st.key : st.key.substr(dot + 1);
+                std::visit([&](const auto& v) { into[key] = v; }, st.value);
+            }
+        phases.push_back(std::move(ph));
         if (std::isfinite(p.cameraVariance))
             phases.back()["light_balance"] = {{"camera_variance", p.cameraVariance},
                                               {"light_variance", p.lightVariance},

@@ -10,45 +10,12 @@
 #include <optional>
 
 #include "imphoton/core/error.h"
+#include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
 
 namespace imphoton {
 
 namespace {
-
-std::vector<PassInfo> describePasses(const std::string& method, const TransportAnalysis& t) {
-    const bool any = t.caustics || t.indirect;
-    if (method == "pt")
-        return {
-            {"path_tracing", true, "next-event estimation and BSDF sampling with MIS"},
-            {"caustic_map", false, "not part of path tracing (caustics: " + t.causticsReason + ")"},
-            {"imphoton_map", false,
-             "not part of path tracing (indirect light: " + t.indirectReason + ")"}};
-    if (method == "pm")
-        return {{"forward_photons", any,
-                 any ? "photons at every non-delta light-path hit after the first"
-                     : "skipped: no caustic (" + t.causticsReason + ") and no indirect light (" +
-                           t.indirectReason + ")"},
-                {"photon_map", any,
-                 any ? "one map for caustic and indirect light" : "skipped: no photons"},
-                {"backward", true,
-                 "direct light by MIS and the photon estimate at the first non-delta vertex"}};
-    return {
-        {"forward", any,
-         any ? "light paths to their first non-delta hit"
-             : "skipped: neither caustic nor indirect light"},
-        {"caustic_map", t.caustics,
-         t.caustics ? "hits after at least one delta event (" + t.causticsReason + ")"
-                    : "skipped: " + t.causticsReason},
-        {"backward", true,
-         "direct light by MIS, caustic gathering, imphotons at a later non-delta vertex"},
-        {"imphoton_map", t.indirect,
-         t.indirect ? "spheres at the camera vertices, per radius octave (" + t.indirectReason + ")"
-                    : "skipped: " + t.indirectReason},
-        {"continuation", t.indirect,
-         t.indirect ? "the forward rays continue and hit the imphoton spheres"
-                    : "skipped: no imphoton map"}};
-}
 
 void compareWithReference(const Film& film, const std::vector<float>& ref,
                           const std::vector<float>* refSe, PhaseRecord* rec) {
@@ -76,6 +43,9 @@ void compareWithReference(const Film& film, const std::vector<float>& ref,
 }  // namespace
 
 void checkRenderSettings(const RenderSettings& s) {
+    if (!isMethodName(s.method))
+        throw InputError("render.method: unknown method '" + s.method + "' (expected " +
+                         methodNameList() + ")");
     if (s.timeS < 0 || !std::isfinite(s.timeS))
         throw InputError("render.time: must be >= 0 seconds");
     if (s.targetError < 0 || !std::isfinite(s.targetError))
@@ -130,28 +100,8 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     if (settings.referenceStdErr &&
         (!settings.referenceY || settings.referenceStdErr->size() != settings.referenceY->size()))
         throw InputError("reference image: its standard errors do not match its luminances");
-    std::string method = settings.method, autoReason;
-    if (method == "auto") {
-        const TransportAnalysis& t = scene.transport();
-        if (t.caustics) {
-            method = "cpim";
-            autoReason = "auto: caustics are possible (" + t.causticsReason + "): cpim";
-        } else if (!t.indirect) {
-            method = "pt";
-            autoReason = "auto: no caustic (" + t.causticsReason + ") and no indirect light (" +
-                         t.indirectReason + "): the maps would be empty, path tracing only";
-        } else {
-            // Measured (BENCHMARKS.md, time to 5 %): on the Cornell box cpim with its
-            // path-space filter reaches it 2.4x sooner than pm and 2.8x sooner than pt.
-            method = "cpim";
-            autoReason = "auto: indirect light only (" + t.indirectReason + "), no caustics (" +
-                         t.causticsReason + "): cpim without its caustic map";
-        }
-    }
-    auto integrator = makeIntegrator(method);
-    if (!integrator)
-        throw InputError("render.method: unknown method '" + settings.method +
-                         "' (expected auto, pt, pm or cpim)");
+    const MethodChoice choice = chooseMethod(settings.method, scene.transport());
+    auto integrator = choice.method->make();
 
     std::optional<tbb::global_control> threads;
     if (settings.threads > 0)
@@ -161,9 +111,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     const Camera& cam = scene.camera();
     RenderResult res;
     res.film = Film(cam.width(), cam.height(), cam.viewMask());
-    res.method = integrator->name();
-    res.methodReason = settings.method == "auto" ? autoReason : "requested";
-    res.passes = describePasses(res.method, scene.transport());
+    res.method = std::string(choice.method->name);
+    res.methodReason = choice.reason;
+    res.passes = choice.method->passes(scene.transport());
 
     // Without any limit a render would never end: fall back to a modest fixed budget.
     RenderSettings s = settings;
@@ -176,7 +126,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
 
     // The photon methods' light paths per phase, unless the settings fix them.
     std::optional<LightPathBalance> balance;
-    if ((res.method == "cpim" || res.method == "pm") && s.photon.lightPathsPerPhase == 0)
+    if (choice.method->balancesLightPaths && s.photon.lightPathsPerPhase == 0)
         balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase);
 
     PhaseImage img;

@@ -9,19 +9,19 @@
 #include <string>
 #include <vector>
 
-#include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/method.h"
 #include "imphoton/render/film.h"
 
 namespace imphoton {
 
 struct RenderSettings {
-    std::string method = "auto";
-    double timeS = 0;         ///< wall-time budget; 0 = none
-    double targetError = 0;   ///< stop when Film::relativeError() <= this; 0 = none
-    int spp = 0;              ///< total samples per pixel; 0 = none
-    int phases = 0;           ///< phase count; 0 = none
-    int samplesPerPhase = 4;  ///< samples per pixel in one phase
-    int minPhases = 4;        ///< before trusting the error estimate for stopping
+    std::string method = "auto";  ///< "auto" or a method's name (integrators/method_registry.h)
+    double timeS = 0;             ///< wall-time budget; 0 = none
+    double targetError = 0;       ///< stop when Film::relativeError() <= this; 0 = none
+    int spp = 0;                  ///< total samples per pixel; 0 = none
+    int phases = 0;               ///< phase count; 0 = none
+    int samplesPerPhase = 4;      ///< samples per pixel in one phase
+    int minPhases = 4;            ///< before trusting the error estimate for stopping
     uint64_t seed = 1;
     /// Phase k of this run draws the random stream of phase phaseOffset + k * phaseStride:
     /// P cooperating processes with offsets 0..P-1 and stride P together render exactly
@@ -72,13 +72,6 @@ struct PhaseRecord {
     double cameraVariance = std::numeric_limits<double>::quiet_NaN();
     double lightVariance = std::numeric_limits<double>::quiet_NaN();
     double optimalLightRatio = std::numeric_limits<double>::quiet_NaN();
-};
-
-/// One pass of a method and whether it ran, for the log ("which passes ran and why").
-struct PassInfo {
-    std::string name;
-    bool ran = true;
-    std::string reason;
 };
 
 struct RenderResult {

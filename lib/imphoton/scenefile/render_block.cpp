@@ -6,10 +6,7 @@ namespace imphoton::scenefile::detail {
 
 RenderSettings parseRender(Node n) {
     RenderSettings r;
-    r.method = n.string("method", "auto");
-    if (r.method != "auto" && r.method != "pt" && r.method != "pm" && r.method != "cpim")
-        n.failAt(n.keyPath("method"),
-                 "unknown method '" + r.method + "' (expected auto, pt, pm or cpim)");
+    r.method = n.string("method", r.method);
     r.timeS = n.number("time", 0);
     r.targetError = n.number("target_error", 0);
     const int seed = n.integer("seed", 1);

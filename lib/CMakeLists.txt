@@ -16,9 +16,12 @@ add_library(imphoton_core STATIC
   imphoton/integrators/path_tracer.cpp
   imphoton/integrators/photon_common.cpp
   imphoton/integrators/photon_mapper.cpp
-  imphoton/integrators/cpim.cpp
-  imphoton/integrators/cpim_camera.cpp
-  imphoton/integrators/first_vertex_filter.cpp
+  imphoton/integrators/cpim/cpim.cpp
+  imphoton/integrators/cpim/cpim_camera.cpp
+  imphoton/integrators/cpim/forward_pass.cpp
+  imphoton/integrators/cpim/imphoton_pass.cpp
+  imphoton/integrators/cpim/continuation.cpp
+  imphoton/integrators/cpim/first_vertex_filter.cpp
   imphoton/integrators/quarter_split.cpp
   imphoton/integrators/window_chain.cpp
   imphoton/maps/hash_grid.cpp

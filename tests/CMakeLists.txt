@@ -16,7 +16,8 @@ add_executable(imphoton_unit_tests
   unit/light_path_balance_test.cpp
   unit/first_vertex_filter_test.cpp
   unit/imphoton_depth_test.cpp
-  unit/method_registry_test.cpp)
+  unit/method_registry_test.cpp
+  unit/sample_tag_test.cpp)
 target_link_libraries(imphoton_unit_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,7 +1,7 @@
-// cpim's path-space filter at the first vertex (integrators/first_vertex_filter.h): what it
+// cpim's path-space filter at the first vertex (integrators/cpim/first_vertex_filter.h): what it
 // must keep (the light field where it is uniform, texture, surfaces apart, the sample-parity
 // halves) and what it must remove (noise).
-#include "imphoton/integrators/first_vertex_filter.h"
+#include "imphoton/integrators/cpim/first_vertex_filter.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// cpim's depth rule (integrators/cpim_camera.h): where a camera path stores its imphoton.
+// cpim's depth rule (integrators/cpim/cpim_camera.h): where a camera path stores its imphoton.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "imphoton/integrators/cpim_camera.h"
+#include "imphoton/integrators/cpim/cpim_camera.h"
 #include "imphoton/lights/area.h"
 
 using namespace imphoton;

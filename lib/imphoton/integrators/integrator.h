@@ -27,7 +27,7 @@ struct PhotonSettings {
     float alpha = 2.f / 3.f;           ///< progressive radius reduction (Knaus & Zwicker 2011)
     int mergeDepth = 2;                ///< cpim: store the imphoton at this diffuse vertex (>= 2)
     /// cpim: path-space filter radius at the first vertex in pixel footprints; 0 = off
-    /// (integrators/first_vertex_filter.h).
+    /// (integrators/cpim/first_vertex_filter.h).
     float filterRadiusFactor = 3.f;
 };
 

@@ -1,7 +1,7 @@
 #include "imphoton/integrators/method_registry.h"
 
 #include "imphoton/core/error.h"
-#include "imphoton/integrators/cpim.h"
+#include "imphoton/integrators/cpim/cpim.h"
 #include "imphoton/integrators/path_tracer.h"
 #include "imphoton/integrators/photon_mapper.h"
 

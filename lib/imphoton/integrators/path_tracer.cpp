@@ -1,6 +1,7 @@
 #include "imphoton/integrators/path_tracer.h"
 
 #include "imphoton/integrators/camera_pass.h"
+#include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/window_chain.h"
 
@@ -18,27 +19,24 @@ SurfaceBsdf surfaceBsdf(const Scene& scene, const SurfaceHit& hit) {
 
 Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, const Rgb* firstDirect,
                    Pcg32& rng, int maxDepth, uint64_t* rays, bool* truncated) {
-    Rgb L, beta(1.f);
-    float etaScale = 1.f;
-    bool specularBounce = true;  // the camera ray counts as "delta": no MIS on what it sees
-    float prevBsdfPdf = 0.f;
-    Vec3 prevP;  // the last non-delta vertex, and its BSDF pdf above
-    WindowChain window;
+    Rgb L;
+    CameraPathState st;
+    const Rgb& beta = st.beta;
     *truncated = false;
 
     for (int depth = 0;; ++depth) {
         SurfaceHit hit;
         ++*rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
-            const bool mis = !specularBounce || window.unbentTo(ray.d);
-            L += beta * emissionFound(scene, ray, nullptr, mis, prevP, prevBsdfPdf);
+            const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
+            L += beta * emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf);
             break;
         }
         const Vec3 wo = -ray.d;
 
         // Emission seen by this ray.
         if (hit.lightId >= 0)
-            L += beta * emissionFound(scene, ray, &hit, !specularBounce, prevP, prevBsdfPdf);
+            L += beta * emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevPdf);
         if (depth + 1 >= maxDepth) {
             *truncated = true;
             break;
@@ -51,23 +49,10 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
                              : estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
                                               true, rays));
 
-        const float uc = rng.uniform();
-        const Vec2 u{rng.uniform(), rng.uniform()};
-        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-        if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
-        specularBounce = bs->delta;
-        if (!bs->delta) {
-            window.start(bs->wi);
-            prevBsdfPdf = bs->pdf;
-            prevP = hit.p;
-        } else {
-            window.deltaEvent(bs->transmission && bsdf.isDelta());
-        }
-        ray = scene.spawnRay(hit, bs->wi);
-
-        if (depth >= 2 && !cameraRoulette(beta, etaScale, rng)) break;
+        const auto next = st.scatter(scene, hit, bsdf, wo, rng);
+        if (!next) break;
+        ray = *next;
+        if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, rng)) break;
         if (beta.isBlack()) break;
     }
     return L;

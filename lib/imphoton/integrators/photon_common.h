@@ -118,4 +118,41 @@ inline WindowChain windowChainOf(const Scene& scene, const EmittedPath& path) {
     return w;
 }
 
+/// What a light-path walk does at a hit: scatter on, or end the path there.
+enum class LightWalk { Scatter, Stop };
+
+/// The light-path walk every photon method shares (pm's photons, cpim's forward rays and
+/// their continuation): from `hit`, reached along d with flux beta, at every hit that does
+/// not absorb `visit(hit, bsdf, d, beta, depth)` decides (depth 0 at `hit`), then the path
+/// scatters (scatterLightPath: importance sampling, roulette) and the next hit is found, for
+/// at most maxDepth scattering events. `window` follows the window chain when given; `rays`
+/// counts the intersection queries.
+template <class Visit>
+void walkLightPathFrom(const Scene& scene, SurfaceHit hit, Vec3 d, Rgb beta, Pcg32& rng,
+                       int maxDepth, WindowChain* window, uint64_t* rays, Visit&& visit) {
+    for (int depth = 0; depth < maxDepth; ++depth) {
+        const Material& mat = scene.material(hit.materialId);
+        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
+        if (isAbsorber(bsdf.bsdf)) return;
+        if (visit(static_cast<const SurfaceHit&>(hit), bsdf, d, static_cast<const Rgb&>(beta),
+                  depth) == LightWalk::Stop)
+            return;
+        const auto ray = scatterLightPath(scene, hit, bsdf, d, beta, rng, window);
+        if (!ray) return;
+        ++*rays;
+        if (!scene.intersect(*ray, &hit)) return;
+        d = ray->d;
+    }
+}
+
+/// The same from an emitted path's first ray.
+template <class Visit>
+void walkLightPath(const Scene& scene, const EmittedPath& path, Pcg32& rng, int maxDepth,
+                   WindowChain* window, uint64_t* rays, Visit&& visit) {
+    SurfaceHit hit;
+    ++*rays;
+    if (!scene.intersect(path.ray, &hit)) return;
+    walkLightPathFrom(scene, hit, path.ray.d, path.beta, rng, maxDepth, window, rays, visit);
+}
+
 }  // namespace imphoton

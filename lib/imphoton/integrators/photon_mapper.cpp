@@ -9,6 +9,7 @@
 
 #include "imphoton/geometry/embree_scene.h"
 #include "imphoton/integrators/camera_pass.h"
+#include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
 #include "imphoton/integrators/quarter_split.h"
@@ -28,22 +29,95 @@ double secondsSince(Clock::time_point t) {
 void tracePhotons(const Scene& scene, Pcg32& rng, int maxDepth, PhotonMap& out, uint64_t* rays) {
     auto path = emitLightPath(scene, rng);
     if (!path) return;
-    Ray ray = path->ray;
-    Rgb beta = path->beta;
     WindowChain window = windowChainOf(scene, *path);
-    for (int depth = 0; depth < maxDepth; ++depth) {
+    walkLightPath(
+        scene, *path, rng, maxDepth, &window, rays,
+        [&](const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 d, const Rgb& beta, int depth) {
+            if (!bsdf.isDelta() && depth > 0 && !window.unbentTo(d))
+                out.add(hit.p, makePhoton(hit, d, beta));
+            return LightWalk::Scatter;
+        });
+}
+
+struct PmRow : CameraRow {
+    GatherCounts gathers;
+};
+
+// What a camera sample of pm needs of its phase.
+struct PmCamera {
+    const Scene& scene;
+    const PhotonMap& map;
+    uint32_t split;  ///< photons below this index are from light-path half 0
+    uint64_t lightPaths;
+    float pixelAngle, scale, rMax, radiusFactor;
+    int maxDepth;
+};
+
+// x_1's direct light the BSDF sample finds (MIS against next-event estimation), through a
+// window to a light at infinity too: the BSDF half of that light's MIS, not the photons'
+// (window_chain.h).
+void addBsdfSampledEmission(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
+                            Vec3 wo, const Rgb& beta, Pcg32& rng, uint64_t* rays, Rgb* L) {
+    const float uc = rng.uniform();
+    const Vec2 u{rng.uniform(), rng.uniform()};
+    const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+    if (!bs || !(bs->pdf > 0.f) || bs->f.isBlack()) return;
+    const Rgb fb = beta * bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+    const Ray r2 = scene.spawnRay(hit, bs->wi);
+    SurfaceHit h2;
+    ++*rays;
+    const bool escaped = !scene.intersect(r2, &h2);
+    *L += fb * emissionFound(scene, r2, escaped ? nullptr : &h2, true, hit.p, bs->pdf);
+    Vec3 exit;
+    if (!escaped && scene.material(h2.materialId).isWindow())
+        if (const Rgb T = windowTransmittance(scene, r2, rays, &exit); !T.isBlack())
+            *L += fb * T * emissionFound(scene, Ray{r2.o, exit}, nullptr, true, hit.p, bs->pdf);
+}
+
+// One camera sample: E S* to the first non-delta vertex, direct light there by MIS; the
+// photons of light-path half l go to Lp[l], the rest is returned.
+Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
+                   PmRow& row, Rgb Lp[2]) {
+    const Scene& scene = pc.scene;
+    Ray ray = cameraRay;
+    CameraPathState st;
+    const Rgb& beta = st.beta;
+    Rgb L;
+    float pathLength = 0;
+    for (int depth = 0; depth < pc.maxDepth; ++depth) {
         SurfaceHit hit;
-        ++*rays;
-        if (!scene.intersect(ray, &hit)) return;
+        ++row.rays;
+        if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
+            for (uint32_t li : scene.infiniteLights())
+                L += beta * infiniteLe(scene.lights()[li], ray.d);
+            break;
+        }
+        pathLength += hit.t;
         const Material& mat = scene.material(hit.materialId);
+        const Vec3 wo = -ray.d;
+        if (hit.lightId >= 0) L += beta * mat.emission(hit.uv, dot(hit.ng, wo));
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-        if (isAbsorber(bsdf.bsdf)) return;
-        if (!bsdf.isDelta() && depth > 0 && !window.unbentTo(ray.d))
-            out.add(hit.p, makePhoton(hit, ray.d, beta));
-        const auto next = scatterLightPath(scene, hit, bsdf, ray.d, beta, rng, &window);
-        if (!next) return;
+        if (isAbsorber(bsdf.bsdf)) break;
+        if (!bsdf.isDelta()) {
+            // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
+            L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true,
+                                       &row.rays);
+            addBsdfSampledEmission(scene, hit, bsdf, wo, beta, rng, &row.rays, &L);
+            const float r =
+                std::min(pc.rMax, pc.radiusFactor * pc.pixelAngle * pathLength * pc.scale);
+            if (pc.lightPaths > 0) {
+                gatherPhotonsSplit(pc.map, hit, bsdf, wo, r, static_cast<double>(pc.lightPaths),
+                                   pc.split, Lp, &row.gathers);
+                Lp[0] *= beta;
+                Lp[1] *= beta;
+            }
+            break;
+        }
+        const auto next = st.scatter(scene, hit, bsdf, wo, rng);
+        if (!next) break;
         ray = *next;
     }
+    return L;
 }
 
 }  // namespace
@@ -102,78 +176,19 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     // 3. Backward pass: E S* to the first non-delta vertex, direct light there by MIS, the
     //    rest from the photon map.
     t0 = Clock::now();
-    struct Row : CameraRow {
-        GatherCounts gathers;
-    };
-    std::vector<Row> rows;
+    std::vector<PmRow> rows;
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
-    const bool done = runCameraPass(
-        scene, ctx, out, rows,
-        [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng, Row& row, size_t pixel,
-            int sample) {
-            std::optional<Ray> ray = cameraRay;
-            // L: what the camera side finds alone; Lp[l]: the photons of light-path half l.
-            Rgb L, Lp[2], beta(1.f);
-            float pathLength = 0;
-            for (int depth = 0; depth < ctx.maxDepth; ++depth) {
-                SurfaceHit hit;
-                ++row.rays;
-                if (!cameraPathVertex(scene, *ray, depth, firstHit, &hit)) {
-                    for (uint32_t li : scene.infiniteLights())
-                        L += beta * infiniteLe(scene.lights()[li], ray->d);
-                    break;
-                }
-                pathLength += hit.t;
-                const Material& mat = scene.material(hit.materialId);
-                const Vec3 wo = -ray->d;
-                if (hit.lightId >= 0) L += beta * mat.emission(hit.uv, dot(hit.ng, wo));
-                const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-                if (isAbsorber(bsdf.bsdf)) break;
-                if (!bsdf.isDelta()) {
-                    // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
-                    L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
-                                               true, &row.rays);
-                    const float uc = rng.uniform();
-                    const Vec2 u{rng.uniform(), rng.uniform()};
-                    if (const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-                        bs && bs->pdf > 0.f && !bs->f.isBlack()) {
-                        const Rgb fb = beta * bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                        const Ray r2 = scene.spawnRay(hit, bs->wi);
-                        SurfaceHit h2;
-                        ++row.rays;
-                        const bool escaped = !scene.intersect(r2, &h2);
-                        L += fb * emissionFound(scene, r2, escaped ? nullptr : &h2, true, hit.p,
-                                                bs->pdf);
-                        // Through a window to a light at infinity: the BSDF half of that
-                        // light's MIS, not the photons' (window_chain.h).
-                        Vec3 exit;
-                        if (!escaped && scene.material(h2.materialId).isWindow())
-                            if (const Rgb T = windowTransmittance(scene, r2, &row.rays, &exit);
-                                !T.isBlack())
-                                L += fb * T *
-                                     emissionFound(scene, Ray{r2.o, exit}, nullptr, true, hit.p,
-                                                   bs->pdf);
-                    }
-                    const float r =
-                        std::min(rMax, ctx.photon.radiusFactor * pixelAngle * pathLength * scale);
-                    if (nL > 0) {
-                        gatherPhotonsSplit(m_map, hit, bsdf, wo, r, static_cast<double>(nL), split,
-                                           Lp, &row.gathers);
-                        Lp[0] *= beta;
-                        Lp[1] *= beta;
-                    }
-                    break;
-                }
-                const float uc = rng.uniform();
-                const Vec2 u{rng.uniform(), rng.uniform()};
-                const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-                if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-                beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-                ray = scene.spawnRay(hit, bs->wi);
-            }
-            return quarters.addSample(pixel, sample, L, Lp);
-        });
-    for (const Row& r : rows) {
+    const PmCamera pc{
+        scene, m_map, split, nL, pixelAngle, scale, rMax, ctx.photon.radiusFactor, ctx.maxDepth};
+    const bool done = runCameraPass(scene, ctx, out, rows,
+                                    [&](const Ray& cameraRay, const SurfaceHit* firstHit,
+                                        Pcg32& rng, PmRow& row, size_t pixel, int sample) {
+                                        Rgb Lp[2];
+                                        const Rgb L =
+                                            pmCameraSample(pc, cameraRay, firstHit, rng, row, Lp);
+                                        return quarters.addSample(pixel, sample, L, Lp);
+                                    });
+    for (const PmRow& r : rows) {
         st.rays += r.rays;
         st.cameraCost += static_cast<double>(r.rays);
         st.droppedSamples += r.dropped;

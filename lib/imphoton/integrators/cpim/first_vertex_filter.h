@@ -28,10 +28,6 @@
 
 namespace imphoton {
 
-/// A camera sample's pixel index carries the sample's parity in its pixel in this bit
-/// (images have fewer than 2^28 pixels): the variance split of PhaseImage::quarters needs it.
-inline constexpr uint32_t kSampleParityBit = 1u << 31;
-
 /// v divided by the modulation m channel by channel; 0 where m is (a channel without
 /// throughput says nothing about its light).
 inline Rgb demodulate(const Rgb& v, const Rgb& m) {

@@ -1,5 +1,8 @@
-#include "imphoton/integrators/cpim_camera.h"
+#include "imphoton/integrators/cpim/cpim_camera.h"
 
+#include <limits>
+
+#include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/window_chain.h"
 
@@ -31,12 +34,11 @@ std::vector<LightBound> nearLightBounds(const Scene& scene) {
 void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
     const Scene& scene = m_set.scene;
     Ray ray = cameraRay;
-    Rgb beta(1.f);
-    float pathLength = 0, prevPdf = 0, etaScale = 1.f;
-    Vec3 prevP;  // the last non-delta vertex, and its BSDF pdf above
+    CameraPathState st;
+    const Rgb& beta = st.beta;
+    float pathLength = 0;
     int diffuse = 0;
-    bool lastNonDelta = false, probed = false;
-    WindowChain window;
+    bool probed = false;
     for (int depth = 0; depth < m_set.maxDepth; ++depth) {
         SurfaceHit hit;
         ++m_row.rays;
@@ -45,18 +47,19 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         // weight right after a non-delta vertex, and nothing after delta events that
         // follow a non-delta vertex (caustic map's share) — but for a window chain to a
         // light at infinity, next-event estimation's (window_chain.h).
-        const bool countEmission = diffuse == 0 || lastNonDelta;
+        const bool countEmission = diffuse == 0 || !st.lastDelta;
         if (!found) {
-            if (countEmission || window.unbentTo(ray.d))
+            if (countEmission || st.window.unbentTo(ray.d))
                 *m_cameraOut +=
-                    beta * emissionFound(scene, ray, nullptr, diffuse > 0, prevP, prevPdf);
+                    beta * emissionFound(scene, ray, nullptr, diffuse > 0, st.prevP, st.prevPdf);
             break;
         }
         pathLength += hit.t;
         const Material& mat = scene.material(hit.materialId);
         const Vec3 wo = -ray.d;
         if (hit.lightId >= 0 && countEmission)
-            *m_cameraOut += beta * emissionFound(scene, ray, &hit, diffuse > 0, prevP, prevPdf);
+            *m_cameraOut +=
+                beta * emissionFound(scene, ray, &hit, diffuse > 0, st.prevP, st.prevPdf);
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) break;
         const bool delta = bsdf.isDelta();
@@ -93,35 +96,22 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
                 if (const auto* d = std::get_if<DiffuseBsdf>(&bsdf.bsdf))
                     startFilter(hit, wo, beta, d->rho, pathLength);
         }
-        const float uc = m_rng.uniform();
-        const Vec2 u{m_rng.uniform(), m_rng.uniform()};
-        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
-        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) break;
-        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
-        lastNonDelta = !bs->delta;
-        if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
-        if (!bs->delta) {
-            window.start(bs->wi);
-            prevPdf = bs->pdf;
-            prevP = hit.p;
-        } else {
-            window.deltaEvent(bs->transmission && delta);
-        }
-        ray = scene.spawnRay(hit, bs->wi);
-        if (depth >= 2 && !cameraRoulette(beta, etaScale, m_rng)) break;
+        const auto next = st.scatter(scene, hit, bsdf, wo, m_rng);
+        if (!next) break;
+        ray = *next;
+        if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, m_rng)) break;
     }
 }
 
 void CpimCameraPath::commitFilter() {
-    m_row.filter.add(static_cast<int>(m_pixelTag >> 31), m_group, m_modulation, m_afterCamera,
-                     m_afterLight);
+    m_row.filter.add(m_pixelTag.parity(), m_group, m_modulation, m_afterCamera, m_afterLight);
 }
 
 void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
                                  float pathLength) {
-    m_group = m_row.filter.place(m_pixelTag & ~kSampleParityBit, static_cast<int>(m_pixelTag >> 31),
-                                 hit.p, normalToward(hit, wo), wo,
-                                 m_set.radii.at(m_set.filterFactor, pathLength));
+    m_group =
+        m_row.filter.place(m_pixelTag.index(), m_pixelTag.parity(), hit.p, normalToward(hit, wo),
+                           wo, m_set.radii.at(m_set.filterFactor, pathLength));
     m_modulation = beta * albedo;
     m_cameraOut = &m_afterCamera;
     m_lightOut = m_afterLight;
@@ -132,8 +122,7 @@ void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& be
     Imphoton rec;
     // Behind a filtered x_1 the weight is demodulated (divided by x_1's throughput x albedo,
     // channel by channel), as the filter group's sums are.
-    rec.pixel =
-        filtered() ? kFilterTargetBit | (m_pixelTag & kSampleParityBit) | m_group : m_pixelTag;
+    rec.pixel = (filtered() ? SampleTag::group(m_group, m_pixelTag.parity()) : m_pixelTag).bits();
     rec.weight = (filtered() ? demodulate(beta, m_modulation) : beta) * (1.f / (kPi * r * r));
     rec.ngOct = encodeOct(normalToward(hit, wo));
     rec.nsOct = encodeOct(hit.ns);
@@ -143,6 +132,27 @@ void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& be
     if (!rec.weight.isFinite()) return;
     m_row.spheres.push_back({hit.p, r});
     m_row.records.push_back(rec);
+}
+
+bool traceCameraPaths(const Scene& scene, const PhaseContext& ctx, const CpimCameraSettings& cs,
+                      QuarterSplit& quarters, PhaseImage& out, std::vector<CpimRow>& rows) {
+    return runCameraPass(scene, ctx, out, rows,
+                         [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
+                             CpimRow& row, size_t pixel, int sample) {
+                             row.setMarks();
+                             const SampleTag tag =
+                                 SampleTag::pixel(static_cast<uint32_t>(pixel), sample & 1);
+                             CpimCameraPath path(cs, rng, row, tag);
+                             path.trace(cameraRay, firstHit);
+                             if (path.filtered()) {
+                                 // Dropped (NaN, Inf or negative) before it reaches its group.
+                                 const Rgb before = path.camera + path.light[0] + path.light[1];
+                                 if (!isValidSample(path.afterBounce()) || !isValidSample(before))
+                                     return Rgb(std::numeric_limits<float>::quiet_NaN());
+                                 path.commitFilter();
+                             }
+                             return quarters.addSample(pixel, sample, path.camera, path.light);
+                         });
 }
 
 }  // namespace imphoton

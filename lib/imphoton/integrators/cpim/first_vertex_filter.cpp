@@ -1,4 +1,4 @@
-#include "imphoton/integrators/first_vertex_filter.h"
+#include "imphoton/integrators/cpim/first_vertex_filter.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

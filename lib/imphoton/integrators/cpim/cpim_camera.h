@@ -9,7 +9,8 @@
 
 #include "imphoton/core/rng.h"
 #include "imphoton/integrators/camera_pass.h"
-#include "imphoton/integrators/first_vertex_filter.h"
+#include "imphoton/integrators/cpim/first_vertex_filter.h"
+#include "imphoton/integrators/cpim/sample_tag.h"
 #include "imphoton/integrators/photon_common.h"
 #include "imphoton/maps/imphoton_map.h"
 #include "imphoton/maps/photon_map.h"
@@ -24,11 +25,6 @@ struct RadiusRule {
         return std::clamp(factor * pixelAngle * pathLength * scale, rMin, rMax);
     }
 };
-
-/// An imphoton's `pixel` names either a pixel or, with this bit, the filter group of its
-/// camera path (an index below 2^30 in the list of its parity); kSampleParityBit holds the
-/// sample's parity either way.
-inline constexpr uint32_t kFilterTargetBit = 1u << 30;
 
 /// What the camera samples of one image row leave behind.
 struct CpimRow : CameraRow {
@@ -87,7 +83,7 @@ struct CpimCameraSettings {
     float filterFactor;  ///< 0: no filtering
     int maxDepth, mergeDepth;
     bool storeImphotons;
-    bool continuePastMerge;  ///< starved imphotons (cpim.h): the path goes on past the merge
+    bool continuePastMerge;  ///< starved imphotons (cpim/cpim.h): the path goes on past the merge
                              ///< vertex (with storeImphotons, a probe: stored, counted only)
     const std::vector<LightBound>& lights;  ///< for the depth rule
 };
@@ -98,7 +94,7 @@ struct CpimCameraSettings {
 /// to the sample's filter group (once the sample is known to be valid).
 class CpimCameraPath {
   public:
-    CpimCameraPath(const CpimCameraSettings& s, Pcg32& rng, CpimRow& row, uint32_t pixelTag)
+    CpimCameraPath(const CpimCameraSettings& s, Pcg32& rng, CpimRow& row, SampleTag pixelTag)
         : m_set(s), m_rng(rng), m_row(row), m_pixelTag(pixelTag) {}
 
     void trace(const Ray& cameraRay, const SurfaceHit* firstHit);
@@ -116,7 +112,7 @@ class CpimCameraPath {
     const CpimCameraSettings& m_set;
     Pcg32& m_rng;
     CpimRow& m_row;
-    uint32_t m_pixelTag;
+    SampleTag m_pixelTag;  // the sample's pixel and parity
     static constexpr uint32_t kNoGroup = UINT32_MAX;
     uint32_t m_group = kNoGroup;  // the filter group of x_1, in the list of the sample's parity
     Rgb m_modulation;             // camera throughput to x_1 times the albedo there
@@ -126,5 +122,11 @@ class CpimCameraPath {
     Rgb* m_cameraOut = &camera;
     Rgb* m_lightOut = light;
 };
+
+/// Step 3 over the image: every camera sample traced, its value (or NaN, to be dropped, when
+/// its filtered part is invalid) into `quarters`, the rows' imphotons and filter groups
+/// left in `rows` for step 4. False when the phase was aborted.
+bool traceCameraPaths(const Scene& scene, const PhaseContext& ctx, const CpimCameraSettings& cs,
+                      QuarterSplit& quarters, PhaseImage& out, std::vector<CpimRow>& rows);
 
 }  // namespace imphoton

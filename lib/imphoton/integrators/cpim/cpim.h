@@ -1,6 +1,8 @@
 #pragma once
 // The paper's method: bidirectional ray tracing with a caustic photon map and an imphoton
-// map (Cpim), in phases of six steps (the paper's section 3; docs/architecture.md):
+// map (Cpim), in phases of six steps (the paper's section 3; docs/architecture.md), one file
+// of this folder per step (forward_pass, cpim_camera, imphoton_pass, continuation,
+// first_vertex_filter; sample_tag.h holds the tags they hand each other):
 //   1. forward rays from the lights, traced through delta events to the first non-delta
 //      hit y_f; their states there are kept;
 //   2. caustic photons = those hits y_f reached after at least one delta event; grid built;
@@ -43,7 +45,7 @@
 // `camera_continues` marks such phases.
 #include <vector>
 
-#include "imphoton/integrators/first_vertex_filter.h"
+#include "imphoton/integrators/cpim/first_vertex_filter.h"
 #include "imphoton/integrators/method.h"
 #include "imphoton/maps/imphoton_map.h"
 #include "imphoton/maps/photon_map.h"
@@ -63,6 +65,17 @@ class Cpim final : public Integrator {
     static constexpr double kStarvedHitRate = 0.1;
 
   private:
+    /// What this phase traces and stores (from the scene and the starved-imphoton state).
+    struct Plan {
+        uint64_t cameraSamples = 0, lightPaths = 0;
+        bool caustics = false, imphotons = false;
+        bool cameraContinues = false, probe = false, storeImphotons = false;
+    };
+    Plan planPhase(const Scene& scene, const PhaseContext& ctx);
+    /// After step 5: starved when a map of at least kStarvedMinImphotons got fewer than
+    /// kStarvedHitRate hits each.
+    void judgeStarved(const Plan& plan, uint64_t imphotonHits);
+
     bool m_imphotonsStarved = false;
     int m_phasesSinceProbe = 0;
     PhotonMap m_caustics;

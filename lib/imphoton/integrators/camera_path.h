@@ -1,0 +1,46 @@
+#pragma once
+// The scattering step every camera path shares (pt, pm, cpim), with the bookkeeping that the
+// path-space partition needs written once: the throughput, the product of squared relative
+// IORs (for Russian roulette), the last non-delta vertex and its BSDF pdf (the MIS weight of
+// emission found after it) and the window chain toward a light at infinity (window_chain.h).
+#include <cmath>
+#include <optional>
+
+#include "imphoton/core/rng.h"
+#include "imphoton/integrators/window_chain.h"
+
+namespace imphoton {
+
+struct CameraPathState {
+    Rgb beta{1.f};
+    float etaScale = 1.f;
+    /// The last scattering was delta; the camera ray counts as one (no MIS on what it sees).
+    bool lastDelta = true;
+    float prevPdf = 0.f;  ///< BSDF pdf (solid angle) at prevP of the direction sampled there
+    Vec3 prevP;           ///< the last non-delta vertex
+    WindowChain window;
+
+    /// Samples the BSDF at `hit` (radiance mode; wo toward the previous vertex; draws uc then
+    /// u from rng), multiplies beta by f |cos| / pdf and keeps the bookkeeping; the next ray,
+    /// or nothing when the sample ends the path.
+    std::optional<Ray> scatter(const Scene& scene, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
+                               Vec3 wo, Pcg32& rng) {
+        const float uc = rng.uniform();
+        const Vec2 u{rng.uniform(), rng.uniform()};
+        const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
+        if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return std::nullopt;
+        beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
+        if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
+        lastDelta = bs->delta;
+        if (!bs->delta) {
+            window.start(bs->wi);
+            prevPdf = bs->pdf;
+            prevP = hit.p;
+        } else {
+            window.deltaEvent(bs->transmission && bsdf.isDelta());
+        }
+        return scene.spawnRay(hit, bs->wi);
+    }
+};
+
+}  // namespace imphoton

@@ -1,0 +1,39 @@
+#pragma once
+// cpim's step 5: the kept forward rays continue from y_f; every non-delta hit after it that
+// falls inside an imphoton sphere (and faces the way the imphoton's surface does) adds the
+// light path's flux times the imphoton's BSDF to that imphoton, per light-path half — and
+// then the imphotons' light goes to their pixels or filter groups.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "imphoton/integrators/cpim/first_vertex_filter.h"
+#include "imphoton/integrators/cpim/forward_pass.h"
+#include "imphoton/maps/imphoton_map.h"
+
+namespace imphoton {
+
+struct Continuation {
+    /// Per imphoton: the flux RGB gathered from light-path half 0, then from half 1.
+    std::vector<std::array<double, 6>> phi;
+    uint64_t rays = 0;        ///< every continuation ray
+    uint64_t hits = 0;        ///< every imphoton hit (a probe phase counts them only)
+    double usedRays = 0;      ///< the rays whose hits were used (none in a probe phase)
+    uint64_t candidates = 0;  ///< imphotons tested, likewise
+    uint64_t usedHits = 0;    ///< likewise
+};
+
+/// Splats are recorded per block of paths and summed in block order, so the result is the
+/// same for any number of threads; blocks are processed in waves so that the splat lists
+/// stay a few megabytes whatever the phase size. States below `stateSplit` are light-path
+/// half 0. With `probe` the hits are counted, not used (cpim.h, starved imphotons).
+Continuation continueForwardRays(const Scene& scene, int maxDepth,
+                                 const std::vector<const ForwardState*>& states, size_t stateSplit,
+                                 const ImphotonMap& imphotons, bool probe);
+
+/// The imphotons' light, per camera sample (1 / spp of an imphoton's weight goes to its pixel)
+/// and per light path (1 / nL): to the pixel and the quarter split, or to the filter group.
+void splatImphotons(const Continuation& c, double invNL, float invSpp, const ImphotonMap& imphotons,
+                    FilterGroups* filter, PhaseImage* out, QuarterSplit* quarters);
+
+}  // namespace imphoton

@@ -1,0 +1,201 @@
+#include "imphoton/integrators/cpim/cpim.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "imphoton/integrators/cpim/continuation.h"
+#include "imphoton/integrators/cpim/cpim_camera.h"
+#include "imphoton/integrators/cpim/forward_pass.h"
+#include "imphoton/integrators/cpim/imphoton_pass.h"
+#include "imphoton/integrators/cpim/sample_tag.h"
+#include "imphoton/integrators/photon_common.h"
+#include "imphoton/integrators/quarter_split.h"
+
+namespace imphoton {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Gather, imphoton and filter radii of this phase: pixel footprints along the camera path,
+// shrunk by the progressive schedule, within a millionth and a tenth of the scene's radius.
+RadiusRule radiusRule(const Scene& scene, const PhaseContext& ctx) {
+    const float pixelAngle = std::sqrt(scene.camera().pixelSolidAngle());
+    const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
+    return {pixelAngle, scale, 1e-6f * scene.radius(), 0.1f * scene.radius()};
+}
+
+}  // namespace
+
+Cpim::Plan Cpim::planPhase(const Scene& scene, const PhaseContext& ctx) {
+    Plan p;
+    const Camera& cam = scene.camera();
+    p.cameraSamples = static_cast<uint64_t>(cam.width()) * cam.height() * ctx.samplesPerPixel;
+    // A scene builds only the maps it needs (Scene::transport(): caustics and indirect light).
+    p.caustics = scene.transport().caustics;
+    p.imphotons = scene.transport().indirect;
+    p.lightPaths = !(p.caustics || p.imphotons)    ? 0
+                   : ctx.photon.lightPathsPerPhase ? ctx.photon.lightPathsPerPhase
+                                                   : p.cameraSamples;
+    // Starved imphotons (cpim.h): the camera paths go on past x_k; one phase in kStarvedProbe
+    // also stores imphotons and counts their hits, without using them.
+    p.cameraContinues = p.imphotons && m_imphotonsStarved;
+    p.probe = p.cameraContinues && ++m_phasesSinceProbe >= kStarvedProbe;
+    if (!p.cameraContinues || p.probe) m_phasesSinceProbe = 0;
+    p.storeImphotons = p.imphotons && (!p.cameraContinues || p.probe);
+    return p;
+}
+
+void Cpim::judgeStarved(const Plan& plan, uint64_t imphotonHits) {
+    // Counted as if there were as many light paths as camera samples (the balance may have
+    // made them few); fewer than kStarvedMinImphotons may go unhit by chance.
+    const double invNL = plan.lightPaths ? 1.0 / static_cast<double>(plan.lightPaths) : 0.0;
+    const double hitRate = static_cast<double>(imphotonHits) * invNL *
+                           static_cast<double>(plan.cameraSamples) /
+                           std::max<double>(1, static_cast<double>(m_imphotons.size()));
+    m_imphotonsStarved = m_imphotons.size() >= kStarvedMinImphotons && hitRate < kStarvedHitRate;
+}
+
+PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) {
+    const Camera& cam = scene.camera();
+    const Plan plan = planPhase(scene, ctx);
+    const uint64_t nL = plan.lightPaths;
+    PhaseStats st;
+    st.cameraContinues = plan.cameraContinues;
+    st.lightPaths = nL;
+    st.paths = plan.cameraSamples;
+
+    // ---- 1. forward rays to the first non-delta event (forward_pass.h) --------------------
+    auto t0 = Clock::now();
+    const uint64_t chunk = lightChunkSize(nL);
+    const std::vector<ForwardChunk> chunks =
+        traceForward(scene, ctx, nL, chunk, plan.caustics, plan.storeImphotons);
+    st.forwardS = secondsSince(t0);
+
+    // ---- 2. caustic photon map (forward_pass.h) -------------------------------------------
+    t0 = Clock::now();
+    std::vector<const ForwardState*> states;
+    const ForwardHalves fh = collectForward(chunks, nL, chunk, &m_caustics, &states);
+    st.rays += fh.rays;
+    const RadiusRule radii = radiusRule(scene, ctx);
+    buildCausticMap(&m_caustics, cam.position(), radii, ctx.photon.causticRadiusFactor);
+    st.causticPhotons = m_caustics.size();
+    st.mapBuildS = secondsSince(t0);
+
+    // ---- 3. backward paths: direct light, caustics, imphotons (cpim_camera.h) -------------
+    t0 = Clock::now();
+    QuarterSplit quarters(cam.width(), cam.height(), ctx.samplesPerPixel, nL, fh.pathsInHalf);
+    // An imphoton names its filter group by a SampleTag index: a phase of more camera
+    // samples than it holds is not filtered.
+    const bool filter = plan.imphotons && plan.cameraSamples < SampleTag::kIndexLimit;
+    const std::vector<LightBound> nearLights = nearLightBounds(scene);
+    const CpimCameraSettings cs{scene,
+                                m_caustics,
+                                fh.causticSplit,
+                                static_cast<double>(nL),
+                                radii,
+                                ctx.photon.causticRadiusFactor,
+                                ctx.photon.imphotonRadiusFactor,
+                                filter ? ctx.photon.filterRadiusFactor : 0.f,
+                                ctx.maxDepth,
+                                std::max(2, ctx.photon.mergeDepth),
+                                plan.storeImphotons,
+                                plan.cameraContinues,
+                                nearLights};
+    std::vector<CpimRow> rows;
+    const bool aborted = !traceCameraPaths(scene, ctx, cs, quarters, out, rows);
+    st.backwardS = secondsSince(t0);
+    quarters.finishCameraPass();
+
+    // ---- 4. imphoton map (imphoton_pass.h) ------------------------------------------------
+    t0 = Clock::now();
+    const uint64_t gatherCandidates = buildImphotonMap(rows, &m_imphotons, &m_filter, &st);
+    st.imphotons = m_imphotons.size();
+    st.mapBytes = m_caustics.bytes() + m_imphotons.bytes();
+    st.imphotonBuildS = secondsSince(t0);
+
+    // ---- 5. the forward rays continue into the imphoton spheres (continuation.h) ----------
+    t0 = Clock::now();
+    Continuation c;
+    if (m_imphotons.size() > 0 && !aborted)
+        c = continueForwardRays(scene, ctx.maxDepth, states, fh.stateSplit, m_imphotons,
+                                plan.probe);
+    else
+        c.phi.assign(m_imphotons.size(), {0, 0, 0, 0, 0, 0});
+    st.rays += c.rays;
+    st.lightEvents += c.usedHits;
+    const double invNL = nL ? 1.0 / static_cast<double>(nL) : 0.0;
+    // Imphoton weights are per camera sample: a pixel gets 1 / spp of them.
+    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
+    splatImphotons(c, invNL, invSpp, m_imphotons, &m_filter, &out, &quarters);
+    st.continuationS = secondsSince(t0);
+    if (plan.storeImphotons && !aborted) judgeStarved(plan, c.hits);
+
+    // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
+    t0 = Clock::now();
+    if (!aborted) {
+        const FilterCounts fc = filterFirstVertices(
+            m_filter, ctx.photon.filterRadiusFactor * radii.scale, invSpp, out, quarters);
+        st.filterSamples = m_filter.samples();
+        st.filterGroups = m_filter.groups();
+        st.filterBytes = m_filter.bytes() + fc.bytes;
+        st.cameraCost += kMapCandidateCost * static_cast<double>(fc.candidates);
+    }
+    st.filterS = secondsSince(t0);
+    st.lightCost = static_cast<double>(fh.rays) + c.usedRays +
+                   kMapCandidateCost * static_cast<double>(gatherCandidates + c.candidates);
+    out.quarters = aborted ? std::vector<float>() : quarters.take();
+    st.aborted = aborted;
+    return st;
+}
+
+const Method& cpimMethod() {
+    static const Method m{
+        "cpim",
+        "caustic photon map + imphoton map, the paper's method",
+        [] { return std::unique_ptr<Integrator>(std::make_unique<Cpim>()); },
+        {"light_paths_per_phase", "imphoton_radius_factor", "caustic_radius_factor",
+         "filter_radius_factor", "alpha", "merge_depth"},
+        true,
+        [](const TransportAnalysis& t) {
+            const bool any = t.caustics || t.indirect;
+            return std::vector<PassInfo>{
+                {"forward", any,
+                 any ? "light paths to their first non-delta hit"
+                     : "skipped: neither caustic nor indirect light"},
+                {"caustic_map", t.caustics,
+                 t.caustics ? "hits after at least one delta event (" + t.causticsReason + ")"
+                            : "skipped: " + t.causticsReason},
+                {"backward", true,
+                 "direct light by MIS, caustic gathering, imphotons at a later non-delta vertex"},
+                {"imphoton_map", t.indirect,
+                 t.indirect ? "spheres at the camera vertices, per radius octave (" +
+                                  t.indirectReason + ")"
+                            : "skipped: " + t.indirectReason},
+                {"continuation", t.indirect,
+                 t.indirect ? "the forward rays continue and hit the imphoton spheres"
+                            : "skipped: no imphoton map"}};
+        },
+        [](const PhaseStats& s, double) {
+            return std::vector<PhaseStat>{{"light_paths", s.lightPaths},
+                                          {"caustic_photons", s.causticPhotons},
+                                          {"imphotons", s.imphotons},
+                                          {"map_bytes", s.mapBytes},
+                                          {"filter_samples", s.filterSamples},
+                                          {"filter_groups", s.filterGroups},
+                                          {"filter_bytes", s.filterBytes},
+                                          {"camera_continues", s.cameraContinues},
+                                          {"steps.forward_s", s.forwardS},
+                                          {"steps.map_build_s", s.mapBuildS},
+                                          {"steps.backward_s", s.backwardS},
+                                          {"steps.imphoton_build_s", s.imphotonBuildS},
+                                          {"steps.continuation_s", s.continuationS},
+                                          {"steps.filter_s", s.filterS}};
+        }};
+    return m;
+}
+
+}  // namespace imphoton

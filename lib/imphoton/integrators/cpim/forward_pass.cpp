@@ -1,0 +1,103 @@
+#include "imphoton/integrators/cpim/forward_pass.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "imphoton/geometry/embree_scene.h"
+#include "imphoton/integrators/photon_common.h"
+#include "imphoton/integrators/quarter_split.h"
+
+namespace imphoton {
+
+namespace {
+
+// Traces a light path to its first non-delta hit: a caustic photon there after at least one
+// delta event (if `caustics`; not after a window chain from a light at infinity, whose light
+// next-event estimation has), the ray state kept for the continuation (if `keepStates`).
+void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng, int maxDepth,
+                         bool caustics, bool keepStates, ForwardChunk& out) {
+    int deltaEvents = 0;
+    WindowChain window = windowChainOf(scene, path);
+    walkLightPath(
+        scene, path, rng, maxDepth, &window, &out.rays,
+        [&](const SurfaceHit& hit, const SurfaceBsdf& bsdf, Vec3 d, const Rgb& beta, int) {
+            if (bsdf.isDelta()) {
+                ++deltaEvents;
+                return LightWalk::Scatter;
+            }
+            if (caustics && deltaEvents > 0 && !window.unbentTo(d))
+                out.caustics.add(hit.p, makePhoton(hit, d, beta));
+            if (keepStates) out.states.push_back({hit, d, beta, rng});
+            return LightWalk::Stop;
+        });
+}
+
+// Light path i of a phase: the scene-wide stream (forward states; caustic photons of local
+// lights, or of all when not aiming) and, when aiming, the stream aimed at the delta
+// surfaces (caustic photons of lights at infinity; see CausticAim).
+void traceLightPath(const Scene& scene, const PhaseContext& ctx, uint64_t i, const CausticAim& aim,
+                    bool caustics, bool keepStates, ForwardChunk& out) {
+    Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i);
+    // A path that can leave neither a caustic photon nor a state is not traced, nor even
+    // emitted (a sun or sky path while the imphotons are starved and the caustics aimed).
+    const bool infiniteUseful = keepStates || (caustics && !aim.on);
+    if (caustics || keepStates)
+        if (const auto path = emitLightPath(scene, rng, !infiniteUseful)) {
+            const bool storeCaustics = caustics && !(aim.on && path->atInfinity);
+            traceToFirstDiffuse(scene, *path, rng, ctx.maxDepth, storeCaustics, keepStates, out);
+        }
+    if (!aim.on || !caustics) return;
+    Pcg32 aimed = Pcg32::forPath(ctx.seed, ctx.phase, kCausticStreamOffset + i);
+    const auto path = emitLightPath(scene, aimed, aim.center, aim.radius);
+    if (path && path->atInfinity)
+        traceToFirstDiffuse(scene, *path, aimed, ctx.maxDepth, true, false, out);
+}
+
+}  // namespace
+
+std::vector<ForwardChunk> traceForward(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
+                                       uint64_t chunkSize, bool caustics, bool keepStates) {
+    const uint64_t nChunks = (nL + chunkSize - 1) / chunkSize;
+    std::vector<ForwardChunk> chunks(nChunks);
+    const CausticAim aim = CausticAim::of(scene);
+    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
+        enableFlushToZero();
+        for (uint64_t c = r.begin(); c != r.end(); ++c)
+            for (uint64_t i = c * chunkSize; i < std::min(nL, (c + 1) * chunkSize); ++i)
+                traceLightPath(scene, ctx, i, aim, caustics, keepStates, chunks[c]);
+    });
+    return chunks;
+}
+
+ForwardHalves collectForward(const std::vector<ForwardChunk>& chunks, uint64_t nL,
+                             uint64_t chunkSize, PhotonMap* caustics,
+                             std::vector<const ForwardState*>* states) {
+    ForwardHalves h;
+    caustics->clear();
+    h.pathsInHalf = forEachChunkByHalf(
+        nL, chunkSize,
+        [&](uint64_t c) {
+            caustics->append(chunks[c].caustics);
+            for (const ForwardState& fs : chunks[c].states) states->push_back(&fs);
+            h.rays += chunks[c].rays;
+        },
+        [&] {
+            h.causticSplit = static_cast<uint32_t>(caustics->size());
+            h.stateSplit = states->size();
+        });
+    return h;
+}
+
+void buildCausticMap(PhotonMap* caustics, Vec3 cameraPosition, const RadiusRule& radii,
+                     float causticFactor) {
+    float dMin = kInf, dMax = 0.f;
+    for (const Vec3& p : caustics->positions()) {
+        const float d = length(p - cameraPosition);
+        dMin = std::min(dMin, d);
+        dMax = std::max(dMax, d);
+    }
+    if (dMax > 0.f)
+        caustics->buildLevels(radii.at(causticFactor, dMin), radii.at(causticFactor, 4.f * dMax));
+}
+
+}  // namespace imphoton

@@ -166,7 +166,32 @@ float AreaLight::pdfLi(Vec3 p, Vec3 pl, Vec3 nl) const {
     return d2 / (c * m_area);
 }
 
-float AreaLight::power() const {
+std::optional<EmissionSample> AreaLight::sampleLe(Vec2 u1, Vec2 u2, Pcg32& rng, Vec3, float) const {
+    const auto pt = samplePoint(u1);
+    if (!pt) return std::nullopt;
+    const bool twoSided = m_material->twoSided;
+    Vec3 n = pt->n;
+    float sides = 1.f;
+    if (twoSided) {
+        sides = 2.f;
+        if (rng.uniform() < 0.5f) n = -n;
+    }
+    const Frame f = Frame::fromNormal(n);
+    const Vec3 dl = sampleCosineHemisphere(u2);
+    if (dl.z <= 0.f) return std::nullopt;
+    const Rgb Le = m_material->emission(pt->uv, twoSided ? 1.f : dl.z);
+    EmissionSample es;
+    es.ray.d = normalize(f.toWorld(dl));
+    es.ray.o = pt->p;
+    // Le cos / (pdfPos * pdfDir) = Le cos / ((1/A) * (cos/pi) * (1/sides)).
+    es.weight = Le * (kPi * m_area * sides);
+    es.nLight = n;
+    es.errLight = pt->err;
+    es.onSurface = true;
+    return es;
+}
+
+float AreaLight::power(float) const {
     const float sides = m_material->twoSided ? 2.f : 1.f;
     return kPi * m_area * m_material->meanEmission().luminance() * sides;
 }

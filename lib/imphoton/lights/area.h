@@ -6,6 +6,7 @@
 // Lambertian: luminance L (cd/m², optionally textured) on the side the normal faces, or both with
 // "two_sided".
 #include "imphoton/core/distribution.h"
+#include "imphoton/core/rng.h"
 #include "imphoton/geometry/mesh.h"
 #include "imphoton/lights/light_sample.h"
 #include "imphoton/materials/material.h"
@@ -26,7 +27,16 @@ class AreaLight {
     std::optional<LightSample> sampleLi(Vec3 p, Vec2 u) const;
     /// Solid-angle pdf at p of having sampled the point pl (normal nl) on this light.
     float pdfLi(Vec3 p, Vec3 pl, Vec3 nl) const;
-    float power() const;
+    /// An emitted ray: a point by area, a cosine-distributed direction (on either side,
+    /// chosen with rng, when two-sided).
+    std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2 u2, Pcg32& rng, Vec3, float) const;
+    float power(float sceneRadius = 0) const;
+    float selectionWeight() const { return material().meanEmission().luminance(); }
+    float weightAt(Vec3 p, float w) const {
+        return w * std::min(kPi, area() / std::max(1e-12f, lengthSquared(centroid() - p)));
+    }
+    std::optional<LightBound> bounds() const { return LightBound{m_centroid, m_boundingRadius}; }
+    static constexpr bool kAtInfinity = false;
     float area() const { return m_area; }
     /// Area-weighted centre of the emitting surface.
     Vec3 centroid() const { return m_centroid; }

@@ -1,5 +1,7 @@
 #pragma once
-// The closed set of light models, and power-proportional light selection.
+// The closed set of light models, the contract they share, and the calls that dispatch on it.
+#include <concepts>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -11,44 +13,73 @@
 
 namespace imphoton {
 
+/// The contract every light model meets (positions in render coordinates, metres; light in
+/// photometric units, DESIGN of core/rgb.h):
+///   sampleLi(p, u)       next-event estimation from a receiving point p (light_sample.h:
+///                        wi toward the light, pdf in solid angle at p, 1 for delta lights)
+///   sampleLe(u1, u2, rng, center, radius)   an emitted ray and its flux (EmissionSample);
+///                        center and radius bound the scene (lights at infinity emit from
+///                        its disc)
+///   power(sceneRadius)   its flux in lm (lights at infinity: through the scene's disc)
+///   selectionWeight()    the constant part of its next-event selection weight, and
+///   weightAt(p, w)       that weight w at receiving point p (light_selector.h)
+///   bounds()             a sphere that holds it, none for lights at infinity
+///   kAtInfinity          true for lights seen by rays that leave the scene, which also
+///                        give Le(w) and pdfLi(w) along such a ray's direction w
+template <class L>
+concept LightModel = requires(const L l, Vec3 p, Vec2 u, Pcg32& rng, float r) {
+    { l.sampleLi(p, u) } -> std::same_as<std::optional<LightSample>>;
+    { l.sampleLe(u, u, rng, p, r) } -> std::same_as<std::optional<EmissionSample>>;
+    { l.power(r) } -> std::same_as<float>;
+    { l.selectionWeight() } -> std::same_as<float>;
+    { l.weightAt(p, r) } -> std::same_as<float>;
+    { l.bounds() } -> std::same_as<std::optional<LightBound>>;
+    { L::kAtInfinity } -> std::convertible_to<bool>;
+};
+
 using Light =
     std::variant<PointLight, SpotLight, AreaLight, SunLight, UniformSkyLight, EnvMapLight>;
 
+static_assert(LightModel<PointLight> && LightModel<SpotLight> && LightModel<AreaLight> &&
+              LightModel<SunLight> && LightModel<UniformSkyLight> && LightModel<EnvMapLight>);
+
 /// Lights at infinity: they are seen by rays that leave the scene.
 inline bool isInfinite(const Light& l) {
-    return std::holds_alternative<SunLight>(l) || std::holds_alternative<UniformSkyLight>(l) ||
-           std::holds_alternative<EnvMapLight>(l);
+    return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::kAtInfinity; }, l);
 }
 
 inline float lightPower(const Light& l, float sceneRadius) {
-    return std::visit(
-        [&](const auto& m) -> float {
-            using T = std::decay_t<decltype(m)>;
-            if constexpr (std::is_same_v<T, SunLight> || std::is_same_v<T, UniformSkyLight> ||
-                          std::is_same_v<T, EnvMapLight>)
-                return m.power(sceneRadius);
-            else
-                return m.power();
-        },
-        l);
+    return std::visit([&](const auto& m) { return m.power(sceneRadius); }, l);
 }
 
 /// Radiance arriving along a ray that left the scene in direction w (unit).
 inline Rgb infiniteLe(const Light& l, Vec3 w) {
-    if (auto* s = std::get_if<SunLight>(&l)) return s->Le(w);
-    if (auto* s = std::get_if<UniformSkyLight>(&l)) return s->Le(w);
-    if (auto* s = std::get_if<EnvMapLight>(&l)) return s->Le(w);
-    return {};
+    return std::visit(
+        [&](const auto& m) -> Rgb {
+            if constexpr (std::decay_t<decltype(m)>::kAtInfinity)
+                return m.Le(w);
+            else
+                return {};
+        },
+        l);
 }
 inline float infinitePdfLi(const Light& l, Vec3 w) {
-    if (auto* s = std::get_if<SunLight>(&l)) return s->pdfLi(w);
-    if (auto* s = std::get_if<UniformSkyLight>(&l)) return s->pdfLi(w);
-    if (auto* s = std::get_if<EnvMapLight>(&l)) return s->pdfLi(w);
-    return 0.f;
+    return std::visit(
+        [&](const auto& m) -> float {
+            if constexpr (std::decay_t<decltype(m)>::kAtInfinity)
+                return m.pdfLi(w);
+            else
+                return 0.f;
+        },
+        l);
 }
 
 inline std::optional<LightSample> sampleLight(const Light& l, Vec3 p, Vec2 u) {
     return std::visit([&](const auto& m) { return m.sampleLi(p, u); }, l);
+}
+
+inline std::optional<LightBound> lightBounds(const Light& l) {
+    return std::visit([](const auto& m) { return m.bounds(); }, l);
 }
 
 }  // namespace imphoton

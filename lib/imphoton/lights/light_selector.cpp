@@ -6,16 +6,7 @@ DirectLightSelector::DirectLightSelector(const std::vector<Light>* lights,
                                          const Distribution1D* byPower)
     : m_lights(lights), m_byPower(byPower) {
     for (const Light& l : *lights) {
-        float c = 0.f;
-        if (const auto* p = std::get_if<PointLight>(&l)) c = p->intensity.luminance();
-        if (const auto* s = std::get_if<SpotLight>(&l)) c = s->intensity.luminance();
-        if (const auto* a = std::get_if<AreaLight>(&l))
-            c = a->material().meanEmission().luminance();
-        if (const auto* s = std::get_if<SunLight>(&l))
-            c = s->radiance.luminance() * kPi * s->oneMinusCosMax * (2.f - s->oneMinusCosMax);
-        if (const auto* s = std::get_if<UniformSkyLight>(&l)) c = kPi * s->luminance.luminance();
-        if (std::holds_alternative<EnvMapLight>(l))
-            c = kPi * std::get<EnvMapLight>(l).power(1.f) / (kPi * kPi);
+        const float c = std::visit([](const auto& m) { return m.selectionWeight(); }, l);
         m_constant.push_back(std::max(0.f, c));
     }
 }
@@ -23,17 +14,8 @@ DirectLightSelector::DirectLightSelector(const std::vector<Light>* lights,
 float DirectLightSelector::weights(Vec3 p, float* w) const {
     float sum = 0.f;
     for (size_t i = 0; i < m_lights->size(); ++i) {
-        const Light& l = (*m_lights)[i];
-        float v = m_constant[i];
-        if (const auto* pl = std::get_if<PointLight>(&l)) {
-            v /= std::max(1e-12f, lengthSquared(pl->position - p));
-        } else if (const auto* s = std::get_if<SpotLight>(&l)) {
-            const Vec3 d = p - s->position;
-            const float d2 = std::max(1e-12f, lengthSquared(d));
-            v *= s->falloff(dot(d, s->axis) / std::sqrt(d2)) / d2;
-        } else if (const auto* a = std::get_if<AreaLight>(&l)) {
-            v *= std::min(kPi, a->area() / std::max(1e-12f, lengthSquared(a->centroid() - p)));
-        }
+        const float v =
+            std::visit([&](const auto& m) { return m.weightAt(p, m_constant[i]); }, (*m_lights)[i]);
         w[i] = v;
         sum += v;
     }

@@ -1,6 +1,9 @@
 #pragma once
 // Isotropic point source. Scene keys: "position" [m], "intensity" [cd] (grey or [r,g,b]).
 // E at distance d on a surface facing the source: I / d² (inverse-square law).
+#include "imphoton/core/frame.h"
+#include "imphoton/core/rng.h"
+#include "imphoton/core/sampling.h"
 #include "imphoton/lights/light_sample.h"
 
 namespace imphoton {
@@ -23,7 +26,20 @@ struct PointLight {
         s.pLight = position;
         return s;
     }
-    float power() const { return 4.f * kPi * intensity.luminance(); }
+    std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2, Pcg32&, Vec3, float) const {
+        EmissionSample es;
+        es.ray = {position, sampleUniformSphere(u1), kInf};
+        es.weight = intensity * (4.f * kPi);
+        es.nLight = es.ray.d;
+        return es;
+    }
+    float power(float = 0) const { return 4.f * kPi * intensity.luminance(); }
+    float selectionWeight() const { return intensity.luminance(); }
+    float weightAt(Vec3 p, float w) const {
+        return w / std::max(1e-12f, lengthSquared(position - p));
+    }
+    std::optional<LightBound> bounds() const { return LightBound{position, 0.f}; }
+    static constexpr bool kAtInfinity = false;
 };
 
 /// Point source with a cone: full intensity inside "inner_deg" of the axis, smooth
@@ -58,10 +74,30 @@ struct SpotLight {
         s.pLight = position;
         return s;
     }
-    float power() const {
+    std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2, Pcg32&, Vec3, float) const {
+        const float omc = 1.f - cosOuter;
+        const Frame f = Frame::fromNormal(axis);
+        const Vec3 d = normalize(f.toWorld(sampleUniformCone(u1, omc)));
+        const float fo = falloff(dot(d, axis));
+        if (fo <= 0.f) return std::nullopt;
+        EmissionSample es;
+        es.ray = {position, d, kInf};
+        es.weight = intensity * (fo / uniformConePdf(omc));
+        es.nLight = d;
+        return es;
+    }
+    float power(float = 0) const {
         // Exact for the constant part, midpoint rule for the smooth edge.
         return 2.f * kPi * intensity.luminance() * (1.f - 0.5f * (cosInner + cosOuter));
     }
+    float selectionWeight() const { return intensity.luminance(); }
+    float weightAt(Vec3 p, float w) const {
+        const Vec3 d = p - position;
+        const float d2 = std::max(1e-12f, lengthSquared(d));
+        return w * (falloff(dot(d, axis) / std::sqrt(d2)) / d2);
+    }
+    std::optional<LightBound> bounds() const { return LightBound{position, 0.f}; }
+    static constexpr bool kAtInfinity = false;
 };
 
 }  // namespace imphoton

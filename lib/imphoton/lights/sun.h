@@ -1,12 +1,13 @@
 #pragma once
-// The sun as a uniform disk at infinity of angular diameter 0.533° (the mean; 0.524°–0.542° over the year),
-// given by its direction and the illuminance it produces on a surface normal to it.
-// For a uniform disk of angular radius a, E_normal = L * pi * sin²(a), so
-// L = E_normal / (pi sin²a): about 1.5e9 cd/m² for 100 klx.
-// Scene keys: "direction" (toward the sun, need not be unit), "illuminance" [lx, normal],
-// "angular_diameter_deg" (default 0.533).
+// The sun as a uniform disk at infinity of angular diameter 0.533° (the mean; 0.524°–0.542° over
+// the year), given by its direction and the illuminance it produces on a surface normal to it. For
+// a uniform disk of angular radius a, E_normal = L * pi * sin²(a), so L = E_normal / (pi sin²a):
+// about 1.5e9 cd/m² for 100 klx. Scene keys: "direction" (toward the sun, need not be unit),
+// "illuminance" [lx, normal], "angular_diameter_deg" (default 0.533).
 #include "imphoton/core/frame.h"
+#include "imphoton/core/rng.h"
 #include "imphoton/core/sampling.h"
+#include "imphoton/lights/infinite_emission.h"
 #include "imphoton/lights/light_sample.h"
 
 namespace imphoton {
@@ -42,10 +43,22 @@ struct SunLight {
         s.pdf = uniformConePdf(oneMinusCosMax);
         return s;
     }
+    std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2 u2, Pcg32&, Vec3 center,
+                                           float radius) const {
+        const Vec3 toLight = normalize(frame.toWorld(sampleUniformCone(u1, oneMinusCosMax)));
+        return emitFromInfinity(toLight, uniformConePdf(oneMinusCosMax), radiance, center, radius,
+                                u2);
+    }
     float power(float sceneRadius) const {
         return radiance.luminance() * kPi * oneMinusCosMax * (2.f - oneMinusCosMax) * kPi *
                sceneRadius * sceneRadius;
     }
+    float selectionWeight() const {
+        return radiance.luminance() * kPi * oneMinusCosMax * (2.f - oneMinusCosMax);
+    }
+    float weightAt(Vec3, float w) const { return w; }
+    std::optional<LightBound> bounds() const { return std::nullopt; }
+    static constexpr bool kAtInfinity = true;
 };
 
 /// Sky of uniform luminance over the upper hemisphere (z > 0); nothing below the horizon
@@ -65,9 +78,19 @@ struct UniformSkyLight {
         s.L = luminance;
         return s;
     }
+    std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2 u2, Pcg32&, Vec3 center,
+                                           float radius) const {
+        const auto ls = sampleLi(center, u1);
+        if (!ls || ls->pdf <= 0.f) return std::nullopt;
+        return emitFromInfinity(ls->wi, ls->pdf, ls->L, center, radius, u2);
+    }
     float power(float sceneRadius) const {
         return luminance.luminance() * kPi * kPi * sceneRadius * sceneRadius;
     }
+    float selectionWeight() const { return kPi * luminance.luminance(); }
+    float weightAt(Vec3, float w) const { return w; }
+    std::optional<LightBound> bounds() const { return std::nullopt; }
+    static constexpr bool kAtInfinity = true;
 };
 
 }  // namespace imphoton

@@ -54,6 +54,16 @@ Rgb Material::meanEmission() const {
     return luminance * (Rgb(blackLevel) + (1.f - blackLevel) * mean);
 }
 
+// A material's BSDF does not depend on where it is evaluated (textures are emission's).
+bool Material::isDelta() const {
+    return isDeltaBsdf(bsdfAt({}));
+}
+
+bool Material::scattersDiffusely() const {
+    const Bsdf b = bsdfAt({});
+    return !isDeltaBsdf(b) && !isAbsorber(b) && !reflectance.isBlack();
+}
+
 Bsdf Material::bsdfAt(Vec2) const {
     switch (type) {
         case MaterialType::Diffuse:

@@ -53,6 +53,16 @@ struct Material {
                (type == MaterialType::Coated && !transmittance.isBlack());
     }
     bool isEmissive() const { return type == MaterialType::Emitter && !luminance.isBlack(); }
+    /// Scatters only into discrete directions (mirror, glass, coating): its BSDF is delta.
+    bool isDelta() const;
+    /// Scatters into a continuum of directions (diffuse, glossy, a reflecting emitter).
+    bool scattersDiffusely() const;
+    /// A glossy lobe so narrow (roughness below kNearSpecularRoughness) that a density
+    /// estimate on it is noisy: the BSDF is a spike.
+    bool isNearSpecular() const {
+        return type == MaterialType::Glossy && roughness < kNearSpecularRoughness;
+    }
+    static constexpr float kNearSpecularRoughness = 0.1f;
     /// Emitted luminance at texture coordinate uv toward a direction with cosine cosOut
     /// against the surface normal (negative: the back side).
     Rgb emission(Vec2 uv, float cosOut) const;

@@ -19,25 +19,14 @@ Camera buildCamera(const CameraDesc& c, Vec3d origin) {
                   static_cast<float>(c.fovDeg), c.width, c.height, c.projection);
 }
 
-bool isDeltaMaterial(const Material& m) {
-    return m.type == MaterialType::Mirror || m.type == MaterialType::Dielectric ||
-           m.type == MaterialType::Coated;
-}
-bool scattersDiffusely(const Material& m) {
-    if (m.type == MaterialType::Diffuse || m.type == MaterialType::Glossy ||
-        m.type == MaterialType::Emitter)
-        return !m.reflectance.isBlack();
-    return false;
-}
-
 TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
     TransportAnalysis t;
     int delta = 0, diffuse = 0;
     bool nonConvexDiffuse = false, cameraInsideDiffuseSphere = false;
     for (const ObjectDesc& o : d.objects) {
         const Material& m = d.materials[o.material];
-        if (isDeltaMaterial(m)) ++delta;
-        if (scattersDiffusely(m)) {
+        if (m.isDelta()) ++delta;
+        if (m.scattersDiffusely()) {
             ++diffuse;
             if (!o.convex) nonConvexDiffuse = true;
             if (o.kind == ObjectDesc::Kind::Sphere &&
@@ -90,7 +79,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         if (o.material >= desc.materials.size())
             throw InputError(o.name + ": material index out of range");
         const Material& mat = s->m_materials[o.material];
-        delta = isDeltaMaterial(mat);
+        delta = mat.isDelta();
         s->m_windows = s->m_windows || mat.isWindow();
         GeomInfo gi;
         gi.material = o.material;

@@ -12,7 +12,7 @@ bool storeImphotonHere(const Material& m, int diffuseIndex, int mergeDepth, Vec3
                        const std::vector<LightBound>& lights) {
     if (diffuseIndex < mergeDepth) return false;
     if (diffuseIndex >= mergeDepth + 2) return true;
-    if (m.type == MaterialType::Glossy && m.roughness < 0.1f) return false;
+    if (m.isNearSpecular()) return false;
     const float near = kNearLightRadii * r;
     for (const LightBound& l : lights)
         if (length(p - l.center) - l.radius < near) return false;
@@ -21,12 +21,8 @@ bool storeImphotonHere(const Material& m, int diffuseIndex, int mergeDepth, Vec3
 
 std::vector<LightBound> nearLightBounds(const Scene& scene) {
     std::vector<LightBound> out;
-    for (const Light& l : scene.lights()) {
-        if (const auto* p = std::get_if<PointLight>(&l)) out.push_back({p->position, 0.f});
-        if (const auto* s = std::get_if<SpotLight>(&l)) out.push_back({s->position, 0.f});
-        if (const auto* a = std::get_if<AreaLight>(&l))
-            out.push_back({a->centroid(), a->boundingRadius()});
-    }
+    for (const Light& l : scene.lights())
+        if (const auto b = lightBounds(l)) out.push_back(*b);
     if (out.size() > kMaxNearLights) out.clear();
     return out;
 }

@@ -47,11 +47,6 @@ struct CpimRow : CameraRow {
     }
 };
 
-/// A light at a finite distance, as a sphere that holds it (points: radius 0).
-struct LightBound {
-    Vec3 center;
-    float radius;
-};
 /// The scene's finite lights for the depth rule; empty when there are more than
 /// kMaxNearLights (the rule then looks at the BSDF alone, so that a scene of a thousand
 /// lamps does not pay a thousand distance tests per camera path).

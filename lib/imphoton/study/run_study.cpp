@@ -58,8 +58,8 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     hud::verifyHud(*cr->scene, *sf.hud, c.label);
     cr->regions = hud::traceRegions(*cr->scene, *sf.hud);
     if (o.onMessage)
-        o.onMessage("[" + std::to_string(index + 1) + "/" + std::to_string(st.conditions.size()) +
-                    "] " + c.name +
+        o.onMessage(std::string("[") + std::to_string(index + 1) + "/" +
+                    std::to_string(st.conditions.size()) + "] " + c.name +
                     (sf.environmentSummary.empty() ? "" : " — " + sf.environmentSummary));
 
     // The study's time alone stops each render.
@@ -98,7 +98,7 @@ StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t in
 
     const scenefile::SceneFile& sf = cr.file;
     const std::string stem =
-        (index + 1 < 10 ? "0" : "") + std::to_string(index + 1) + "-" + slug(c.name);
+        std::string(index + 1 < 10 ? "0" : "") + std::to_string(index + 1) + "-" + slug(c.name);
     StudyResult res;
     res.name = c.name;
     res.image = stem + ".exr";

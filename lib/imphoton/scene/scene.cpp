@@ -1,6 +1,7 @@
 #include "imphoton/scene/scene.h"
 
 #include <cmath>
+#include <optional>
 
 #include "imphoton/core/error.h"
 #include "imphoton/geometry/offset.h"
@@ -52,7 +53,156 @@ TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
     return t;
 }
 
+// Triangle mesh: translated in double, narrowed to float, without what Embree cannot use
+// (degenerate triangles, reported); nothing when no triangle is left.
+std::optional<TriangleMesh> renderMesh(const ObjectDesc& o, Vec3d origin, bool emissive,
+                                       SceneBuildReport* rep) {
+    TriangleMesh m;
+    m.positions.reserve(o.mesh.positions.size());
+    for (size_t i = 0; i < o.mesh.positions.size(); ++i) {
+        const Vec3d& p = o.mesh.positions[i];
+        if (!finite(p))
+            throw InputError(o.name + ": vertex " + std::to_string(i) +
+                             " is not finite (NaN or Inf)");
+        m.positions.push_back(toFloat(p - origin));
+    }
+    if (o.mesh.normals.size() == o.mesh.positions.size()) m.normals = o.mesh.normals;
+    if (o.mesh.uvs.size() == o.mesh.positions.size()) m.uvs = o.mesh.uvs;
+    size_t dropped = 0;
+    for (const auto& t : o.mesh.triangles) {
+        for (uint32_t k : t)
+            if (k >= m.positions.size())
+                throw InputError(o.name + ": triangle index " + std::to_string(k) +
+                                 " out of range (" + std::to_string(m.positions.size()) +
+                                 " vertices)");
+        const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+        const Vec3 n = cross(b - a, c - a);
+        if (!(lengthSquared(n) > 0.f) || !isFinite(n)) {
+            ++dropped;
+            continue;
+        }
+        m.triangles.push_back(t);
+    }
+    if (dropped > 0) {
+        rep->degenerateTrianglesDropped += dropped;
+        rep->warnings.push_back(o.name + ": dropped " + std::to_string(dropped) +
+                                " degenerate triangle(s) (zero area)");
+    }
+    if (m.triangles.empty()) {
+        rep->warnings.push_back(o.name + ": no triangles left, object ignored");
+        return std::nullopt;
+    }
+    m.faceNormals.reserve(m.triangles.size());
+    for (const auto& t : m.triangles) {
+        const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+        m.faceNormals.push_back(normalize(cross(b - a, c - a)));
+    }
+    if (emissive) {
+        m.positionsD.reserve(o.mesh.positions.size());
+        for (const Vec3d& p : o.mesh.positions) m.positionsD.push_back(p - origin);
+    }
+    return m;
+}
+
+Light renderLight(const LightDesc& l, Vec3d origin) {
+    switch (l.type) {
+        case LightDesc::Type::Point:
+            return PointLight{toFloat(l.position - origin), l.intensity};
+        case LightDesc::Type::Spot:
+            return SpotLight{toFloat(l.position - origin), toFloat(normalize(l.direction)),
+                             l.intensity, static_cast<float>(std::cos(degToRad(l.innerDeg))),
+                             static_cast<float>(std::cos(degToRad(l.outerDeg)))};
+        case LightDesc::Type::Sun:
+            return SunLight::make(toFloat(normalize(l.direction)), l.illuminance,
+                                  l.angularDiameterDeg);
+        case LightDesc::Type::UniformSky:
+            return UniformSkyLight{l.luminance};
+        case LightDesc::Type::EnvMap:
+            break;
+    }
+    return EnvMapLight(l.envmap, static_cast<float>(l.scale));
+}
+
 }  // namespace
+
+void Scene::Bounds::grow(Vec3 p, bool delta) {
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+    if (delta)
+        for (int i = 0; i < 3; ++i)
+            dlo[i] = std::min(dlo[i], p[i]), dhi[i] = std::max(dhi[i], p[i]);
+}
+
+void Scene::addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b) {
+    const Material& mat = m_materials[gi.material];
+    if (!finite(o.center) || !std::isfinite(o.radius))
+        throw InputError(o.name + ": sphere centre and radius must be finite");
+    if (!(o.radius > 0)) throw InputError(o.name + ".radius: must be > 0");
+    m_spheres.push_back({toFloat(o.center - m_origin), static_cast<float>(o.radius)});
+    gi.sphere = &m_spheres.back();
+    b->grow(gi.sphere->center - Vec3(1, 1, 1) * gi.sphere->radius, mat.isDelta());
+    b->grow(gi.sphere->center + Vec3(1, 1, 1) * gi.sphere->radius, mat.isDelta());
+    const uint32_t id = m_embree.addSphere(gi.sphere);
+    if (mat.isEmissive()) {
+        gi.light = static_cast<int32_t>(m_lights.size());
+        m_lights.emplace_back(AreaLight(gi.sphere, &mat));
+    }
+    if (m_geoms.size() <= id) m_geoms.resize(id + 1);
+    m_geoms[id] = gi;
+}
+
+void Scene::addMesh(TriangleMesh m, GeomInfo gi, Bounds* b) {
+    const Material& mat = m_materials[gi.material];
+    for (const auto& t : m.triangles)
+        for (uint32_t k : t) b->grow(m.positions[k], mat.isDelta());
+    m_triangleCount += m.triangles.size();
+    m_meshes.push_back(std::move(m));
+    gi.mesh = &m_meshes.back();
+    auto& hitTris = m_hitTriangles.emplace_back();
+    hitTris.reserve(gi.mesh->triangles.size());
+    for (size_t i = 0; i < gi.mesh->triangles.size(); ++i) {
+        const auto& t = gi.mesh->triangles[i];
+        hitTris.push_back({gi.mesh->positions[t[0]], gi.mesh->positions[t[1]],
+                           gi.mesh->positions[t[2]], gi.mesh->faceNormals[i]});
+    }
+    gi.triangles = hitTris.data();
+    gi.perVertexAttributes = !gi.mesh->normals.empty() || (gi.textured && !gi.mesh->uvs.empty());
+    const uint32_t id = m_embree.addMesh(*gi.mesh);
+    if (mat.isEmissive()) {
+        gi.light = static_cast<int32_t>(m_lights.size());
+        m_lights.emplace_back(AreaLight(gi.mesh, &mat));
+    }
+    if (m_geoms.size() <= id) m_geoms.resize(id + 1);
+    m_geoms[id] = gi;
+}
+
+void Scene::addObject(const ObjectDesc& o, Bounds* b, SceneBuildReport* rep) {
+    if (o.material >= m_materials.size())
+        throw InputError(o.name + ": material index out of range");
+    const Material& mat = m_materials[o.material];
+    m_windows = m_windows || mat.isWindow();
+    GeomInfo gi;
+    gi.material = o.material;
+    gi.textured = mat.texture != nullptr;
+    if (o.kind == ObjectDesc::Kind::Sphere) return addSphere(o, gi, b);
+    std::optional<TriangleMesh> m = renderMesh(o, m_origin, mat.isEmissive(), rep);
+    if (!m) return;
+    rep->triangles += m->triangles.size();
+    addMesh(std::move(*m), gi, b);
+}
+
+void Scene::addLights(const std::vector<LightDesc>& lights) {
+    for (size_t i = 0; i < lights.size(); ++i) {
+        checkLightDesc(lights[i], "lights[" + std::to_string(i) + "]");
+        m_lights.push_back(renderLight(lights[i], m_origin));
+    }
+    std::vector<double> power;
+    for (size_t i = 0; i < m_lights.size(); ++i) {
+        power.push_back(lightPower(m_lights[i], m_radius));
+        if (isInfinite(m_lights[i])) m_infinite.push_back(static_cast<uint32_t>(i));
+    }
+    m_lightSelection = Distribution1D(std::move(power));
+    m_directLights = DirectLightSelector(&m_lights, &m_lightSelection);
+}
 
 std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildReport* report) {
     SceneBuildReport localReport;
@@ -61,164 +211,23 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
     s->m_origin = desc.camera.position;
     s->m_camera = buildCamera(desc.camera, s->m_origin);
     s->m_materials = desc.materials;
-
     if (desc.objects.empty() && desc.lights.empty())
         throw InputError("scene is empty: no objects and no lights");
 
-    Vec3 lo(kInf, kInf, kInf), hi(-kInf, -kInf, -kInf);
-    Vec3 dlo = lo, dhi = hi;  // the delta surfaces' box
-    bool delta = false;       // whether the object being added has a delta material
-    auto grow = [&](Vec3 p) {
-        for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-        if (delta)
-            for (int i = 0; i < 3; ++i)
-                dlo[i] = std::min(dlo[i], p[i]), dhi[i] = std::max(dhi[i], p[i]);
-    };
-
-    for (const ObjectDesc& o : desc.objects) {
-        if (o.material >= desc.materials.size())
-            throw InputError(o.name + ": material index out of range");
-        const Material& mat = s->m_materials[o.material];
-        delta = mat.isDelta();
-        s->m_windows = s->m_windows || mat.isWindow();
-        GeomInfo gi;
-        gi.material = o.material;
-        gi.textured = mat.texture != nullptr;
-        if (o.kind == ObjectDesc::Kind::Sphere) {
-            if (!finite(o.center) || !std::isfinite(o.radius))
-                throw InputError(o.name + ": sphere centre and radius must be finite");
-            if (!(o.radius > 0)) throw InputError(o.name + ".radius: must be > 0");
-            s->m_spheres.push_back({toFloat(o.center - s->m_origin), static_cast<float>(o.radius)});
-            gi.sphere = &s->m_spheres.back();
-            grow(gi.sphere->center - Vec3(1, 1, 1) * gi.sphere->radius);
-            grow(gi.sphere->center + Vec3(1, 1, 1) * gi.sphere->radius);
-            const uint32_t id = s->m_embree.addSphere(gi.sphere);
-            if (mat.isEmissive()) {
-                gi.light = static_cast<int32_t>(s->m_lights.size());
-                s->m_lights.emplace_back(AreaLight(gi.sphere, &s->m_materials[o.material]));
-            }
-            if (s->m_geoms.size() <= id) s->m_geoms.resize(id + 1);
-            s->m_geoms[id] = gi;
-            continue;
-        }
-        // Triangle mesh: translate in double, narrow to float, drop what Embree cannot use.
-        TriangleMesh m;
-        m.positions.reserve(o.mesh.positions.size());
-        for (size_t i = 0; i < o.mesh.positions.size(); ++i) {
-            const Vec3d& p = o.mesh.positions[i];
-            if (!finite(p))
-                throw InputError(o.name + ": vertex " + std::to_string(i) +
-                                 " is not finite (NaN or Inf)");
-            m.positions.push_back(toFloat(p - s->m_origin));
-        }
-        const bool hasN = o.mesh.normals.size() == o.mesh.positions.size();
-        const bool hasUv = o.mesh.uvs.size() == o.mesh.positions.size();
-        if (hasN) m.normals = o.mesh.normals;
-        if (hasUv) m.uvs = o.mesh.uvs;
-        size_t dropped = 0;
-        for (const auto& t : o.mesh.triangles) {
-            for (uint32_t k : t)
-                if (k >= m.positions.size())
-                    throw InputError(o.name + ": triangle index " + std::to_string(k) +
-                                     " out of range (" + std::to_string(m.positions.size()) +
-                                     " vertices)");
-            const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
-            const Vec3 n = cross(b - a, c - a);
-            if (!(lengthSquared(n) > 0.f) || !isFinite(n)) {
-                ++dropped;
-                continue;
-            }
-            m.triangles.push_back(t);
-        }
-        if (dropped > 0) {
-            rep.degenerateTrianglesDropped += dropped;
-            rep.warnings.push_back(o.name + ": dropped " + std::to_string(dropped) +
-                                   " degenerate triangle(s) (zero area)");
-        }
-        if (m.triangles.empty()) {
-            rep.warnings.push_back(o.name + ": no triangles left, object ignored");
-            continue;
-        }
-        m.faceNormals.reserve(m.triangles.size());
-        for (const auto& t : m.triangles) {
-            for (uint32_t k : t) grow(m.positions[k]);
-            const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
-            m.faceNormals.push_back(normalize(cross(b - a, c - a)));
-        }
-        if (mat.isEmissive()) {
-            m.positionsD.reserve(o.mesh.positions.size());
-            for (const Vec3d& p : o.mesh.positions) m.positionsD.push_back(p - s->m_origin);
-        }
-        rep.triangles += m.triangles.size();
-        s->m_triangleCount += m.triangles.size();
-        s->m_meshes.push_back(std::move(m));
-        gi.mesh = &s->m_meshes.back();
-        auto& hitTris = s->m_hitTriangles.emplace_back();
-        hitTris.reserve(gi.mesh->triangles.size());
-        for (size_t i = 0; i < gi.mesh->triangles.size(); ++i) {
-            const auto& t = gi.mesh->triangles[i];
-            hitTris.push_back({gi.mesh->positions[t[0]], gi.mesh->positions[t[1]],
-                               gi.mesh->positions[t[2]], gi.mesh->faceNormals[i]});
-        }
-        gi.triangles = hitTris.data();
-        gi.perVertexAttributes =
-            !gi.mesh->normals.empty() || (gi.textured && !gi.mesh->uvs.empty());
-        const uint32_t id = s->m_embree.addMesh(*gi.mesh);
-        if (mat.isEmissive()) {
-            gi.light = static_cast<int32_t>(s->m_lights.size());
-            s->m_lights.emplace_back(AreaLight(gi.mesh, &s->m_materials[o.material]));
-        }
-        if (s->m_geoms.size() <= id) s->m_geoms.resize(id + 1);
-        s->m_geoms[id] = gi;
-    }
+    Bounds b;
+    for (const ObjectDesc& o : desc.objects) s->addObject(o, &b, &rep);
     s->m_embree.commit();
-
-    if (lo.x <= hi.x) {
-        s->m_radius = std::max(1e-6f, 0.5f * length(hi - lo));
-        s->m_center = (lo + hi) * 0.5f;
+    if (b.lo.x <= b.hi.x) {
+        s->m_radius = std::max(1e-6f, 0.5f * length(b.hi - b.lo));
+        s->m_center = (b.lo + b.hi) * 0.5f;
     }
-    if (dlo.x <= dhi.x) {
-        s->m_deltaRadius = std::max(1e-6f, 0.5f * length(dhi - dlo));
-        s->m_deltaCenter = (dlo + dhi) * 0.5f;
+    if (b.dlo.x <= b.dhi.x) {
+        s->m_deltaRadius = std::max(1e-6f, 0.5f * length(b.dhi - b.dlo));
+        s->m_deltaCenter = (b.dlo + b.dhi) * 0.5f;
     }
-
-    for (size_t i = 0; i < desc.lights.size(); ++i) {
-        const LightDesc& l = desc.lights[i];
-        checkLightDesc(l, "lights[" + std::to_string(i) + "]");
-        switch (l.type) {
-            case LightDesc::Type::Point:
-                s->m_lights.emplace_back(
-                    PointLight{toFloat(l.position - s->m_origin), l.intensity});
-                break;
-            case LightDesc::Type::Spot: {
-                SpotLight sp{toFloat(l.position - s->m_origin), toFloat(normalize(l.direction)),
-                             l.intensity, static_cast<float>(std::cos(degToRad(l.innerDeg))),
-                             static_cast<float>(std::cos(degToRad(l.outerDeg)))};
-                s->m_lights.emplace_back(sp);
-                break;
-            }
-            case LightDesc::Type::Sun:
-                s->m_lights.emplace_back(SunLight::make(toFloat(normalize(l.direction)),
-                                                        l.illuminance, l.angularDiameterDeg));
-                break;
-            case LightDesc::Type::UniformSky:
-                s->m_lights.emplace_back(UniformSkyLight{l.luminance});
-                break;
-            case LightDesc::Type::EnvMap:
-                s->m_lights.emplace_back(EnvMapLight(l.envmap, static_cast<float>(l.scale)));
-                break;
-        }
-    }
+    s->addLights(desc.lights);
     if (s->m_lights.empty())
         rep.warnings.push_back("the scene has no light: the image will be black");
-
-    std::vector<double> power;
-    for (size_t i = 0; i < s->m_lights.size(); ++i) {
-        power.push_back(lightPower(s->m_lights[i], s->m_radius));
-        if (isInfinite(s->m_lights[i])) s->m_infinite.push_back(static_cast<uint32_t>(i));
-    }
-    s->m_lightSelection = Distribution1D(std::move(power));
-    s->m_directLights = DirectLightSelector(&s->m_lights, &s->m_lightSelection);
     s->m_transport = analyseTransport(desc, s->m_lights.empty());
     return s;
 }

@@ -104,6 +104,19 @@ class Scene {
         bool textured = false;  // texture coordinates are needed only for textured materials
     };
 
+    /// The bounds of the geometry and of its delta surfaces, grown as objects are added.
+    struct Bounds {
+        Vec3 lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
+        Vec3 dlo = lo, dhi = hi;
+        void grow(Vec3 p, bool delta);
+    };
+    /// The build's steps: each object into Embree (and an area light if it emits), then
+    /// the described lights, then light selection and the transport analysis.
+    void addObject(const ObjectDesc& o, Bounds* b, SceneBuildReport* rep);
+    void addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b);
+    void addMesh(TriangleMesh m, GeomInfo gi, Bounds* b);
+    void addLights(const std::vector<LightDesc>& lights);
+
     EmbreeScene m_embree;
     std::deque<TriangleMesh> m_meshes;  // deque: stable addresses for Embree and lights
     std::deque<Sphere> m_spheres;

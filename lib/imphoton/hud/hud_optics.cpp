@@ -125,9 +125,9 @@ std::optional<ChainTrace> traceChain(const HudOptics& o, Vec3d origin, Vec3d dir
     return c;
 }
 
-HudOptics designOptics(const HudParams& p) {
-    HudOptics o;
-    // --- parameter ranges -------------------------------------------------------------
+namespace {
+
+void checkParameterRanges(const HudParams& p) {
     if (!(p.virtualImageDistance > 0)) fail("virtual_image.distance", "must be > 0");
     if (!(p.imageFovHDeg > 0 && p.imageFovHDeg < 40 && p.imageFovVDeg > 0 && p.imageFovVDeg < 20))
         fail("virtual_image.fov_deg", "must be [horizontal, vertical] in (0, 40) x (0, 20)");
@@ -164,8 +164,10 @@ HudOptics designOptics(const HudParams& p) {
         fail("eye.offset", "(" + fmt(p.eyeOffsetX) + ", " + fmt(p.eyeOffsetZ) +
                                ") m lies outside the eyebox of " + fmt(p.eyeboxWidth) + " x " +
                                fmt(p.eyeboxHeight) + " m");
+}
 
-    // --- the car and the eye in it ----------------------------------------------------
+// The car and the eye in it.
+void placeCarAndEye(const HudParams& p, HudOptics& o) {
     o.eyeCentre = p.eyePosition;
     o.eye = p.eyePosition + Vec3d{p.eyeOffsetX, 0, p.eyeOffsetZ};
     o.carCentreX = p.eyePosition.x + p.driverOffset;
@@ -182,8 +184,11 @@ HudOptics designOptics(const HudParams& p) {
                                  " m) must be inside the car: between the dashboard top (" +
                                  fmt(p.dashboardHeight) + " m) and the roof (" + fmt(p.roofHeight) +
                                  " m), 5 cm clear of both");
+}
 
-    // --- windshield --------------------------------------------------------------------
+// The windshield where the look-down ray meets it; returns the ray reflected there.
+Vec3d placeWindshield(const HudParams& p, HudOptics& o) {
+    const Vec3d eye = o.eyeCentre;
     const double delta = p.lookDownDeg * kDeg, beta = p.rakeDeg * kDeg;
     o.viewDir = {0, std::cos(delta), -std::sin(delta)};
     o.windshieldNormal = {0, std::sin(beta), std::cos(beta)};
@@ -207,11 +212,26 @@ HudOptics designOptics(const HudParams& p) {
     o.dashboardRearY = eye.y + 0.45;
     if (o.dashboardRearY > o.windshieldBottomY - 0.15)
         fail("windshield.distance", "leaves less than 15 cm of dashboard in front of the driver");
+    return r1;
+}
 
-    // --- mirrors and LCD along the unfolded axis ------------------------------------------
-    const double e2 = p.foldBeamElevationDeg * kDeg, e3 = p.pguBeamElevationDeg * kDeg;
-    const Vec3d d2{0, -std::cos(e2), std::sin(e2)};  // concave -> fold: rearwards
-    const Vec3d d3{0, std::cos(e3), std::sin(e3)};   // fold -> LCD: forwards
+// The beam's directions after the concave mirror (rearwards, to the fold mirror) and after
+// the fold mirror (forwards, to the LCD).
+Vec3d foldBeam(const HudParams& p) {
+    const double e2 = p.foldBeamElevationDeg * kDeg;
+    return {0, -std::cos(e2), std::sin(e2)};
+}
+Vec3d pguBeam(const HudParams& p) {
+    const double e3 = p.pguBeamElevationDeg * kDeg;
+    return {0, std::cos(e3), std::sin(e3)};
+}
+
+// Mirrors and LCD along the unfolded axis, and the concave mirror's focal length for the
+// virtual image distance.
+void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
+    const Vec3d eye = o.eyeCentre;
+    const double delta = p.lookDownDeg * kDeg;
+    const Vec3d d2 = foldBeam(p), d3 = pguBeam(p);
     o.concave.centre = o.windshieldPoint + r1 * p.concaveDistance;
     const Vec3d n2 = normalize(d2 - r1);
     if (length(d2 - r1) < 1e-6)
@@ -250,8 +270,12 @@ HudOptics designOptics(const HudParams& p) {
     // LCD: a provisional frame facing the fold mirror, replaced by the traced image axes.
     o.pgu.axisU = xAxis;
     o.pgu.axisV = normalize(cross(d3 * -1.0, xAxis));
+}
 
-    // --- LCD: the field of view traced from the eyebox centre --------------------------
+// The LCD: the field of view traced from the eyebox centre.
+void fitLcd(const HudParams& p, HudOptics& o) {
+    const Vec3d eye = o.eyeCentre;
+    const Vec3d d3 = pguBeam(p);
     const double hh = p.imageFovHDeg / 2, hv = p.imageFovVDeg / 2;
     auto onPgu = [&](double a, double b) {
         auto c = traceChain(o, eye, viewDirection(o, a, b));
@@ -271,8 +295,13 @@ HudOptics designOptics(const HudParams& p) {
     o.pgu.axisV = v;
     o.pguMirrored = dot(cross(u, v), np) < 0;
     fitRect(&o.pgu, {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv)}, 0, 0);
+}
 
-    // --- apertures from the eyebox over the field of view ------------------------------
+// Mirror and dashboard apertures from the eyebox over the field of view.
+void fitApertures(const HudParams& p, HudOptics& o) {
+    const Vec3d eye = o.eyeCentre;
+    const Vec3d xAxis{1, 0, 0};
+    const double hh = p.imageFovHDeg / 2, hv = p.imageFovVDeg / 2;
     std::vector<Vec3d> onConcave, onFold, onDash;
     for (int ex = -1; ex <= 1; ++ex)
         for (int ez = -1; ez <= 1; ++ez)
@@ -314,8 +343,10 @@ HudOptics designOptics(const HudParams& p) {
                  "the beam does not pass through the dashboard top between the "
                  "driver and the windshield");
     }
+}
 
-    // --- everything inside the dashboard ------------------------------------------------
+// Everything inside the dashboard, and the dashboard's floor below it.
+void checkInsideDashboard(const HudParams& p, HudOptics& o) {
     double lowest = 1e9;
     auto corners = [](const Rect& r) {
         std::vector<Vec3d> c;
@@ -349,6 +380,19 @@ HudOptics designOptics(const HudParams& p) {
     o.dashboardFloorZ = lowest - 0.03;
     if (o.dashboardFloorZ < 0.3)
         fail("optics", "the optics reach below 0.33 m: deeper than a dashboard");
+}
+
+}  // namespace
+
+HudOptics designOptics(const HudParams& p) {
+    checkParameterRanges(p);
+    HudOptics o;
+    placeCarAndEye(p, o);
+    const Vec3d r1 = placeWindshield(p, o);
+    placeMirrors(p, r1, o);
+    fitLcd(p, o);
+    fitApertures(p, o);
+    checkInsideDashboard(p, o);
     return o;
 }
 

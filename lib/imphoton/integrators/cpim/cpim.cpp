@@ -30,6 +30,28 @@ RadiusRule radiusRule(const Scene& scene, const PhaseContext& ctx) {
 
 }  // namespace
 
+CpimCameraSettings Cpim::cameraSettings(const Scene& scene, const PhaseContext& ctx,
+                                        const Plan& plan, const PhotonMap& caustics,
+                                        uint32_t causticSplit, const RadiusRule& radii,
+                                        const std::vector<LightBound>& nearLights) {
+    // An imphoton names its filter group by a SampleTag index: a phase of more camera
+    // samples than it holds is not filtered.
+    const bool filter = plan.imphotons && plan.cameraSamples < SampleTag::kIndexLimit;
+    return {scene,
+            caustics,
+            causticSplit,
+            static_cast<double>(plan.lightPaths),
+            radii,
+            ctx.photon.causticRadiusFactor,
+            ctx.photon.imphotonRadiusFactor,
+            filter ? ctx.photon.filterRadiusFactor : 0.f,
+            ctx.maxDepth,
+            std::max(2, ctx.photon.mergeDepth),
+            plan.storeImphotons,
+            plan.cameraContinues,
+            nearLights};
+}
+
 Cpim::Plan Cpim::planPhase(const Scene& scene, const PhaseContext& ctx) {
     Plan p;
     const Camera& cam = scene.camera();
@@ -88,23 +110,9 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // ---- 3. backward paths: direct light, caustics, imphotons (cpim_camera.h) -------------
     t0 = Clock::now();
     QuarterSplit quarters(cam.width(), cam.height(), ctx.samplesPerPixel, nL, fh.pathsInHalf);
-    // An imphoton names its filter group by a SampleTag index: a phase of more camera
-    // samples than it holds is not filtered.
-    const bool filter = plan.imphotons && plan.cameraSamples < SampleTag::kIndexLimit;
     const std::vector<LightBound> nearLights = nearLightBounds(scene);
-    const CpimCameraSettings cs{scene,
-                                m_caustics,
-                                fh.causticSplit,
-                                static_cast<double>(nL),
-                                radii,
-                                ctx.photon.causticRadiusFactor,
-                                ctx.photon.imphotonRadiusFactor,
-                                filter ? ctx.photon.filterRadiusFactor : 0.f,
-                                ctx.maxDepth,
-                                std::max(2, ctx.photon.mergeDepth),
-                                plan.storeImphotons,
-                                plan.cameraContinues,
-                                nearLights};
+    const CpimCameraSettings cs =
+        cameraSettings(scene, ctx, plan, m_caustics, fh.causticSplit, radii, nearLights);
     std::vector<CpimRow> rows;
     const bool aborted = !traceCameraPaths(scene, ctx, cs, quarters, out, rows);
     st.backwardS = secondsSince(t0);

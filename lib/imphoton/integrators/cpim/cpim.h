@@ -45,6 +45,7 @@
 // `camera_continues` marks such phases.
 #include <vector>
 
+#include "imphoton/integrators/cpim/cpim_camera.h"
 #include "imphoton/integrators/cpim/first_vertex_filter.h"
 #include "imphoton/integrators/method.h"
 #include "imphoton/maps/imphoton_map.h"
@@ -72,6 +73,11 @@ class Cpim final : public Integrator {
         bool cameraContinues = false, probe = false, storeImphotons = false;
     };
     Plan planPhase(const Scene& scene, const PhaseContext& ctx);
+    /// What step 3's camera paths need of the phase.
+    static CpimCameraSettings cameraSettings(const Scene& scene, const PhaseContext& ctx,
+                                             const Plan& plan, const PhotonMap& caustics,
+                                             uint32_t causticSplit, const RadiusRule& radii,
+                                             const std::vector<LightBound>& nearLights);
     /// After step 5: starved when a map of at least kStarvedMinImphotons got fewer than
     /// kStarvedHitRate hits each.
     void judgeStarved(const Plan& plan, uint64_t imphotonHits);

@@ -8,6 +8,18 @@
 
 namespace imphoton {
 
+/// The sample of a light at a point: L the illuminance on a surface facing it, pdf 1.
+inline LightSample deltaLightSample(const Rgb& L, Vec3 wi, float dist, Vec3 position) {
+    LightSample s;
+    s.L = L;
+    s.wi = wi;
+    s.dist = dist;
+    s.pdf = 1.f;
+    s.delta = true;
+    s.pLight = position;
+    return s;
+}
+
 struct PointLight {
     Vec3 position;
     Rgb intensity;  ///< cd
@@ -17,14 +29,7 @@ struct PointLight {
         const float d2 = lengthSquared(d);
         if (d2 == 0.f) return std::nullopt;
         const float dist = std::sqrt(d2);
-        LightSample s;
-        s.L = intensity / d2;
-        s.wi = d / dist;
-        s.dist = dist;
-        s.pdf = 1.f;
-        s.delta = true;
-        s.pLight = position;
-        return s;
+        return deltaLightSample(intensity / d2, d / dist, dist, position);
     }
     std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2, Pcg32&, Vec3, float) const {
         EmissionSample es;
@@ -65,14 +70,7 @@ struct SpotLight {
         const Vec3 wi = d / dist;
         const float f = falloff(dot(-wi, axis));
         if (f <= 0.f) return std::nullopt;
-        LightSample s;
-        s.L = intensity * (f / d2);
-        s.wi = wi;
-        s.dist = dist;
-        s.pdf = 1.f;
-        s.delta = true;
-        s.pLight = position;
-        return s;
+        return deltaLightSample(intensity * (f / d2), wi, dist, position);
     }
     std::optional<EmissionSample> sampleLe(Vec2 u1, Vec2, Pcg32&, Vec3, float) const {
         const float omc = 1.f - cosOuter;

@@ -7,6 +7,7 @@
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/core/error.h"
 #include "imphoton/io/exr.h"
+#include "imphoton/io/png.h"
 
 namespace imphoton::cli {
 
@@ -39,7 +40,7 @@ int run(const FalseColorCliOptions& o) {
         opt.glare = &*glare;
     }
     try {
-        analysis::writeFalseColorPng(o.output, img, opt);
+        io::writePng(o.output, analysis::falseColorImage(img, opt), "false-colour image");
     } catch (const InputError& err) {
         throw InputError(o.input + ": " + err.what());
     }

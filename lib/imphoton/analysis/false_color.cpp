@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "imphoton/core/error.h"
@@ -91,16 +90,19 @@ cv::Mat renderFalseColor(const LuminanceImage& img, const FalseColorOptions& opt
 
 }  // namespace
 
-void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
-                        const FalseColorOptions& opt) {
-    if (!cv::imwrite(path, renderFalseColor(img, opt)))
-        throw std::runtime_error(path + ": cannot write the false-colour image");
-}
-
-std::vector<unsigned char> falseColorPng(const LuminanceImage& img, const FalseColorOptions& opt) {
-    std::vector<unsigned char> buf;
-    cv::imencode(".png", renderFalseColor(img, opt), buf);
-    return buf;
+ImageRgb8 falseColorImage(const LuminanceImage& img, const FalseColorOptions& opt) {
+    const cv::Mat bgr = renderFalseColor(img, opt);
+    ImageRgb8 out;
+    out.width = bgr.cols;
+    out.height = bgr.rows;
+    out.rgb.resize(static_cast<size_t>(out.width) * out.height * 3);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            const cv::Vec3b c = bgr.at<cv::Vec3b>(y, x);
+            uint8_t* o = &out.rgb[(static_cast<size_t>(y) * out.width + x) * 3];
+            o[0] = c[2], o[1] = c[1], o[2] = c[0];
+        }
+    return out;
 }
 
 }  // namespace imphoton::analysis

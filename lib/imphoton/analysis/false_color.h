@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "imphoton/analysis/glare.h"
+#include "imphoton/core/image.h"
 
 namespace imphoton::analysis {
 
@@ -15,10 +16,8 @@ struct FalseColorOptions {
     const GlareResult* glare = nullptr;  ///< outline the threshold contour of its sources
 };
 
-/// Writes a PNG. Throws InputError for an empty image or a bad scale, std::runtime_error on I/O.
-void writeFalseColorPng(const std::string& path, const LuminanceImage& img,
-                        const FalseColorOptions& opt);
-/// The same PNG as bytes (for embedding in a report).
-std::vector<unsigned char> falseColorPng(const LuminanceImage& img, const FalseColorOptions& opt);
+/// The false-colour picture with its legend (io/png.h writes it). Throws InputError for an
+/// empty image or a bad scale.
+ImageRgb8 falseColorImage(const LuminanceImage& img, const FalseColorOptions& opt);
 
 }  // namespace imphoton::analysis

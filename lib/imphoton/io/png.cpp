@@ -68,6 +68,29 @@ void writePreviewPng(const std::string& path, const Film& film) {
     if (!cv::imwrite(path, out)) throw std::runtime_error(path + ": cannot write the PNG preview");
 }
 
+namespace {
+cv::Mat toBgr(const ImageRgb8& img) {
+    cv::Mat m(img.height, img.width, CV_8UC3);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const uint8_t* c = &img.rgb[(static_cast<size_t>(y) * img.width + x) * 3];
+            m.at<cv::Vec3b>(y, x) = cv::Vec3b(c[2], c[1], c[0]);
+        }
+    return m;
+}
+}  // namespace
+
+void writePng(const std::string& path, const ImageRgb8& img, const std::string& what) {
+    if (!cv::imwrite(path, toBgr(img)))
+        throw std::runtime_error(path + ": cannot write the " + what);
+}
+
+std::vector<unsigned char> encodePng(const ImageRgb8& img) {
+    std::vector<unsigned char> buf;
+    cv::imencode(".png", toBgr(img), buf);
+    return buf;
+}
+
 void writeImagePng(const std::string& path, const ImageRgb& img) {
     cv::Mat out(img.height, img.width, CV_8UC3);
     auto enc = [](float v) {

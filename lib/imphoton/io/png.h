@@ -23,6 +23,11 @@ Mask readMask(const std::string& path);
 /// L/(1+L) on luminance with hue kept, sRGB encoding. Only for looking at; the numbers are
 /// in the EXR.
 void writePreviewPng(const std::string& path, const Film& film);
+/// An 8-bit image (e.g. a false-colour picture) as a PNG file; `what` names it in the
+/// message of a write failure (std::runtime_error).
+void writePng(const std::string& path, const ImageRgb8& img, const std::string& what);
+/// The same PNG as bytes (for embedding in a report).
+std::vector<unsigned char> encodePng(const ImageRgb8& img);
 /// A linear [0, 1] image as an 8-bit sRGB PNG (e.g. an LCD picture). Throws on I/O errors.
 void writeImagePng(const std::string& path, const ImageRgb& img);
 

@@ -87,7 +87,7 @@ std::string makeReport(const ReportOptions& opt) {
         analysis::FalseColorOptions fc;
         fc.glare = glare ? &*glare : nullptr;
         h << "<img alt=\"false-colour luminance\" src=\"data:image/png;base64,"
-          << io::base64(analysis::falseColorPng(img, fc)) << "\">\n";
+          << io::base64(io::encodePng(analysis::falseColorImage(img, fc))) << "\">\n";
         if (glare) {
             h << "<h3>Glare</h3><table><tr><th>Ev "
                  "(lx)</th><th>DGP</th><th>UGR</th><th>DGI</th><th>veiling luminance "

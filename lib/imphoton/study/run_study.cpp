@@ -9,6 +9,7 @@
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
+#include "imphoton/io/png.h"
 #include "imphoton/io/text_file.h"
 
 namespace imphoton::study {
@@ -128,7 +129,8 @@ void writeCondition(const fs::path& out, const StudyCondition& c, const StudyRes
     io::writeFilmExr(
         (out / res.fisheyeImage).string(), cr.fish.film,
         io::renderAttributes(cr.fish, cr.fishSettings, cr.fishScene->camera(), c.label));
-    analysis::writeFalseColorPng((out / res.falseColor).string(), res.view, {});
+    io::writePng((out / res.falseColor).string(), analysis::falseColorImage(res.view, {}),
+                 "false-colour image");
     const Camera& cam = cr.scene->camera();
     io::LogContext lc{c.label,      (out / res.image).string(), cam.width(),
                       cam.height(), cr.scene->triangleCount(),  cr.scene->lights().size()};

@@ -6,6 +6,7 @@
 
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/io/markup.h"
+#include "imphoton/io/png.h"
 
 namespace imphoton::study {
 
@@ -135,7 +136,7 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
         h << "<div class=\"cond\"><h3>" << io::escapeMarkup(r.name) << "</h3>";
         if (!r.view.Y.empty())
             h << "<img alt=\"" << io::escapeMarkup(r.name) << "\" src=\"data:image/png;base64,"
-              << io::base64(analysis::falseColorPng(r.view, fc)) << "\">";
+              << io::base64(io::encodePng(analysis::falseColorImage(r.view, fc))) << "\">";
         h << "<p>LED " << num(r.ledLuminance) << " cd/m² · symbol " << num(r.metrics.symbol.mean)
           << " · spot " << num(r.metrics.spot.mean) << " · background "
           << num(r.metrics.background.mean) << " cd/m²</p></div>\n";

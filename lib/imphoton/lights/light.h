@@ -14,7 +14,7 @@
 namespace imphoton {
 
 /// The contract every light model meets (positions in render coordinates, metres; light in
-/// photometric units, DESIGN of core/rgb.h):
+/// photometric units of core/rgb.h):
 ///   sampleLi(p, u)       next-event estimation from a receiving point p (light_sample.h:
 ///                        wi toward the light, pdf in solid angle at p, 1 for delta lights)
 ///   sampleLe(u1, u2, rng, center, radius)   an emitted ray and its flux (EmissionSample);

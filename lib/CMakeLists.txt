@@ -67,7 +67,8 @@ add_library(imphoton_hud STATIC
   imphoton/hud/hud_build.cpp
   imphoton/hud/symbols.cpp
   imphoton/hud/hud_regions.cpp
-  imphoton/hud/hud_metrics.cpp)
+  imphoton/hud/hud_metrics.cpp
+  imphoton/hud/hud_findings.cpp)
 add_library(imphoton::hud ALIAS imphoton_hud)
 target_include_directories(imphoton_hud PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_hud PUBLIC imphoton_core imphoton_analysis PRIVATE ${OpenCV_LIBS} imphoton_warnings)

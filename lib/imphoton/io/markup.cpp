@@ -23,13 +23,6 @@ std::string base64(const std::vector<unsigned char>& in) {
     return out;
 }
 
-std::string formatNumber(double v, int digits) {
-    if (!std::isfinite(v)) return "–";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", digits, v);
-    return b;
-}
-
 std::string escapeMarkup(const std::string& s) {
     std::string o;
     for (char c : s) {

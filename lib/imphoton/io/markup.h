@@ -1,13 +1,12 @@
 #pragma once
-// Text for markup formats: numbers for a report's text, base64 for images inlined in HTML,
-// and escaping for HTML and SVG text (the SVG plots here and the study's HTML pages).
+// Text for markup formats: base64 for images inlined in HTML, and escaping for HTML and SVG
+// text (the SVG plots here and the study's HTML pages). Numbers: core/format.h.
 #include <string>
 #include <vector>
 
-namespace imphoton::io {
+#include "imphoton/core/format.h"
 
-/// A number for a report's text with `digits` significant digits; "–" when not finite.
-std::string formatNumber(double v, int digits);
+namespace imphoton::io {
 
 /// Base64 of bytes (for images inlined in HTML reports).
 std::string base64(const std::vector<unsigned char>& in);

@@ -30,7 +30,7 @@ std::string esc(const std::string& s) {
 }
 
 std::string num(double v, int p = 4) {
-    return io::formatNumber(v, p);
+    return formatNumber(v, p);
 }
 
 }  // namespace

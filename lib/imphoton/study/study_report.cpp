@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "imphoton/analysis/false_color.h"
+#include "imphoton/hud/hud_findings.h"
 #include "imphoton/io/markup.h"
 #include "imphoton/io/png.h"
 
@@ -19,19 +20,10 @@ json opt(const std::optional<double>& v) {
 }
 
 std::string num(double v, int p = 3) {
-    return io::formatNumber(v, p);
+    return formatNumber(v, p);
 }
 std::string num(const std::optional<double>& v, int p = 3) {
     return v ? num(*v, p) : "–";
-}
-
-std::string ledRange(const hud::HudMetrics& m) {
-    const std::string lo = m.ledMinForSymbol ? num(*m.ledMinForSymbol) : "never";
-    const std::string hi = m.ledMaxForSpot ? num(*m.ledMaxForSpot) : "any";
-    if (!m.ledMinForSymbol) return "none (the symbol fails at any LED luminance)";
-    if (m.ledMaxForSpot && *m.ledMaxForSpot <= *m.ledMinForSymbol)
-        return "none: the symbol needs ≥ " + lo + " cd/m², the spot shows from " + hi + " cd/m²";
-    return lo + " … " + (m.ledMaxForSpot ? hi : "∞") + " cd/m²";
 }
 
 }  // namespace
@@ -93,19 +85,8 @@ std::string studySummaryJson(const Study& study, const std::vector<StudyResult>&
 std::vector<std::string> studyFindings(const Study& study,
                                        const std::vector<StudyResult>& results) {
     std::vector<std::string> out;
-    const hud::Criteria& c = study.criteria;
-    for (const StudyResult& r : results) {
-        const hud::HudMetrics& m = r.metrics;
-        std::ostringstream s;
-        s << r.name << ": the spot is " << (m.spotNoticed ? "noticeable" : "not noticeable")
-          << " (VL " << num(m.spotVl) << (m.spotNoticed ? " ≥ " : " < ") << num(c.spotMaxVl) << ", "
-          << num(m.spot.mean) << " against " << num(m.background.mean) << " cd/m²); the symbol "
-          << (m.symbolPasses ? "passes" : "fails") << " (CR " << num(m.symbolContrastRatio)
-          << ", VL " << num(m.symbolVl) << "; needs CR ≥ " << num(c.symbolMinContrastRatio)
-          << " and VL ≥ " << num(c.symbolMinVl)
-          << "). LED luminance satisfying both: " << ledRange(m) << ".";
-        out.push_back(s.str());
-    }
+    for (const StudyResult& r : results)
+        out.push_back(hud::findingText(r.name, r.metrics, study.criteria));
     return out;
 }
 
@@ -156,7 +137,7 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
           << (m.symbolPasses ? "good" : "bad") << "\">" << num(m.symbolVl) << "</td><td>"
           << num(m.spotContrastRatio) << "</td><td class=\"" << (m.spotNoticed ? "bad" : "good")
           << "\">" << num(m.spotVl) << "</td><td>" << num(r.dgp) << "</td><td>"
-          << io::escapeMarkup(ledRange(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
+          << io::escapeMarkup(hud::ledRangeText(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
           << num(100 * r.estimatedError, 2) << " %</td></tr>\n";
     }
     h << "</table>\n<h2>What the study shows</h2>\n<ul>\n";

@@ -22,7 +22,8 @@ struct StudyResult {
 };
 
 std::string studySummaryJson(const Study& study, const std::vector<StudyResult>& results);
-/// One sentence per condition: noticed or not, passes or not, the LED range.
+/// One sentence per condition: noticed or not, passes or not, the LED range
+/// (hud::findingText: the judgement is the metrics', hud/hud_findings.h).
 std::vector<std::string> studyFindings(const Study& study, const std::vector<StudyResult>& results);
 std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& results);
 

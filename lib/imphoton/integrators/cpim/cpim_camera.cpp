@@ -103,7 +103,7 @@ void CpimCameraPath::commitFilter() {
     m_row.filter.add(m_pixelTag.parity(), m_group, m_modulation, m_afterCamera, m_afterLight);
 }
 
-void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
+void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, Rgb beta, const Rgb& albedo,
                                  float pathLength) {
     m_group =
         m_row.filter.place(m_pixelTag.index(), m_pixelTag.parity(), hit.p, normalToward(hit, wo),
@@ -113,7 +113,7 @@ void CpimCameraPath::startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta
     m_lightOut = m_afterLight;
 }
 
-void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, float r) {
+void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, Rgb beta, float r) {
     if (!m_set.storeImphotons) return;
     Imphoton rec;
     // Behind a filtered x_1 the weight is demodulated (divided by x_1's throughput x albedo,

@@ -100,9 +100,8 @@ class CpimCameraPath {
     void commitFilter();
 
   private:
-    void storeImphoton(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, float r);
-    void startFilter(const SurfaceHit& hit, Vec3 wo, const Rgb& beta, const Rgb& albedo,
-                     float pathLength);
+    void storeImphoton(const SurfaceHit& hit, Vec3 wo, Rgb beta, float r);
+    void startFilter(const SurfaceHit& hit, Vec3 wo, Rgb beta, const Rgb& albedo, float pathLength);
 
     const CpimCameraSettings& m_set;
     Pcg32& m_rng;

@@ -50,8 +50,7 @@ std::optional<uint32_t> SceneBuilder::materialIndex(const std::string& name) con
 }
 
 void SceneBuilder::addObject(ObjectDesc o) {
-    if (o.material >= m_file.scene.materials.size())
-        throw InputError(o.name + ": material index out of range");
+    // The material index is checked where the objects are built (Scene::build).
     m_file.scene.objects.push_back(std::move(o));
 }
 

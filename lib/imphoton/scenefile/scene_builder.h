@@ -49,7 +49,8 @@ class SceneBuilder {
     std::optional<uint32_t> materialIndex(const std::string& name) const;
     const std::vector<Material>& materials() const { return m_file.scene.materials; }
 
-    /// Objects keep the order in which they are added; their material must exist.
+    /// Objects keep the order in which they are added; their material index must name one of
+    /// materials() (Scene::build checks).
     void addObject(ObjectDesc o);
     /// The same, placed by latitude, longitude and height: its coordinates are relative to
     /// that point. Needs an environment (its site); `keyPath` names the object in messages.

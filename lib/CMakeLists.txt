@@ -75,6 +75,15 @@ target_link_libraries(imphoton_hud PUBLIC imphoton_core imphoton_analysis PRIVAT
 target_include_directories(imphoton_hud PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Sun studies: the sun seen from the eye, sun-load on the HUD's LCD over sun directions, days
+# and routes.
+add_library(imphoton_sun STATIC
+  imphoton/sun/sun_view.cpp)
+add_library(imphoton::sun ALIAS imphoton_sun)
+target_include_directories(imphoton_sun PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imphoton_sun PUBLIC imphoton_core PRIVATE imphoton_warnings)
+set_target_properties(imphoton_sun PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # File formats: EXR (OpenEXR only here), PNG (OpenCV's codecs), text files, the convergence
 # log, SVG plots and markup text. Nothing below render depends on them.
 add_library(imphoton_io STATIC
@@ -119,5 +128,5 @@ add_library(imphoton_study STATIC
 add_library(imphoton::study ALIAS imphoton_study)
 target_include_directories(imphoton_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imphoton_study PUBLIC imphoton_scenefile imphoton_io imphoton_hud
-  imphoton_analysis imphoton_core PRIVATE nlohmann_json::nlohmann_json imphoton_warnings)
+  imphoton_sun imphoton_analysis imphoton_core PRIVATE nlohmann_json::nlohmann_json imphoton_warnings)
 set_target_properties(imphoton_study PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -44,6 +44,12 @@ target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core GTest::gtest_ma
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)
 
+# Sun studies: the sun seen from the eye, the sun-load on a receiver.
+add_executable(imphoton_sun_tests sun/sun_view_test.cpp)
+target_link_libraries(imphoton_sun_tests PRIVATE imphoton_sun imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_sun_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(imphoton_sun_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sun)
+
 # Scene files and bad input: exact messages.
 add_executable(imphoton_io_tests cli/scene_file_test.cpp cli/exr_test.cpp)
 target_link_libraries(imphoton_io_tests PRIVATE imphoton_scenefile imphoton_io OpenEXR::OpenEXR GTest::gtest_main imphoton_test_warnings)
@@ -186,6 +192,18 @@ add_test(NAME cli.study_night
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:imphoton>
           ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_night_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/study)
 set_tests_properties(cli.study_night PROPERTIES PASS_REGULAR_EXPRESSION "study test passed" LABELS cli TIMEOUT 120)
+# A condition that expects the sun in view while the disc is hidden is refused before it
+# renders, by its expect block or by its name, naming the condition and what hides the sun.
+add_test(NAME cli.study_sun_hidden
+  COMMAND imphoton study ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_sun_hidden_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/sun_hidden_study)
+set_tests_properties(cli.study_sun_hidden PROPERTIES
+  PASS_REGULAR_EXPRESSION "hud_sun_hidden_study.json: conditions\\[0\\] \\(low sun behind building 1\\) on .*hud.json: the condition expects the sun in view, but the solar disc is hidden from the eye behind objects\\[7\\] \\(building 1\\) \\(visible fraction 0.000"
+  LABELS cli TIMEOUT 60)
+add_test(NAME cli.study_sun_named
+  COMMAND imphoton study ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_sun_named_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/sun_named_study)
+set_tests_properties(cli.study_sun_named PROPERTIES
+  PASS_REGULAR_EXPRESSION "conditions\\[0\\] \\(noon, Sun in view\\) on .*hud.json: the condition expects the sun in view, but the solar disc is outside the fisheye, more than 90 deg from the line of sight"
+  LABELS cli TIMEOUT 60)
 add_test(NAME cli.study_bad_override
   COMMAND imphoton study ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_bad_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/bad_study)
 set_tests_properties(cli.study_bad_override PROPERTIES

@@ -156,3 +156,53 @@ TEST(Glare, TaskZoneSetsTheThreshold) {
     r = analyseGlare(img, opt);
     EXPECT_TRUE(r.sources.empty());
 }
+
+TEST(Glare, DiscSmallerThanAPixelKeepsItsLuminanceAndItsEnergy) {
+    // A solar disc (1.5e9 cd/m², 6.8e-5 sr) on a 500 cd/m² sky, 20° from the view in a
+    // 64-pixel fisheye whose pixels are ~40x the disc. Drawn into its pixel, its energy
+    // spreads over the pixel: the same Ev, but a source of diluted luminance. Added as a
+    // disc, it is a source of its own luminance and solid angle, with the same Ev.
+    const int n = 64;
+    const FisheyeGeometry g(Projection::Equidistant, 180, n, n);
+    const int px = 43, py = 32;  // a pixel right of the centre
+    const Vec3d dir = g.direction(px, py);
+    const double ls = 1.5e9, om = 6.8e-5, lb = 500;
+    LuminanceImage sky{n, n, std::vector<float>(static_cast<size_t>(n) * n, float(lb))};
+    LuminanceImage drawn = sky;
+    const double pixOm = g.solidAngle(px, py);
+    ASSERT_GT(pixOm, 20 * om);
+    drawn.Y[static_cast<size_t>(py) * n + px] += float(ls * om / pixOm);
+
+    GlareOptions opt;
+    const GlareResult inPixel = analyseGlare(drawn, opt);
+    opt.discs = {{dir, ls, om}};
+    const GlareResult asDisc = analyseGlare(sky, opt);
+
+    const double e = ls * om * dir.z;
+    const double theta = std::acos(dir.z) / rad(1);
+    EXPECT_NEAR(asDisc.evLx, inPixel.evLx, 1e-5 * asDisc.evLx);
+    EXPECT_NEAR(asDisc.directEvLx, e, 1e-9 * e);
+    ASSERT_EQ(asDisc.sources.size(), 1u);
+    EXPECT_DOUBLE_EQ(asDisc.sources[0].luminanceCdM2, ls);
+    EXPECT_DOUBLE_EQ(asDisc.sources[0].solidAngleSr, om);
+    EXPECT_EQ(asDisc.sources[0].pixels, 0);
+    ASSERT_EQ(inPixel.sources.size(), 1u);
+    EXPECT_LT(inPixel.sources[0].luminanceCdM2, ls / 20);
+    // The CIE veil of the disc at its angle, and a glare metric that sees L² omega, not
+    // (L omega / omega_pixel)² omega_pixel.
+    EXPECT_NEAR(asDisc.veilingLuminanceCdM2, e * veilingFactor(theta, 25, 1), 1e-9 * e);
+    EXPECT_GT(asDisc.ugr, inPixel.ugr + 8 * std::log10(20.0));
+    // Outside the field of view it is not counted.
+    opt.fovDeg = 30;
+    EXPECT_TRUE(analyseGlare(sky, opt).sources.empty());
+    // A disc with a negative luminance is bad input.
+    opt.discs = {{dir, -1, om}};
+    try {
+        analyseGlare(sky, opt);
+        FAIL();
+    } catch (const InputError& err) {
+        EXPECT_STREQ(err.what(),
+                     "glare: disc source 0 needs a direction, and a finite luminance and solid "
+                     "angle >= 0");
+    }
+}

@@ -44,6 +44,19 @@ double dgpFrom(double ev, double s) {
     return std::min(dgp, 1.0);
 }
 
+double eyeIlluminanceStdErr(const LuminanceImage& se, const GlareOptions& opt) {
+    const FisheyeGeometry geo(opt.projection, opt.fovDeg, se.width, se.height);
+    double var = 0;
+    for (int y = 0; y < se.height; ++y)
+        for (int x = 0; x < se.width; ++x) {
+            if (!geo.inside(x, y)) continue;
+            const double e = se.Y[static_cast<size_t>(y) * se.width + x] *
+                             std::max(0.0, std::cos(geo.theta(x, y))) * geo.solidAngle(x, y);
+            var += e * e;
+        }
+    return std::sqrt(var);
+}
+
 GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
     if (img.width <= 0 || img.height <= 0 ||
         img.Y.size() != static_cast<size_t>(img.width) * img.height)
@@ -68,6 +81,23 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
             meanL += l * om;
             omegaSum += om;
         }
+    std::vector<DiscSource> discs;
+    for (size_t i = 0; i < opt.discs.size(); ++i) {
+        DiscSource d = opt.discs[i];
+        if (!(std::isfinite(d.luminanceCdM2) && d.luminanceCdM2 >= 0 &&
+              std::isfinite(d.solidAngleSr) && d.solidAngleSr >= 0 && length(d.direction) > 0))
+            throw InputError("glare: disc source " + std::to_string(i) +
+                             " needs a direction, and a finite luminance and solid angle >= 0");
+        d.direction = normalize(d.direction);
+        const double theta = std::acos(std::clamp(d.direction.z, -1.0, 1.0)) * kDeg;
+        if (theta > 0.5 * opt.fovDeg || d.luminanceCdM2 * d.solidAngleSr <= 0) continue;
+        const double e = d.luminanceCdM2 * d.solidAngleSr * std::max(0.0, d.direction.z);
+        r.evLx += e;
+        r.directEvLx += e;
+        r.veilingLuminanceCdM2 += e * veilingFactor(theta, opt.ageYears, opt.pigmentation);
+        meanL += d.luminanceCdM2 * d.solidAngleSr;
+        discs.push_back(d);
+    }
     meanL /= omegaSum;
     r.thresholdCdM2 = opt.thresholdFactor > 0 ? opt.thresholdFactor * meanL : opt.thresholdCdM2;
     if (opt.hasTaskZone) {
@@ -124,6 +154,14 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
         s.direction = normalize(dir[k]);
         s.positionIndex = positionIndex(s.direction);
         s.pixels = count[k];
+        r.sources.push_back(s);
+    }
+    for (const DiscSource& d : discs) {
+        GlareSource s;
+        s.solidAngleSr = d.solidAngleSr;
+        s.luminanceCdM2 = d.luminanceCdM2;
+        s.direction = d.direction;
+        s.positionIndex = positionIndex(d.direction);
         r.sources.push_back(s);
     }
     r.backgroundCdM2 = (r.evLx - r.directEvLx) / std::numbers::pi;

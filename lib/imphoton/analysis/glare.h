@@ -23,6 +23,16 @@ struct LuminanceImage {
     std::vector<float> Y;  ///< cd/m², row-major from the top
 };
 
+/// A glare source the image does not hold — the solar disc, rendered without it
+/// (SceneDescription::cameraSeesSunDisc) — added with its true luminance and solid angle, so
+/// that a disc smaller than a pixel counts as the source it is: in Ev, the veiling luminance,
+/// DGP, UGR and DGI, with no luminance cap and no energy spread over a pixel.
+struct DiscSource {
+    Vec3d direction;  ///< camera frame (x right, y up, z view), toward the disc
+    double luminanceCdM2 = 0;
+    double solidAngleSr = 0;
+};
+
 struct GlareOptions {
     Projection projection = Projection::Equidistant;
     double fovDeg = 180;
@@ -35,6 +45,8 @@ struct GlareOptions {
     double taskX = 0, taskY = 0, taskRadiusPx = 0;
     double ageYears = 25;
     double pigmentation = 1.0;  ///< 0 very dark eyes ... 1.2 very light blue
+    /// Sources added to the image's (each its own source; ignored outside the field of view).
+    std::vector<DiscSource> discs;
 };
 
 struct GlareSource {
@@ -42,7 +54,7 @@ struct GlareSource {
     double solidAngleSr = 0;
     Vec3d direction;  ///< camera frame: x right, y up, z view
     double positionIndex = 1;
-    int pixels = 0;
+    int pixels = 0;  ///< 0 for a DiscSource
 };
 
 struct GlareResult {
@@ -54,9 +66,14 @@ struct GlareResult {
     std::vector<GlareSource> sources;
 };
 
-/// Throws InputError for an empty image, negative or non-finite pixels, or a bad option.
+/// Throws InputError for an empty image, negative or non-finite pixels, or a bad option
+/// (a disc of negative or non-finite luminance or solid angle).
 GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt);
 
+/// The standard error of Ev from per-pixel standard errors of the luminance (an image of the
+/// same geometry), the pixels' errors independent: sqrt(sum (se cos(theta) dOmega)²). The
+/// discs of `opt` are exact and add nothing.
+double eyeIlluminanceStdErr(const LuminanceImage& stdErr, const GlareOptions& opt);
 /// Guth / Iwata position index for a source direction in the camera frame.
 double positionIndex(Vec3d d);
 /// CIE general disability glare: L_v / E for a source at angle thetaDeg (0.1°..100°).

@@ -16,6 +16,12 @@ struct CameraPathState {
     float etaScale = 1.f;
     /// The last scattering was delta; the camera ray counts as one (no MIS on what it sees).
     bool lastDelta = true;
+    /// Only delta events since the camera: what the path finds at infinity it finds with
+    /// weight 1 (infiniteSeenByCamera).
+    bool cameraChain = true;
+    /// The camera's direct view through windows: open while the camera path has only crossed
+    /// delta transmissions (start it with the camera ray's direction).
+    WindowChain view;
     float prevPdf = 0.f;  ///< BSDF pdf (solid angle) at prevP of the direction sampled there
     Vec3 prevP;           ///< the last non-delta vertex
     WindowChain window;
@@ -33,11 +39,14 @@ struct CameraPathState {
         if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
         lastDelta = bs->delta;
         if (!bs->delta) {
+            cameraChain = false;
+            view.stop();
             window.start(bs->wi);
             prevPdf = bs->pdf;
             prevP = hit.p;
         } else {
             window.deltaEvent(bs->transmission && bsdf.isDelta());
+            view.deltaEvent(bs->transmission && bsdf.isDelta());
         }
         return scene.spawnRay(hit, bs->wi);
     }

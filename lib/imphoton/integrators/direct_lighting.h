@@ -39,6 +39,21 @@ Rgb directWhenBlocked(const Scene& scene, const PendingDirect& pd, uint64_t* ray
 Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,
                   Vec3 prevP, float bsdfPdf);
 
+/// The lights at infinity that a camera path of delta events only finds, with weight 1: all
+/// of them, but the sun when the scene hides its disc and the path is the camera's direct
+/// view through windows (CameraPathState::view, transmissions only and unbent: exactly what
+/// sun/sun_view.h adds back). The sun's mirror images stay in the image.
+inline const std::vector<uint32_t>& infiniteLightsSeenByCamera(const Scene& scene,
+                                                               bool directView) {
+    return directView ? scene.infiniteLightsSeenDirectly() : scene.infiniteLights();
+}
+inline Rgb infiniteSeenByCamera(const Scene& scene, Vec3 d, bool directView) {
+    Rgb L;
+    for (uint32_t li : infiniteLightsSeenByCamera(scene, directView))
+        L += infiniteLe(scene.lights()[li], d);
+    return L;
+}
+
 /// MIS weight for radiance found by BSDF sampling on an emitter or at infinity, given the
 /// BSDF pdf of the sampled direction and the light-sampling pdf of the same direction.
 inline float bsdfMisWeight(float bsdfPdf, float lightPdf) {

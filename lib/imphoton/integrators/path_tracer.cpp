@@ -21,6 +21,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
                    Pcg32& rng, int maxDepth, uint64_t* rays, bool* truncated) {
     Rgb L;
     CameraPathState st;
+    st.view.start(ray.d);
     const Rgb& beta = st.beta;
     *truncated = false;
 
@@ -29,7 +30,9 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         ++*rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
             const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
-            L += beta * emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf);
+            L += beta * (st.cameraChain
+                             ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
+                             : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf));
             break;
         }
         const Vec3 wo = -ray.d;

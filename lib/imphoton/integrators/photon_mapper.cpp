@@ -81,6 +81,7 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
     const Scene& scene = pc.scene;
     Ray ray = cameraRay;
     CameraPathState st;
+    st.view.start(ray.d);
     const Rgb& beta = st.beta;
     Rgb L;
     float pathLength = 0;
@@ -88,7 +89,7 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
         SurfaceHit hit;
         ++row.rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
-            for (uint32_t li : scene.infiniteLights())
+            for (uint32_t li : infiniteLightsSeenByCamera(scene, st.view.unbentTo(ray.d)))
                 L += beta * infiniteLe(scene.lights()[li], ray.d);
             break;
         }

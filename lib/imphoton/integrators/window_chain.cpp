@@ -4,7 +4,8 @@
 
 namespace imphoton {
 
-Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit) {
+Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit,
+                        SurfaceHit* stoppedAt) {
     const Vec3 w = ray.d;
     Rgb T(1.f);
     for (int faces = 0;; ++faces) {
@@ -16,7 +17,10 @@ Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit)
         }
         if (faces == kMaxWindowFaces) return {};
         const Material& mat = scene.material(hit.materialId);
-        if (!mat.isWindow()) return {};
+        if (!mat.isWindow()) {
+            if (stoppedAt) *stoppedAt = hit;
+            return {};
+        }
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         const auto t = bsdf.deltaTransmit(-ray.d, TransportMode::Radiance);
         if (!t) return {};

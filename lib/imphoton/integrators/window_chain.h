@@ -61,8 +61,10 @@ struct WindowChain {
 /// The transmittance (radiance mode, f|cos| per face) of the window chain that a shadow ray
 /// toward a light at infinity, blocked by a window, finds: zero when something opaque blocks
 /// it, a face reflects totally, the chain bends the ray or it crosses more than
-/// kMaxWindowFaces faces. *exit (if given) receives the direction it leaves the scene in.
+/// kMaxWindowFaces faces. *exit (if given) receives the direction it leaves the scene in;
+/// *stoppedAt (if given) the opaque surface that stopped it (geomId says which object).
 /// Adds the rays it traces to *rays.
-Rgb windowTransmittance(const Scene& scene, Ray shadowRay, uint64_t* rays, Vec3* exit = nullptr);
+Rgb windowTransmittance(const Scene& scene, Ray shadowRay, uint64_t* rays, Vec3* exit = nullptr,
+                        SurfaceHit* stoppedAt = nullptr);
 
 }  // namespace imphoton

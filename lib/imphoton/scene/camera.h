@@ -39,6 +39,8 @@ class Camera {
     FisheyeProjection projection() const { return m_projection; }
     float fovDeg() const { return m_fovDeg; }
     Vec3 position() const { return m_position; }
+    /// n forward, s right, t up (the image's up).
+    const Frame& frame() const { return m_frame; }
     /// Solid angle of one pixel at the image centre (sr), used for radius footprints.
     float pixelSolidAngle() const;
 

@@ -61,6 +61,13 @@ struct SceneDescription {
     std::vector<Material> materials;
     std::vector<ObjectDesc> objects;
     std::vector<LightDesc> lights;
+    /// False: the camera does not see the solar disc directly — along its rays and through
+    /// windows (delta transmissions that do not bend the ray) — while the sky, the sun's
+    /// images in mirrors and every other path still carry it. A glare analysis that adds the
+    /// disc exactly (sun/sun_view.h: the same paths) renders this way: a disc smaller than a
+    /// pixel is then a source of its true luminance and solid angle, not a pixel of diluted
+    /// luminance found by chance.
+    bool cameraSeesSunDisc = true;
 };
 
 }  // namespace imphoton

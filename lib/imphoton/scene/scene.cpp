@@ -132,7 +132,7 @@ void Scene::Bounds::grow(Vec3 p, bool delta) {
             dlo[i] = std::min(dlo[i], p[i]), dhi[i] = std::max(dhi[i], p[i]);
 }
 
-void Scene::addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b) {
+uint32_t Scene::addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b) {
     const Material& mat = m_materials[gi.material];
     if (!finite(o.center) || !std::isfinite(o.radius))
         throw InputError(o.name + ": sphere centre and radius must be finite");
@@ -148,9 +148,10 @@ void Scene::addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b) {
     }
     if (m_geoms.size() <= id) m_geoms.resize(id + 1);
     m_geoms[id] = gi;
+    return id;
 }
 
-void Scene::addMesh(TriangleMesh m, GeomInfo gi, Bounds* b) {
+uint32_t Scene::addMesh(TriangleMesh m, GeomInfo gi, Bounds* b) {
     const Material& mat = m_materials[gi.material];
     for (const auto& t : m.triangles)
         for (uint32_t k : t) b->grow(m.positions[k], mat.isDelta());
@@ -173,6 +174,7 @@ void Scene::addMesh(TriangleMesh m, GeomInfo gi, Bounds* b) {
     }
     if (m_geoms.size() <= id) m_geoms.resize(id + 1);
     m_geoms[id] = gi;
+    return id;
 }
 
 void Scene::addObject(const ObjectDesc& o, Bounds* b, SceneBuildReport* rep) {
@@ -183,14 +185,20 @@ void Scene::addObject(const ObjectDesc& o, Bounds* b, SceneBuildReport* rep) {
     GeomInfo gi;
     gi.material = o.material;
     gi.textured = mat.texture != nullptr;
-    if (o.kind == ObjectDesc::Kind::Sphere) return addSphere(o, gi, b);
-    std::optional<TriangleMesh> m = renderMesh(o, m_origin, mat.isEmissive(), rep);
-    if (!m) return;
-    rep->triangles += m->triangles.size();
-    addMesh(std::move(*m), gi, b);
+    uint32_t id;
+    if (o.kind == ObjectDesc::Kind::Sphere) {
+        id = addSphere(o, gi, b);
+    } else {
+        std::optional<TriangleMesh> m = renderMesh(o, m_origin, mat.isEmissive(), rep);
+        if (!m) return;
+        rep->triangles += m->triangles.size();
+        id = addMesh(std::move(*m), gi, b);
+    }
+    if (m_geomNames.size() <= id) m_geomNames.resize(id + 1);
+    m_geomNames[id] = o.name;
 }
 
-void Scene::addLights(const std::vector<LightDesc>& lights) {
+void Scene::addLights(const std::vector<LightDesc>& lights, bool cameraSeesSunDisc) {
     for (size_t i = 0; i < lights.size(); ++i) {
         checkLightDesc(lights[i], "lights[" + std::to_string(i) + "]");
         m_lights.push_back(renderLight(lights[i], m_origin));
@@ -198,7 +206,10 @@ void Scene::addLights(const std::vector<LightDesc>& lights) {
     std::vector<double> power;
     for (size_t i = 0; i < m_lights.size(); ++i) {
         power.push_back(lightPower(m_lights[i], m_radius));
-        if (isInfinite(m_lights[i])) m_infinite.push_back(static_cast<uint32_t>(i));
+        if (!isInfinite(m_lights[i])) continue;
+        m_infinite.push_back(static_cast<uint32_t>(i));
+        if (cameraSeesSunDisc || !std::holds_alternative<SunLight>(m_lights[i]))
+            m_infiniteSeen.push_back(static_cast<uint32_t>(i));
     }
     m_lightSelection = Distribution1D(std::move(power));
     m_directLights = DirectLightSelector(&m_lights, &m_lightSelection);
@@ -225,7 +236,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
         s->m_deltaRadius = std::max(1e-6f, 0.5f * length(b.dhi - b.dlo));
         s->m_deltaCenter = (b.dlo + b.dhi) * 0.5f;
     }
-    s->addLights(desc.lights);
+    s->addLights(desc.lights, desc.cameraSeesSunDisc);
     if (s->m_lights.empty())
         rep.warnings.push_back("the scene has no light: the image will be black");
     s->m_transport = analyseTransport(desc, s->m_lights.empty());

@@ -60,6 +60,11 @@ class Scene {
     /// Lights chosen for next-event estimation at a receiver (lights/light_selector.h).
     const DirectLightSelector& directLights() const { return m_directLights; }
     const std::vector<uint32_t>& infiniteLights() const { return m_infinite; }
+    /// The lights at infinity the camera sees directly (through windows at most): all of
+    /// them, but the sun when the description hides its disc (cameraSeesSunDisc).
+    const std::vector<uint32_t>& infiniteLightsSeenDirectly() const { return m_infiniteSeen; }
+    /// The name of the object an Embree geometry id belongs to (SurfaceHit::geomId).
+    const std::string& objectName(uint32_t geomId) const { return m_geomNames[geomId]; }
     /// Radius of the bounding sphere of the geometry (m), for the power of infinite lights.
     float radius() const { return m_radius; }
     /// Centre of that bounding sphere (render coordinates).
@@ -113,9 +118,10 @@ class Scene {
     /// The build's steps: each object into Embree (and an area light if it emits), then
     /// the described lights, then light selection and the transport analysis.
     void addObject(const ObjectDesc& o, Bounds* b, SceneBuildReport* rep);
-    void addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b);
-    void addMesh(TriangleMesh m, GeomInfo gi, Bounds* b);
-    void addLights(const std::vector<LightDesc>& lights);
+    /// Both return the Embree geometry id.
+    uint32_t addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b);
+    uint32_t addMesh(TriangleMesh m, GeomInfo gi, Bounds* b);
+    void addLights(const std::vector<LightDesc>& lights, bool cameraSeesSunDisc);
 
     EmbreeScene m_embree;
     std::deque<TriangleMesh> m_meshes;  // deque: stable addresses for Embree and lights
@@ -124,7 +130,8 @@ class Scene {
     std::vector<GeomInfo> m_geoms;                        // by Embree geometry id
     std::vector<Material> m_materials;
     std::vector<Light> m_lights;
-    std::vector<uint32_t> m_infinite;
+    std::vector<uint32_t> m_infinite, m_infiniteSeen;
+    std::vector<std::string> m_geomNames;  // by Embree geometry id
     Distribution1D m_lightSelection;
     DirectLightSelector m_directLights;
     Camera m_camera;

@@ -93,6 +93,7 @@ void SceneBuilder::setEnvironment(sky::EnvironmentDesc e) {
         m_environmentLights.push_back(night);
     }
     m_file.environmentSummary = lit.summary;
+    m_file.solarDirection = lit.solarDirection;
     m_environment = std::move(e);
 }
 

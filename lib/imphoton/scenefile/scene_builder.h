@@ -28,6 +28,8 @@ struct SceneFile {
     std::vector<std::string> warnings;
     /// What the environment produced (sun position, sky type, illuminances), or empty.
     std::string environmentSummary;
+    /// The environment's direction toward the sun's centre (also below the horizon), if any.
+    std::optional<Vec3d> solarDirection;
     /// The head-up display built from a "hud" block (its optics, materials and picture).
     std::optional<hud::HudBuild> hud;
 };

@@ -27,6 +27,7 @@ EnvironmentLighting environmentLighting(const EnvironmentDesc& e) {
 
     EnvironmentLighting out;
     const Vec3d sunEnu = day.sunEnu;
+    out.solarDirection = e.frame.fromEnu(sunEnu);
     // The top of the solar disc (0.27° above its centre) still above the horizon.
     if (dni > 0 && p.elevationDeg > -0.27) {
         out.hasSun = true;

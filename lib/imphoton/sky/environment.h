@@ -44,6 +44,8 @@ struct EnvironmentLighting {
     bool hasSun = false;  ///< direct normal > 0 and the disc's top above the horizon
     Vec3d sunDirection;   ///< toward the sun
     double sunIlluminanceLx = 0;
+    /// Toward the sun's centre, above the horizon or not (a study's sun angle at night).
+    Vec3d solarDirection;
     /// The CIE sky (and ground below the horizon) as an equirectangular image in cd/m², when
     /// the diffuse horizontal illuminance is > 0; else null.
     std::shared_ptr<const ImageRgb> skyImage;

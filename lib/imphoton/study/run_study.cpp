@@ -1,7 +1,9 @@
 #include "imphoton/study/run_study.h"
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/analysis/glare.h"
@@ -11,6 +13,7 @@
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/sun/sun_view.h"
 
 namespace imphoton::study {
 
@@ -40,6 +43,15 @@ analysis::LuminanceImage luminance(const Film& f) {
     return img;
 }
 
+analysis::LuminanceImage luminanceStdErr(const Film& f) {
+    analysis::LuminanceImage img;
+    img.width = f.width();
+    img.height = f.height();
+    img.Y.resize(static_cast<size_t>(img.width) * img.height);
+    for (size_t i = 0; i < img.Y.size(); ++i) img.Y[i] = static_cast<float>(f.stdErrY(i));
+    return img;
+}
+
 // One condition's two renders: the driver's view and the fisheye from the eye.
 struct ConditionRenders {
     scenefile::SceneFile file;
@@ -47,7 +59,53 @@ struct ConditionRenders {
     RenderSettings settings, fishSettings;
     RenderResult view, fish;
     hud::HudRegions regions;
+    std::optional<sun::SunView> sunView;  ///< the solar disc from the eye, when there is a sun
 };
+
+// "In view": at least half the disc open to the eye, its centre inside the fisheye.
+bool sunInView(const sun::SunView& v) {
+    return v.visibleFraction >= 0.5 && v.angleFromViewDeg < 90;
+}
+
+// Refuses a condition whose expectation of the sun the scene does not meet, before it costs
+// a render.
+void checkSunExpectation(const StudyCondition& c, const ConditionRenders& cr) {
+    if (!c.expectSunInView) return;
+    char buf[256];
+    if (!cr.sunView) {
+        if (*c.expectSunInView)
+            throw InputError(c.label +
+                             ": the condition expects the sun in view, but its scene has no "
+                             "sun (no environment, or the sun below the horizon)");
+        return;
+    }
+    const sun::SunView& v = *cr.sunView;
+    if (sunInView(v) == *c.expectSunInView) return;
+    // Object names carry the scene's label ("<label>: objects[7] (building 1)") for messages.
+    std::string blocker = v.blocker;
+    if (blocker.rfind(c.label + ": ", 0) == 0) blocker.erase(0, c.label.size() + 2);
+    std::snprintf(buf, sizeof buf, "visible fraction %.3f, %.1f deg from the line of sight",
+                  v.visibleFraction, v.angleFromViewDeg);
+    if (*c.expectSunInView)
+        throw InputError(c.label + ": the condition expects the sun in view, but the solar disc " +
+                         (v.angleFromViewDeg >= 90
+                              ? "is outside the fisheye, more than 90 deg from the line of sight"
+                          : blocker.empty() ? "is hidden from the eye"
+                                            : "is hidden from the eye behind " + blocker) +
+                         " (" + buf +
+                         "; in view means at least half the disc open, inside the fisheye)");
+    throw InputError(c.label +
+                     ": the condition expects the sun out of view, but the solar disc "
+                     "is open to the eye (" +
+                     buf + ")");
+}
+
+// The solar disc as the fisheye's glare analysis adds it (the fisheye renders without it).
+std::vector<analysis::DiscSource> sunDiscs(const ConditionRenders& cr) {
+    if (!cr.sunView || cr.sunView->visibleFraction <= 0) return {};
+    const Vec3 d = cr.fishScene->camera().frame().toLocal(cr.sunView->direction);
+    return {{Vec3d{d.x, d.y, d.z}, cr.sunView->luminanceCdM2, cr.sunView->solidAngleSr}};
+}
 
 // False when interrupted before either render had a phase.
 bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
@@ -58,6 +116,10 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     cr->scene = Scene::build(sf.scene);
     hud::verifyHud(*cr->scene, *sf.hud, c.label);
     cr->regions = hud::traceRegions(*cr->scene, *sf.hud);
+    const Camera& eye = cr->scene->camera();
+    if (const SunLight* sun = sun::findSun(*cr->scene))
+        cr->sunView = sun::viewSun(*cr->scene, *sun, eye.position(), eye.frame().n);
+    checkSunExpectation(c, *cr);
     if (o.onMessage)
         o.onMessage(std::string("[") + std::to_string(index + 1) + "/" +
                     std::to_string(st.conditions.size()) + "] " + c.name +
@@ -82,6 +144,8 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     fish.camera.projection = FisheyeProjection::Equidistant;
     fish.camera.fovDeg = 180;
     fish.camera.width = fish.camera.height = st.fisheyeSize;
+    // The disc is added to the glare analysis exactly (sunDiscs), however small against a pixel.
+    fish.cameraSeesSunDisc = false;
     cr->fishScene = Scene::build(fish);
     cr->fishSettings = cr->settings;
     cr->fishSettings.timeS = timeS * st.glareTimeFraction;
@@ -95,6 +159,7 @@ StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t in
     go.projection = analysis::Projection::Equidistant;
     go.fovDeg = 180;
     go.ageYears = st.observer.ageYears;
+    go.discs = sunDiscs(cr);
     const analysis::GlareResult glare = analysis::analyseGlare(luminance(cr.fish.film), go);
 
     const scenefile::SceneFile& sf = cr.file;
@@ -113,11 +178,22 @@ StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t in
     res.estimatedError = cr.view.phases.back().estimatedError;
     res.dgp = glare.dgp;
     res.evLx = glare.evLx;
+    res.evStdErrLx = analysis::eyeIlluminanceStdErr(luminanceStdErr(cr.fish.film), go);
+    if (cr.sunView) {
+        res.sunVisibleFraction = cr.sunView->visibleFraction;
+        res.sunEyeIlluminanceLx = cr.sunView->eyeIlluminanceLx;
+        res.sunAngleFromViewDeg = cr.sunView->angleFromViewDeg;
+    } else if (sf.solarDirection) {
+        const Vec3 v = cr.scene->camera().frame().n;
+        res.sunAngleFromViewDeg =
+            std::acos(
+                std::clamp(dot(normalize(*sf.solarDirection), Vec3d{v.x, v.y, v.z}), -1.0, 1.0)) *
+            180 / std::numbers::pi;
+    }
     res.view = luminance(cr.view.film);
-    std::vector<float> se(res.view.Y.size());
-    for (size_t i = 0; i < se.size(); ++i) se[i] = static_cast<float>(cr.view.film.stdErrY(i));
-    res.metrics = hud::measureHud(res.view.Y, se, cr.regions, sf.hud->params,
-                                  glare.veilingLuminanceCdM2, st.observer, st.criteria);
+    res.metrics =
+        hud::measureHud(res.view.Y, luminanceStdErr(cr.view.film).Y, cr.regions, sf.hud->params,
+                        glare.veilingLuminanceCdM2, st.observer, st.criteria);
     return res;
 }
 

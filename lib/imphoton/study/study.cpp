@@ -1,5 +1,6 @@
 #include "imphoton/study/study.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include "imphoton/io/text_file.h"
@@ -84,6 +85,12 @@ void setPath(json& root, const std::string& path, const json& value) {
     }
 }
 
+// "sun in view", in any case, in the condition's name.
+bool saysSunInView(std::string name) {
+    for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return name.find("sun in view") != std::string::npos;
+}
+
 }  // namespace
 
 std::string applyOverride(const std::string& jsonText, const std::string& path,
@@ -160,6 +167,13 @@ Study loadStudy(const std::string& path) {
                     c.failAt(where + ".set.\"" + it.key() + "\"", e.what());
                 }
             }
+        }
+        if (c.has("expect")) {
+            Node e = c.child("expect");
+            if (e.has("sun_in_view")) sc.expectSunInView = e.boolean("sun_in_view", false);
+            e.finish();
+        } else if (saysSunInView(sc.name)) {
+            sc.expectSunInView = true;
         }
         c.finish();
         sc.sceneText = scene.dump();

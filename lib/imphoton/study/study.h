@@ -8,7 +8,9 @@
 //    "observer": {"age": 23, "exposure_s": 2, "k": 1},
 //    "criteria": {"symbol_min_contrast_ratio": 1.5, "symbol_min_vl": 7, "spot_max_vl": 1},
 //    "glare": {"fisheye_size": 96, "time_fraction": 0.2},
-//    "conditions": [{"name": "night, 200 cd/m²", "set": {"hud.pgu.led_luminance": 200}}]}
+//    "conditions": [{"name": "night, 200 cd/m²", "set": {"hud.pgu.led_luminance": 200}},
+//                   {"name": "low sun ahead", "set": {...}, "expect": {"sun_in_view": true}}]}
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ struct StudyCondition {
     std::string name;
     std::string sceneText;  ///< the base scene with the overrides applied (JSON)
     std::string label;      ///< for messages: "study.json: conditions[2] (night) on hud.json"
+    /// Whether the solar disc must be open to the eye ("expect": {"sun_in_view": true}, or a
+    /// name that says "sun in view"): the study refuses the condition otherwise.
+    std::optional<bool> expectSunInView;
 };
 
 struct Study {

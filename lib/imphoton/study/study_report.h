@@ -16,7 +16,12 @@ struct StudyResult {
     std::string method, environment;
     double ledLuminance = 0, blackLevel = 0;
     double timeS = 0, estimatedError = 0;
-    double dgp = 0, evLx = 0;
+    double dgp = 0, evLx = 0, evStdErrLx = 0;
+    /// The solar disc from the eye (sun::SunView): open fraction, the direct eye illuminance
+    /// it gives through the windshield, and its centre's angle from the line of sight (none
+    /// without a solar position).
+    double sunVisibleFraction = 0, sunEyeIlluminanceLx = 0;
+    std::optional<double> sunAngleFromViewDeg;
     hud::HudMetrics metrics;
     analysis::LuminanceImage view;  ///< for the report's picture
 };

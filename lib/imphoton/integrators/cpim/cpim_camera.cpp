@@ -31,6 +31,7 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
     const Scene& scene = m_set.scene;
     Ray ray = cameraRay;
     CameraPathState st;
+    st.view.start(ray.d);
     const Rgb& beta = st.beta;
     float pathLength = 0;
     int diffuse = 0;
@@ -45,9 +46,11 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         // light at infinity, next-event estimation's (window_chain.h).
         const bool countEmission = diffuse == 0 || !st.lastDelta;
         if (!found) {
-            if (countEmission || st.window.unbentTo(ray.d))
+            if (diffuse == 0)
+                *m_cameraOut += beta * infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d));
+            else if (countEmission || st.window.unbentTo(ray.d))
                 *m_cameraOut +=
-                    beta * emissionFound(scene, ray, nullptr, diffuse > 0, st.prevP, st.prevPdf);
+                    beta * emissionFound(scene, ray, nullptr, true, st.prevP, st.prevPdf);
             break;
         }
         pathLength += hit.t;

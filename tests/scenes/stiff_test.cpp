@@ -414,3 +414,21 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     EXPECT_EQ(continued, 63);  // all but the first; the probes (one in 16) go on too
     EXPECT_EQ(probes, 3);      // phases 17, 33, 49: imphotons stored, their hits counted
 }
+
+TEST(StiffGeometry, AMirrorThroughAZeroOfRenderCoordinatesDoesNotHitItself) {
+    // The camera at the world origin puts the plane z = 0 at render z = 0: its points' z is
+    // exact, so their error bound along the normal is 0. A ray reflected there must still
+    // leave the plane (Embree accepts a hit at t = 0).
+    SceneDescription d;
+    d.camera = lookDown({0, 0, 0}, 40, 8, 8);
+    d.materials = {Material::mirror(Rgb(0.9f))};
+    d.objects = {rectangle({-3, -3, 0}, {6, 0, 0}, {0, 6, 0}, 0, "mirror")};
+    const auto scene = Scene::build(d);
+    SurfaceHit hit;
+    const Vec3 down = normalize(Vec3(-0.5f, 0.1f, -0.87f));
+    ASSERT_TRUE(scene->intersect(Ray{{0.7f, 0.3f, 2}, down}, &hit));
+    EXPECT_EQ(hit.p.z, 0.f);
+    const Vec3 up(down.x, down.y, -down.z);
+    SurfaceHit again;
+    EXPECT_FALSE(scene->intersect(scene->spawnRay(hit, up), &again));
+}

@@ -78,10 +78,11 @@ set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Sun studies: the sun seen from the eye, sun-load on the HUD's LCD over sun directions, days
 # and routes.
 add_library(imphoton_sun STATIC
-  imphoton/sun/sun_view.cpp)
+  imphoton/sun/sun_view.cpp
+  imphoton/sun/sunload.cpp)
 add_library(imphoton::sun ALIAS imphoton_sun)
 target_include_directories(imphoton_sun PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_sun PUBLIC imphoton_core PRIVATE imphoton_warnings)
+target_link_libraries(imphoton_sun PUBLIC imphoton_core PRIVATE TBB::tbb imphoton_warnings)
 set_target_properties(imphoton_sun PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # File formats: EXR (OpenEXR only here), PNG (OpenCV's codecs), text files, the convergence

@@ -45,7 +45,7 @@ target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_D
 gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)
 
 # Sun studies: the sun seen from the eye, the sun-load on a receiver.
-add_executable(imphoton_sun_tests sun/sun_view_test.cpp)
+add_executable(imphoton_sun_tests sun/sun_view_test.cpp sun/sunload_test.cpp)
 target_link_libraries(imphoton_sun_tests PRIVATE imphoton_sun imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_sun_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_sun_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sun)

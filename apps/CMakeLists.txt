@@ -12,8 +12,9 @@ add_executable(imphoton
   imphoton/progress.cpp
   imphoton/interrupt.cpp
   imphoton/study_command.cpp
+  imphoton/sunload_command.cpp
   imphoton/cli_support.cpp)
-target_link_libraries(imphoton PRIVATE imphoton_study imphoton_scenefile imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 nlohmann_json::nlohmann_json imphoton_warnings)
+target_link_libraries(imphoton PRIVATE imphoton_sun imphoton_study imphoton_scenefile imphoton_io imphoton_sky imphoton_analysis CLI11::CLI11 nlohmann_json::nlohmann_json imphoton_warnings)
 if (IMPHOTON_VTK)
   target_link_libraries(imphoton PRIVATE imphoton_vtk_meshio)
   target_compile_definitions(imphoton PRIVATE IMPHOTON_HAVE_VTK=1)

@@ -192,6 +192,21 @@ add_test(NAME cli.study_night
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:imphoton>
           ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_night_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/study)
 set_tests_properties(cli.study_night PROPERTIES PASS_REGULAR_EXPRESSION "study test passed" LABELS cli TIMEOUT 120)
+# imphoton sunload: the HUD's map end to end, and its bad input (exact messages).
+add_test(NAME cli.sunload_hud
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sunload_test.sh $<TARGET_FILE:imphoton>
+          ${PROJECT_SOURCE_DIR}/data/hud/hud.json ${CMAKE_CURRENT_BINARY_DIR}/cli/sunload)
+set_tests_properties(cli.sunload_hud PROPERTIES PASS_REGULAR_EXPRESSION "sunload test passed" LABELS cli TIMEOUT 120)
+add_test(NAME cli.sunload_no_hud COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --quiet)
+set_tests_properties(cli.sunload_no_hud PROPERTIES
+  PASS_REGULAR_EXPRESSION "cornell.json: hud: the scene has no 'hud' block \\(sunload maps a HUD's LCD\\)" LABELS cli)
+add_test(NAME cli.sunload_zero_step COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/hud/hud.json --azimuth-step 0 --quiet)
+set_tests_properties(cli.sunload_zero_step PROPERTIES
+  PASS_REGULAR_EXPRESSION "--azimuth-step: must be in \\(0, 360\\] degrees" LABELS cli)
+add_test(NAME cli.sunload_zero_elevation_step COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/hud/hud.json --elevation-step 0 --quiet)
+set_tests_properties(cli.sunload_zero_elevation_step PROPERTIES
+  PASS_REGULAR_EXPRESSION "--elevation-step: must be in \\(0, 90\\] degrees" LABELS cli)
+
 # A condition that expects the sun in view while the disc is hidden is refused before it
 # renders, by its expect block or by its name, naming the condition and what hides the sun.
 add_test(NAME cli.study_sun_hidden

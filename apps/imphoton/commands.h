@@ -20,6 +20,7 @@ Runner addReportCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 Runner addHudCommand(CLI::App& app);
 Runner addStudyCommand(CLI::App& app);
+Runner addSunloadCommand(CLI::App& app);
 
 /// Prints a JSON document and, when `path` is not empty, also writes it there.
 void emitJson(const std::string& json, const std::string& path);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     const auto runValidate = imphoton::cli::addValidateCommand(app);
     const auto runHud = imphoton::cli::addHudCommand(app);
     const auto runStudy = imphoton::cli::addStudyCommand(app);
+    const auto runSunload = imphoton::cli::addSunloadCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("validate")) return runValidate();
         if (app.got_subcommand("hud")) return runHud();
         if (app.got_subcommand("study")) return runStudy();
+        if (app.got_subcommand("sunload")) return runSunload();
     } catch (const imphoton::InputError& e) {
         std::fprintf(stderr, "imphoton: error: %s\n", e.what());
         return 1;

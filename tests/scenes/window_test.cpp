@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "imphoton/integrators/photon_common.h"
 #include "imphoton/integrators/window_chain.h"
 #include "imphoton/materials/fresnel.h"
 #include "support/scenes.h"
@@ -97,4 +98,31 @@ TEST(WindowChain, MoreFacesThanTheLimitPassNothing) {
     panes.pop_back();
     EXPECT_FALSE(transmittanceFromOrigin(withCamera({Material::dielectric(1.5f)}, panes), {0, 0, 1})
                      .isBlack());
+}
+
+TEST(AimedLightPaths, StartOutsideTheWholeScene) {
+    // Paths from a light at infinity aimed at a small sphere (cpim's caustic photons aimed at
+    // the delta surfaces) start outside the scene's bounding sphere, so that anything
+    // between the light and the aimed sphere still shades them; they still cross the sphere.
+    SceneDescription d;
+    d.camera = lookDown({0, 0, 5}, 20, 4, 4);
+    d.materials = {Material::diffuse(Rgb(0.5f))};
+    d.objects = {rectangle({-500, -500, 0}, {1000, 0, 0}, {0, 1000, 0}, 0, "ground")};
+    LightDesc sunDesc;
+    sunDesc.type = LightDesc::Type::Sun;
+    sunDesc.direction = {0.3, 0.2, 1};
+    sunDesc.illuminance = Rgb(1e5f);
+    d.lights = {sunDesc};
+    const auto scene = Scene::build(d);
+    const Vec3 aimCentre(1, 2, -4);  // render coordinates: the camera is at the origin
+    Pcg32 rng(7, 9);
+    for (int i = 0; i < 100; ++i) {
+        const auto p = emitLightPath(*scene, rng, aimCentre, 0.5f);
+        ASSERT_TRUE(p);
+        EXPECT_GE(length(p->ray.o - scene->center()), scene->radius());
+        // The line still passes within the aimed sphere.
+        const Vec3 w = aimCentre - p->ray.o;
+        const Vec3 closest = p->ray.o + p->ray.d * dot(w, p->ray.d);
+        EXPECT_LE(length(closest - aimCentre), 0.5f * 1.001f);
+    }
 }

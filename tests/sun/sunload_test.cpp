@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "imphoton/sun/sunload.h"
@@ -35,18 +36,24 @@ CameraDesc originCamera() {
     return lookDown({0, 0, 0}, 40, 8, 8);
 }
 
-}  // namespace
-
-TEST(Sunload, FlatMirrorSendsReflectanceTimesNormalIlluminanceTimesCosine) {
-    // Mirror R = 0.85 in z = 0, sun 30° from the zenith in the x-z plane; a 0.5 m receiver
-    // facing down 1 m above. Its shadow on the mirror (centred at x = -0.58) and the mirror
-    // patch that lights it (x = +0.58) do not overlap.
+// Mirror R = 0.85 in z = 0 and a 0.5 m receiver facing down 1 m above (material 1), with
+// any further objects.
+std::unique_ptr<Scene> flatMirrorScene(std::vector<ObjectDesc> more = {}) {
     SceneDescription d;
     d.camera = originCamera();
     d.materials = {Material::mirror(Rgb(0.85f)), Material::diffuse(Rgb(0.5f))};
     d.objects = {rectangle({-3, -3, 0}, {6, 0, 0}, {0, 6, 0}, 0, "mirror"),
                  rectangle({-0.25, 0.25, 1}, {0.5, 0, 0}, {0, -0.5, 0}, 1, "receiver")};
-    const auto scene = Scene::build(d);
+    for (ObjectDesc& o : more) d.objects.push_back(std::move(o));
+    return Scene::build(d);
+}
+
+}  // namespace
+
+TEST(Sunload, FlatMirrorSendsReflectanceTimesNormalIlluminanceTimesCosine) {
+    // The sun 30° from the zenith in the x-z plane. The receiver's shadow on the mirror (centred at
+    // x = -0.58) and the mirror patch that lights it (x = +0.58) do not overlap.
+    const auto scene = flatMirrorScene();
     const sun::Receiver rx = downwardReceiver({0, 0, 1}, 0.25f, 0.25f, 1, 4);
     const sun::Aim aim{{0.3f, 0, 0.5f}, 1.2f};
     const Vec3 toSun(std::sin(30 * kDeg), 0, std::cos(30 * kDeg));
@@ -122,4 +129,39 @@ TEST(Sunload, ConcaveMirrorConcentratesByApertureOverBeamSection) {
     // receiver times R.
     const double flux = load.mean * rx.area();
     EXPECT_NEAR(flux, R * 0.04, 4 * load.meanStdErr * rx.area() + 0.02 * R * 0.04);
+}
+
+TEST(Sunload, PathTracingFromTheReceiverAgreesWithThePhotons) {
+    // The flat mirror of the first test, with a 5° sun so that paths from the receiver find
+    // it often enough: both estimators are unbiased, so they agree within their errors.
+    const auto scene = flatMirrorScene();
+    const sun::Receiver rx = downwardReceiver({0, 0, 1}, 0.25f, 0.25f, 1, 2);
+    const Vec3 toSun(std::sin(30 * kDeg), 0, std::cos(30 * kDeg));
+    sun::LoadSettings s;
+    s.angularDiameterDeg = 5;
+    const sun::ReceiverLoad pt =
+        sun::traceSunOnReceiverByPathTracing(*scene, rx, toSun, s, 0, 0, 400000).load(rx);
+    const sun::ReceiverLoad ph =
+        sun::traceSunOnReceiver(*scene, rx, {{0.3f, 0, 0.5f}, 1.2f}, toSun, s, 0, 0, 100000)
+            .load(rx);
+    EXPECT_GT(pt.hits, 500u);
+    EXPECT_NEAR(pt.mean, ph.mean, 4 * std::hypot(pt.meanStdErr, ph.meanStdErr))
+        << pt.meanStdErr << " " << ph.meanStdErr;
+    // Against the closed form too (the 5° disc's extent moves the mean cosine by 0.1 %).
+    EXPECT_NEAR(pt.mean, 0.85 * std::cos(30 * kDeg), 4 * pt.meanStdErr + 0.002);
+}
+
+TEST(Sunload, AnOccluderOutsideTheAimedSphereStillShades) {
+    // The flat mirror again, with an opaque plate 20 m up toward the sun, far outside the
+    // sphere the photons are aimed at: it shades the mirror patch that lights the receiver.
+    const Vec3 toSun(std::sin(30 * kDeg), 0, std::cos(30 * kDeg));
+    const Vec3d c = Vec3d{0.58, 0, 0} + Vec3d{toSun.x, toSun.y, toSun.z} * 20.0;
+    const auto scene =
+        flatMirrorScene({rectangle(c + Vec3d{-2, 2, 0}, {4, 0, 0}, {0, -4, 0}, 1, "awning")});
+    const sun::Receiver rx = downwardReceiver({0, 0, 1}, 0.25f, 0.25f, 1, 2);
+    sun::LoadSettings s;
+    s.photons = 50000;
+    const sun::ReceiverLoad load =
+        sun::sunOnReceiver(*scene, rx, {{0.3f, 0, 0.5f}, 1.2f}, toSun, s, 0);
+    EXPECT_EQ(load.hits, 0u);
 }

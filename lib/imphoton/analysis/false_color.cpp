@@ -11,6 +11,45 @@ namespace imphoton::analysis {
 
 namespace {
 
+void text(cv::Mat& m, const std::string& s, cv::Point at, double scale = 0.4) {
+    cv::putText(m, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+}
+
+// The picture (its top-left w x h part) framed by ticks, tick labels, axis labels and a title.
+cv::Mat withAxes(const cv::Mat& pic, int w, int h, const PlotAxes& a) {
+    if (!(a.xMax > a.xMin && a.yMax > a.yMin && a.xTick > 0 && a.yTick > 0))
+        throw InputError("falsecolor: bad axes");
+    const int left = 58, top = 26, bottom = 42;
+    cv::Mat out(pic.rows + top + bottom, pic.cols + left, CV_8UC3, cv::Scalar(255, 255, 255));
+    pic.copyTo(out(cv::Rect(left, top, pic.cols, pic.rows)));
+    cv::rectangle(out, {left - 1, top - 1}, {left + w, top + h}, cv::Scalar(0, 0, 0), 1);
+    char b[32];
+    for (double x = a.xMin; x <= a.xMax + 1e-9 * (a.xMax - a.xMin); x += a.xTick) {
+        const int px = left + static_cast<int>(std::lround((x - a.xMin) / (a.xMax - a.xMin) * w));
+        cv::line(out, {px, top + h}, {px, top + h + 4}, cv::Scalar(0, 0, 0), 1);
+        std::snprintf(b, sizeof b, "%g", x);
+        text(out, b, {px - 8, top + h + 16}, 0.35);
+    }
+    for (double y = a.yMin; y <= a.yMax + 1e-9 * (a.yMax - a.yMin); y += a.yTick) {
+        const int py =
+            top + h - static_cast<int>(std::lround((y - a.yMin) / (a.yMax - a.yMin) * h));
+        cv::line(out, {left - 5, py}, {left - 1, py}, cv::Scalar(0, 0, 0), 1);
+        std::snprintf(b, sizeof b, "%g", y);
+        text(out, b, {left - 30, py + 4}, 0.35);
+    }
+    text(out, a.xLabel, {left, top + h + 34});
+    text(out, a.title, {left, 17}, 0.45);
+    // The y label, written sideways.
+    cv::Mat label(16, std::max(8, 8 * static_cast<int>(a.yLabel.size())), CV_8UC3,
+                  cv::Scalar(255, 255, 255));
+    text(label, a.yLabel, {0, 12}, 0.4);
+    cv::rotate(label, label, cv::ROTATE_90_COUNTERCLOCKWISE);
+    const int lh = std::min(label.rows, out.rows - top);
+    label(cv::Rect(0, label.rows - lh, label.cols, lh))
+        .copyTo(out(cv::Rect(2, top, label.cols, lh)));
+    return out;
+}
+
 cv::Mat renderFalseColor(const LuminanceImage& img, const FalseColorOptions& opt) {
     const size_t n = static_cast<size_t>(img.width) * img.height;
     if (n == 0 || img.Y.size() != n) throw InputError("falsecolor: empty image");
@@ -83,9 +122,9 @@ cv::Mat renderFalseColor(const LuminanceImage& img, const FalseColorOptions& opt
     } else {
         for (int i = 0; i <= 4; ++i) label(lo + (hi - lo) * i / 4.0);
     }
-    cv::putText(out, "cd/m2", {x0, h - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
+    cv::putText(out, opt.unit, {x0, h - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
                 cv::LINE_AA);
-    return out;
+    return opt.axes ? withAxes(out, img.width, img.height, *opt.axes) : out;
 }
 
 }  // namespace

@@ -107,6 +107,7 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
         b.pictureSource = p.symbols;
     }
 
+    b.firstObject = s->objects.size();
     // --- materials -------------------------------------------------------------------------
     b.windshieldMaterial =
         p.windshieldModel == "coated"
@@ -186,6 +187,8 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
               makeQuad({Vec3d{X0, yF, zd - 0.02}, Vec3d{X1, yF, zd - 0.02},
                         Vec3d{X1, o.hoodFrontY, zd - 0.12}, Vec3d{X0, o.hoodFrontY, zd - 0.12}}),
               body);
+
+    b.objectCount = s->objects.size() - b.firstObject;
 
     // --- the eye --------------------------------------------------------------------------
     s->camera.type = CameraType::Perspective;

@@ -20,6 +20,8 @@ struct HudBuild {
     std::shared_ptr<const ImageRgb> picture;
     /// Where the picture came from: the built-in name or the file.
     std::string pictureSource;
+    /// The HUD's objects (the car and its optics) in SceneDescription::objects.
+    size_t firstObject = 0, objectCount = 0;
 };
 
 /// Designs the optics (throws InputError "hud.<key>: ..."), appends the HUD's materials and

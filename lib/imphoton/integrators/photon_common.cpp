@@ -29,6 +29,9 @@ std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 ce
     p.atInfinity = isInfinite(scene.lights()[li]);
     p.ray = es->ray;
     if (es->onSurface) p.ray.o = offsetRayOrigin(es->ray.o, es->errLight, es->nLight, es->ray.d);
+    // Aimed at part of the scene: the path still crosses everything before it.
+    if (p.atInfinity && radius < scene.radius())
+        p.ray = startOutside(p.ray, scene.center(), scene.radius());
     p.beta = es->weight / pmf;
     return p;
 }

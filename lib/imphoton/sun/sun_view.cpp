@@ -18,7 +18,7 @@ SunView viewSun(const Scene& scene, const SunLight& sun, Vec3 eye, Vec3 view, in
     const int n = std::max(1, samplesPerSide);
     const double total = static_cast<double>(n) * n;
     // The disc's solid angle, 2 pi (1 - cos a); its normal illuminance, L pi sin² a.
-    const double omega = 2 * std::numbers::pi * sun.oneMinusCosMax;
+    const double omega = 2 * std::numbers::pi * double{sun.oneMinusCosMax};
     const double oneMinusCos = sun.oneMinusCosMax;
     const double sin2 = oneMinusCos * (2 - oneMinusCos);
     const double L = sun.radiance.luminance();
@@ -41,7 +41,7 @@ SunView viewSun(const Scene& scene, const SunLight& sun, Vec3 eye, Vec3 view, in
             if (t > 0) {
                 ++visible;
                 sumT += t;
-                sumTCos += t * std::max(0.f, dot(w, view));
+                sumTCos += t * double{std::max(0.f, dot(w, view))};
                 sumDir += w;
             } else if (stopped.geomId != ~0u) {
                 ++blockers[stopped.geomId];

@@ -26,7 +26,7 @@ struct Receiver {
     float halfU = 0, halfV = 0;
     uint32_t material = 0;
     int binsU = 24, binsV = 12;
-    double area() const { return 4.0 * halfU * halfV; }
+    double area() const { return 4.0 * double{halfU} * double{halfV}; }
     double binArea() const { return area() / (static_cast<double>(binsU) * binsV); }
 };
 
@@ -37,7 +37,7 @@ struct Aim {
 };
 
 struct LoadSettings {
-    uint64_t photons = 200000;  ///< per sun direction
+    uint64_t photons = 200000;  ///< per sun direction (sunOnReceiver)
     uint64_t seed = 1;
     int maxDepth = 32;                  ///< delta events followed at most
     double angularDiameterDeg = 0.533;  ///< of the solar disc
@@ -52,9 +52,32 @@ struct ReceiverLoad {
     uint64_t photons = 0, hits = 0;
 };
 
-/// The load of a sun toward `toSun` (unit, render coordinates). `stream` keeps the random
-/// numbers of different directions apart (the cell's index); the result does not depend on
-/// the thread count.
+/// What a number of photons left on the receiver: per bin, the sum of their fluxes (per unit
+/// normal illuminance of the beam, lm per lx) and of the squares; runs of photons add up.
+struct ReceiverTally {
+    std::vector<double> flux, flux2;
+    uint64_t photons = 0, hits = 0;
+    void add(const ReceiverTally& o);
+    ReceiverLoad load(const Receiver& rx) const;
+};
+
+/// Photons first .. first + count - 1 of a sun toward `toSun` (unit, render coordinates).
+/// `stream` keeps the random numbers of different directions apart (the cell's index); the
+/// result does not depend on the thread count.
+ReceiverTally traceSunOnReceiver(const Scene& scene, const Receiver& rx, const Aim& aim, Vec3 toSun,
+                                 const LoadSettings& s, uint64_t stream, uint64_t first,
+                                 uint64_t count);
+
+/// The same estimate by path tracing from the receiver: points uniform on its front,
+/// cosine-weighted directions, delta events followed until the path leaves the scene, where
+/// it counts if it is inside the solar disc (E = pi E[L] for cosine sampling). It must find a
+/// 0.5° disc by chance: the reference the photons are measured against (BENCHMARKS.md,
+/// `imphoton sunload --method pt`), unbiased but far noisier per sample.
+ReceiverTally traceSunOnReceiverByPathTracing(const Scene& scene, const Receiver& rx, Vec3 toSun,
+                                              const LoadSettings& s, uint64_t stream,
+                                              uint64_t first, uint64_t count);
+
+/// All s.photons at once.
 ReceiverLoad sunOnReceiver(const Scene& scene, const Receiver& rx, const Aim& aim, Vec3 toSun,
                            const LoadSettings& s, uint64_t stream);
 

@@ -207,6 +207,11 @@ add_test(NAME cli.sunload_zero_elevation_step COMMAND imphoton sunload ${PROJECT
 set_tests_properties(cli.sunload_zero_elevation_step PROPERTIES
   PASS_REGULAR_EXPRESSION "--elevation-step: must be in \\(0, 90\\] degrees" LABELS cli)
 
+# imphoton study with the sun in view: the sun's fields, its eye illuminance and veil.
+add_test(NAME cli.study_sun_in_view
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_sun_test.sh $<TARGET_FILE:imphoton>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_sun_view_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/sun_view_study)
+set_tests_properties(cli.study_sun_in_view PROPERTIES PASS_REGULAR_EXPRESSION "study sun test passed" LABELS cli TIMEOUT 120)
 # A condition that expects the sun in view while the disc is hidden is refused before it
 # renders, by its expect block or by its name, naming the condition and what hides the sun.
 add_test(NAME cli.study_sun_hidden

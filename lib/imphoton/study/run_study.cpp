@@ -14,6 +14,7 @@
 #include "imphoton/io/png.h"
 #include "imphoton/io/text_file.h"
 #include "imphoton/sun/sun_view.h"
+#include "imphoton/sun/sunload_map.h"
 
 namespace imphoton::study {
 
@@ -153,6 +154,25 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     return !cr->fish.phases.empty();
 }
 
+// The sun's reflex: the sunlight the optics bring onto the LCD (caustic photons through the
+// whole scene, its shade included), which the panel's diffuse reflectance sends back out
+// through the same optics to the eye.
+void measureSunReflex(const ConditionRenders& cr, uint64_t seed, StudyResult* res) {
+    const SunLight* sunLight = sun::findSun(*cr.scene);
+    if (!sunLight || !cr.file.hud) return;
+    const sun::HudSunload h = sun::makeHudSunload(cr.file.scene, *cr.file.hud, 2.5, false);
+    sun::LoadSettings ls;
+    ls.photons = 200000;
+    ls.seed = seed;
+    const sun::ReceiverLoad l =
+        sun::sunOnReceiver(*h.scene, h.lcd, h.aim, sunLight->direction, ls, 0);
+    const double en = cr.sunView->normalIlluminanceLx;
+    res->sunLcdIlluminanceLx = l.mean * en;
+    res->sunReflexCdM2 = l.mean * en * h.reflexPerLx;
+    res->sunReflexStdErrCdM2 = l.meanStdErr * en * h.reflexPerLx;
+    res->sunReflexPeakCdM2 = l.peak * en * h.reflexPerLx;
+}
+
 StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t index,
                              const ConditionRenders& cr) {
     analysis::GlareOptions go;
@@ -183,6 +203,7 @@ StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t in
         res.sunVisibleFraction = cr.sunView->visibleFraction;
         res.sunEyeIlluminanceLx = cr.sunView->eyeIlluminanceLx;
         res.sunAngleFromViewDeg = cr.sunView->angleFromViewDeg;
+        measureSunReflex(cr, cr.settings.seed, &res);
     } else if (sf.solarDirection) {
         const Vec3 v = cr.scene->camera().frame().n;
         res.sunAngleFromViewDeg =

@@ -22,6 +22,11 @@ struct StudyResult {
     /// without a solar position).
     double sunVisibleFraction = 0, sunEyeIlluminanceLx = 0;
     std::optional<double> sunAngleFromViewDeg;
+    /// The sun on the LCD through the optics (mean over the panel, lx) and the luminance the
+    /// panel's reflection of it adds to the virtual image (mean over the panel, its standard
+    /// error, and the brightest 2.5 mm bin), cd/m²: a part of the symbol and spot luminance.
+    double sunLcdIlluminanceLx = 0, sunReflexCdM2 = 0, sunReflexStdErrCdM2 = 0,
+           sunReflexPeakCdM2 = 0;
     hud::HudMetrics metrics;
     analysis::LuminanceImage view;  ///< for the report's picture
 };

@@ -34,14 +34,21 @@ Vec3d vehicleSunDirection(double azimuthDeg, double elevationDeg) {
     return {std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e)};
 }
 
-HudSunload makeHudSunload(const SceneDescription& full, const hud::HudBuild& hud, double binMm) {
-    SceneDescription d;
-    d.camera = full.camera;
-    d.materials = full.materials;
-    for (size_t i = 0; i < hud.objectCount; ++i)
-        d.objects.push_back(full.objects[hud.firstObject + i]);
+HudSunload makeHudSunload(const SceneDescription& full, const hud::HudBuild& hud, double binMm,
+                          bool hudOnly) {
     HudSunload h;
-    h.scene = Scene::build(d);
+    if (hudOnly) {
+        SceneDescription d;
+        d.camera = full.camera;
+        d.materials = full.materials;
+        for (size_t i = 0; i < hud.objectCount; ++i)
+            d.objects.push_back(full.objects[hud.firstObject + i]);
+        h.scene = Scene::build(d);
+    } else {
+        SceneDescription d = full;
+        d.lights.clear();  // the sun comes from the caller; the scene only shades
+        h.scene = Scene::build(d);
+    }
     const Vec3d origin = h.scene->origin();
     const hud::HudOptics& o = hud.optics;
     // The LCD as built: it faces the fold mirror, its u axis reversed when mirrored.

@@ -30,9 +30,11 @@ struct HudSunload {
     double binSizeMm = 0;  ///< the LCD bins' size, on which the peak is found
 };
 
-/// Builds the HUD alone from a scene with a built "hud" block. Bins of about binMm.
+/// Builds the HUD alone from a scene with a built "hud" block (or, with hudOnly false, the
+/// whole scene: the sun-load of one real condition, the street's shade included). Bins of
+/// about binMm.
 HudSunload makeHudSunload(const SceneDescription& scene, const hud::HudBuild& hud,
-                          double binMm = 2.5);
+                          double binMm = 2.5, bool hudOnly = true);
 
 /// The vehicle-frame direction toward a sun at azimuth (from straight ahead, clockwise seen
 /// from above) and elevation, degrees.

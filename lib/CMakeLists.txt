@@ -80,10 +80,11 @@ set_target_properties(imphoton_hud PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(imphoton_sun STATIC
   imphoton/sun/sun_view.cpp
   imphoton/sun/sunload.cpp
-  imphoton/sun/sunload_map.cpp)
+  imphoton/sun/sunload_map.cpp
+  imphoton/sun/sunload_series.cpp)
 add_library(imphoton::sun ALIAS imphoton_sun)
 target_include_directories(imphoton_sun PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imphoton_sun PUBLIC imphoton_core imphoton_hud PRIVATE imphoton_sky TBB::tbb imphoton_warnings)
+target_link_libraries(imphoton_sun PUBLIC imphoton_core imphoton_hud imphoton_sky PRIVATE TBB::tbb imphoton_warnings)
 set_target_properties(imphoton_sun PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # File formats: EXR (OpenEXR only here), PNG (OpenCV's codecs), text files, the convergence

@@ -212,6 +212,22 @@ add_test(NAME cli.study_sun_in_view
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_sun_test.sh $<TARGET_FILE:imphoton>
           ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_sun_view_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/sun_view_study)
 set_tests_properties(cli.study_sun_in_view PROPERTIES PASS_REGULAR_EXPRESSION "study sun test passed" LABELS cli TIMEOUT 120)
+add_test(NAME cli.sunload_series
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sunload_series_test.sh $<TARGET_FILE:imphoton>
+          ${PROJECT_SOURCE_DIR}/data/hud/hud.json ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/route_north_east.txt
+          ${CMAKE_CURRENT_BINARY_DIR}/cli/sunload_series)
+set_tests_properties(cli.sunload_series PROPERTIES PASS_REGULAR_EXPRESSION "sunload series test passed" LABELS cli TIMEOUT 120)
+add_test(NAME cli.sunload_bad_date COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/hud/hud.json --date 2026-02-30)
+set_tests_properties(cli.sunload_bad_date PROPERTIES
+  PASS_REGULAR_EXPRESSION "--date: '2026-02-30' is not a date \\(YYYY-MM-DD\\)" LABELS cli)
+add_test(NAME cli.sunload_short_route COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/hud/hud.json
+  --route ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/route_one_point.txt --start 2026-06-21T11:00:00+02:00)
+set_tests_properties(cli.sunload_short_route PROPERTIES
+  PASS_REGULAR_EXPRESSION "--route: needs at least two waypoints, got 1" LABELS cli)
+add_test(NAME cli.sunload_zero_minute_step COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/hud/hud.json --date 2026-06-21 --step-min 0)
+set_tests_properties(cli.sunload_zero_minute_step PROPERTIES
+  PASS_REGULAR_EXPRESSION "--step-min: must be in \\(0, 1440\\] minutes" LABELS cli)
+
 # A condition that expects the sun in view while the disc is hidden is refused before it
 # renders, by its expect block or by its name, naming the condition and what hides the sun.
 add_test(NAME cli.study_sun_hidden

@@ -1,8 +1,13 @@
-// Helpers shared by the subcommands: JSON output, the methods and the mesh reader of this build.
+// Helpers shared by the subcommands: JSON output, the methods, the mesh reader of this build,
+// route files.
 #include "commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+
+#include "imphoton/core/error.h"
 
 #include "imphoton/integrators/method_registry.h"
 
@@ -31,6 +36,28 @@ std::string methodHelp() {
 
 std::vector<std::string> methodChoices() {
     return methodNames(true);
+}
+
+// A route file: one waypoint per line, "latitude, longitude" in degrees; '#' starts a comment.
+std::vector<sky::Geodetic> readRouteFile(const std::string& path) {
+    std::ifstream f(path);
+    if (!f) throw InputError(path + ": cannot open the route file");
+    std::vector<sky::Geodetic> w;
+    std::string line;
+    for (int n = 1; std::getline(f, line); ++n) {
+        if (const auto c = line.find('#'); c != std::string::npos) line.resize(c);
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        double lat, lon;
+        char comma;
+        std::istringstream is(line);
+        if (!(is >> lat >> comma >> lon) || comma != ',')
+            throw InputError(path + ":" + std::to_string(n) + ": expected 'latitude, longitude'");
+        if (std::fabs(lat) > 90 || std::fabs(lon) > 180)
+            throw InputError(path + ":" + std::to_string(n) +
+                             ": latitude or longitude out of range");
+        w.push_back({lat, lon, 0});
+    }
+    return w;
 }
 
 scenefile::MeshLoader meshLoader() {

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "imphoton/scenefile/scene_file.h"
+#include "imphoton/sky/site_frame.h"
 
 namespace imphoton::cli {
 
@@ -30,6 +31,10 @@ void emitJson(const std::string& json, const std::string& path);
 std::string methodHelp();
 /// The names --method accepts (auto and every method's).
 std::vector<std::string> methodChoices();
+
+/// A route file: one waypoint per line, "latitude, longitude" in degrees; '#' starts a
+/// comment. Throws InputError naming the file and line.
+std::vector<sky::Geodetic> readRouteFile(const std::string& path);
 
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 scenefile::MeshLoader meshLoader();

@@ -34,30 +34,8 @@ std::string num(double v, int digits = 6) {
     return b;
 }
 
-// A route file: one waypoint per line, "latitude, longitude" in degrees; '#' starts a comment.
-std::vector<sky::Geodetic> readRoute(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) throw InputError(path + ": cannot open the route file");
-    std::vector<sky::Geodetic> w;
-    std::string line;
-    for (int n = 1; std::getline(f, line); ++n) {
-        if (const auto c = line.find('#'); c != std::string::npos) line.resize(c);
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        double lat, lon;
-        char comma;
-        std::istringstream is(line);
-        if (!(is >> lat >> comma >> lon) || comma != ',')
-            throw InputError(path + ":" + std::to_string(n) + ": expected 'latitude, longitude'");
-        if (std::fabs(lat) > 90 || std::fabs(lon) > 180)
-            throw InputError(path + ":" + std::to_string(n) +
-                             ": latitude or longitude out of range");
-        w.push_back({lat, lon, 0});
-    }
-    return w;
-}
-
 int runRoute(const SunOptions& o) {
-    const auto w = readRoute(o.route);
+    const auto w = readRouteFile(o.route);
     const auto headings = sky::routeHeadingsDeg(w);
     const sky::CivilTime t = sky::parseIso8601(o.time);
     std::printf("{\n  \"time\": \"%s\",\n  \"waypoints\": [\n",

@@ -3,16 +3,22 @@
 // windshield and the mirrors (sun/sunload_map.h), with its error per cell, the concentration
 // E_lcd / E_normal, the luminance the sun-lit panel adds to the virtual image, and the worst
 // direction. A false-colour map (PNG) and the whole map (JSON) on request.
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 
 #include "commands.h"
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/core/error.h"
 #include "imphoton/core/format.h"
 #include "imphoton/io/png.h"
+#include "imphoton/io/svg_plot.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/sky/civil_time.h"
 #include "imphoton/sun/sunload_map.h"
+#include "imphoton/sun/sunload_series.h"
 #include "interrupt.h"
 
 namespace imphoton::cli {
@@ -23,20 +29,22 @@ using json = nlohmann::json;
 
 struct SunloadOptions {
     std::string scene, png, json;
+    // The time series: a parked day (--date) or a drive (--route).
+    std::string date, utcOffset, site, route, start, plot;
+    std::optional<double> heading;
+    double stepMin = 10;
+    uint64_t photonsPerMoment = 200000;
     sun::SunloadMapSettings map;
     double binMm = 2.5;
     std::string method = "photons";
     bool quiet = false;
 };
 
-// One cell's figures: concentrations with their errors, and lx, W/m² and reflex luminance
-// for the clear-sky beam at that elevation.
-json cellJson(const sun::SunloadCell& c, double reflexPerLx) {
-    const sun::ReceiverLoad& l = c.load;
-    const double en = c.normalLx;
-    return {{"azimuth_deg", c.azimuthDeg},
-            {"elevation_deg", c.elevationDeg},
-            {"normal_illuminance_lx", en},
+// A load's figures for a beam of en lx: concentrations with their errors, lx, W/m² and the
+// reflex luminance in the virtual image.
+json loadJson(const sun::ReceiverLoad& l, double en, double reflexPerLx) {
+    const double w = en / sun::kBeamEfficacyLmPerW;
+    return {{"normal_illuminance_lx", en},
             {"concentration", l.peak},
             {"concentration_stderr", l.peakStdErr},
             {"mean_concentration", l.mean},
@@ -45,11 +53,20 @@ json cellJson(const sun::SunloadCell& c, double reflexPerLx) {
             {"peak_stderr_lx", l.peakStdErr * en},
             {"mean_lx", l.mean * en},
             {"mean_stderr_lx", l.meanStdErr * en},
-            {"peak_w_m2", l.peak * en / sun::kBeamEfficacyLmPerW},
-            {"mean_w_m2", l.mean * en / sun::kBeamEfficacyLmPerW},
+            {"peak_w_m2", l.peak * w},
+            {"peak_stderr_w_m2", l.peakStdErr * w},
+            {"mean_w_m2", l.mean * w},
+            {"mean_stderr_w_m2", l.meanStdErr * w},
             {"reflex_peak_cd_m2", l.peak * en * reflexPerLx},
             {"reflex_mean_cd_m2", l.mean * en * reflexPerLx},
             {"samples_counted", l.hits}};
+}
+
+// One cell of the map, for the clear-sky beam at its elevation.
+json cellJson(const sun::SunloadCell& c, double reflexPerLx) {
+    json j = {{"azimuth_deg", c.azimuthDeg}, {"elevation_deg", c.elevationDeg}};
+    j.update(loadJson(c.load, c.normalLx, reflexPerLx));
+    return j;
 }
 
 // Peak concentration over azimuth (x, 0° left) and elevation (y, 90° at the top).
@@ -86,6 +103,116 @@ void writeMapPng(const std::string& path, const sun::SunloadMap& m,
     io::writePng(path, analysis::falseColorImage(img, fc), "sun-load map");
 }
 
+// "+02:00" as minutes, through the ISO 8601 parser (its messages name the problem).
+int parseOffset(const std::string& text) {
+    try {
+        return sky::parseIso8601("2000-01-01T00:00:00" + text).offsetMinutes;
+    } catch (const InputError& e) {
+        throw InputError("--utc-offset: '" + text + "' is not a UTC offset (+hh:mm or Z)");
+    }
+}
+
+// "--site LAT,LON[,ELEVATION]", else the scene's environment site.
+sky::Site siteOf(const SunloadOptions& o, const scenefile::SceneFile& sf) {
+    if (o.site.empty()) {
+        if (!sf.environment)
+            throw InputError("--site: the scene has no environment.site; give --site LAT,LON");
+        return sf.environment->site;
+    }
+    sky::Site s;
+    double v[3] = {0, 0, 0};
+    char c1 = 0, c2 = 0;
+    std::istringstream is(o.site);
+    const bool ok = (is >> v[0] >> c1 >> v[1]) && c1 == ',' &&
+                    (is.eof() || ((is >> c2 >> v[2]) && c2 == ',' && is.eof()));
+    if (!ok || std::fabs(v[0]) > 90 || std::fabs(v[1]) > 180)
+        throw InputError("--site: '" + o.site +
+                         "' must be LAT,LON[,ELEVATION] in degrees and metres");
+    s.latitudeDeg = v[0], s.longitudeDeg = v[1], s.elevationM = v[2];
+    return s;
+}
+
+json seriesPointJson(const sun::SeriesPoint& p, double reflexPerLx) {
+    json j = {{"time", sky::formatIso8601(p.moment.julianDayUt, p.moment.offsetMinutes)},
+              {"latitude_deg", p.moment.site.latitudeDeg},
+              {"longitude_deg", p.moment.site.longitudeDeg},
+              {"heading_deg", p.moment.headingDeg},
+              {"sun_azimuth_deg", p.sunAzimuthDeg},
+              {"sun_elevation_deg", p.sunElevationDeg},
+              {"in_acceptance", p.inAcceptance}};
+    j.update(loadJson(p.load, p.normalLx, reflexPerLx));
+    return j;
+}
+
+// Time on x (hours from the first moment's local midnight, or of the drive), W/m² on y,
+// the moments inside the acceptance shaded.
+std::string seriesPlot(const std::vector<sun::SeriesPoint>& pts, bool day,
+                       const std::string& what) {
+    io::PlotSeries mean{"mean over the LCD", {}, {}}, peak{"peak (2.5 mm bin)", {}, {}};
+    std::vector<io::PlotBand> bands;
+    const double t0 = pts.front().moment.julianDayUt;
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const sun::SeriesPoint& p = pts[i];
+        const double h = (p.moment.julianDayUt - t0) * 24;
+        const double k = p.normalLx / sun::kBeamEfficacyLmPerW;
+        mean.x.push_back(h), mean.y.push_back(p.load.mean * k);
+        peak.x.push_back(h), peak.y.push_back(p.load.peak * k);
+        if (p.inAcceptance) {
+            const double half = pts.size() > 1 ? 12 * (pts[1].moment.julianDayUt - t0) : 0.1;
+            bands.push_back(
+                {h - half, h + half, bands.empty() ? "sun in the HUD's acceptance" : ""});
+        }
+    }
+    return io::linearPlotSvg({peak, mean}, "Sun-load on the LCD, " + what,
+                             day ? "local time (h)" : "time from the start (h)", "W/m2", bands,
+                             day ? 3 : 0);
+}
+
+int runSeries(const SunloadOptions& o, const scenefile::SceneFile& sf, const sun::HudSunload& h) {
+    const sky::Site site = siteOf(o, sf);
+    const bool vehicleFrame = sf.environment && sf.environment->frame.vehicle;
+    std::vector<sun::Moment> moments;
+    std::string what;
+    if (!o.route.empty()) {
+        const std::string startText =
+            !o.start.empty() ? o.start
+            : sf.environment ? sky::formatIso8601(sky::julianDay(sf.environment->time),
+                                                  sf.environment->time.offsetMinutes)
+                             : throw InputError("--start: give the drive's start time (ISO 8601)");
+        sky::CivilTime start;
+        try {
+            start = sky::parseIso8601(startText);
+        } catch (const InputError& e) {
+            throw InputError(std::string("--start: ") + e.what());
+        }
+        moments = sun::routeMoments(readRouteFile(o.route), site, start, o.stepMin);
+        what = "drive of " + o.route;
+    } else {
+        const int offset = !o.utcOffset.empty() ? parseOffset(o.utcOffset)
+                           : sf.environment     ? sf.environment->time.offsetMinutes
+                                                : 0;
+        const double heading =
+            o.heading.value_or(vehicleFrame ? sf.environment->frame.headingDeg : 0);
+        moments = sun::dayMoments(site, heading, o.date, offset, o.stepMin);
+        what = "parked on " + o.date + ", heading " + formatNumber(heading, 4) + " deg";
+    }
+    const auto pts = sun::sunloadSeries(h, moments, o.photonsPerMoment, o.map.seed);
+    json series = json::array();
+    for (const sun::SeriesPoint& p : pts) series.push_back(seriesPointJson(p, h.reflexPerLx));
+    json doc = {{"scene", o.scene},
+                {"series", what},
+                {"luminous_efficacy_lm_per_w", sun::kBeamEfficacyLmPerW},
+                {"normal_illuminance", "clear-sky direct normal illuminance of each moment"},
+                {"acceptance", "peak concentration >= 1: the optics focus the sun onto the LCD"},
+                {"photons_per_moment", o.photonsPerMoment},
+                {"points", series}};
+    emitJson(doc.dump(1) + "\n", o.json);
+    if (!o.plot.empty())
+        io::writeTextFileAtomically(o.plot, seriesPlot(pts, o.route.empty(), what),
+                                    "sun-load plot");
+    return 0;
+}
+
 int run(const SunloadOptions& o) {
     const scenefile::SceneFile sf = scenefile::loadSceneFile(o.scene, meshLoader());
     if (!sf.hud)
@@ -93,6 +220,7 @@ int run(const SunloadOptions& o) {
                          ": hud: the scene has no 'hud' block (sunload maps a HUD's LCD)");
     if (!(o.binMm > 0)) throw InputError("--bin-mm: must be > 0");
     const sun::HudSunload h = sun::makeHudSunload(sf.scene, *sf.hud, o.binMm);
+    if (!o.date.empty() || !o.route.empty()) return runSeries(o, sf, h);
     sun::SunloadMapSettings ms = o.map;
     ms.pathTracing = o.method == "pt";
     InterruptFlags flags;
@@ -179,6 +307,28 @@ Runner addSunloadCommand(CLI::App& app) {
                   "photons (default: caustic photons from the sun) or pt (path tracing from the "
                   "LCD, which must find the solar disc by chance: a reference for comparison)")
         ->check(CLI::IsMember({"photons", "pt"}));
+    c->add_option("--date", o->date,
+                  "A parked day (YYYY-MM-DD): the time series of the LCD's sun-load every "
+                  "--step-min minutes, sun from the solar position of each moment");
+    c->add_option("--route", o->route,
+                  "A drive: route file, one 'latitude, longitude' per line; waypoint i passed at "
+                  "--start + i x --step-min, heading along the geodesic to the next");
+    c->add_option("--start", o->start,
+                  "The drive's start (ISO 8601; default: the scene's environment.site.time)");
+    c->add_option("--site", o->site,
+                  "LAT,LON[,ELEVATION] of the parked car (default: the scene's environment.site)");
+    c->add_option("--heading", o->heading,
+                  "The parked car's heading from north, clockwise, degrees (default: the "
+                  "scene's environment.vehicle_heading_deg, else 0)");
+    c->add_option("--utc-offset", o->utcOffset,
+                  "Local time's UTC offset for --date, e.g. +02:00 (default: the scene's)");
+    c->add_option("--step-min", o->stepMin, "Minutes between moments (default 10)");
+    c->add_option("--photons", o->photonsPerMoment,
+                  "Photons per moment of the series (default 200000)")
+        ->check(CLI::PositiveNumber);
+    c->add_option("--plot", o->plot,
+                  "Write the series as an SVG plot (time on x, W/m2 on y, the sun's moments in "
+                  "the HUD's acceptance shaded)");
     c->add_flag("--quiet", o->quiet, "No progress on stderr");
     return [o] { return run(*o); };
 }

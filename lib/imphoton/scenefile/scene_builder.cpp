@@ -94,6 +94,7 @@ void SceneBuilder::setEnvironment(sky::EnvironmentDesc e) {
     }
     m_file.environmentSummary = lit.summary;
     m_file.solarDirection = lit.solarDirection;
+    m_file.environment = e;
     m_environment = std::move(e);
 }
 

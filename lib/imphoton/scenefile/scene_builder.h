@@ -30,6 +30,8 @@ struct SceneFile {
     std::string environmentSummary;
     /// The environment's direction toward the sun's centre (also below the horizon), if any.
     std::optional<Vec3d> solarDirection;
+    /// The environment it was built with (site, time, frame), if any.
+    std::optional<sky::EnvironmentDesc> environment;
     /// The head-up display built from a "hud" block (its optics, materials and picture).
     std::optional<hud::HudBuild> hud;
 };

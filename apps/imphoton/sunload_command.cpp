@@ -160,7 +160,7 @@ std::string seriesPlot(const std::vector<sun::SeriesPoint>& pts, bool day,
         if (p.inAcceptance) {
             const double half = pts.size() > 1 ? 12 * (pts[1].moment.julianDayUt - t0) : 0.1;
             bands.push_back(
-                {h - half, h + half, bands.empty() ? "sun in the HUD's acceptance" : ""});
+                {h - half, h + half, bands.empty() ? "sun in acceptance" : ""});
         }
     }
     return io::linearPlotSvg({peak, mean}, "Sun-load on the LCD, " + what,

@@ -240,6 +240,11 @@ add_test(NAME cli.study_sun_named
 set_tests_properties(cli.study_sun_named PROPERTIES
   PASS_REGULAR_EXPRESSION "conditions\\[0\\] \\(noon, Sun in view\\) on .*hud.json: the condition expects the sun in view, but the solar disc is outside the fisheye, more than 90 deg from the line of sight"
   LABELS cli TIMEOUT 60)
+add_test(NAME cli.study_sun_unexpected
+  COMMAND imphoton study ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_sun_unexpected_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/sun_unexpected_study)
+set_tests_properties(cli.study_sun_unexpected PROPERTIES
+  PASS_REGULAR_EXPRESSION "conditions\\[0\\] \\(evening, sun out of view\\?\\) on .*hud.json: the condition expects the sun out of view, but the solar disc is open to the eye \\(visible fraction 1.000, 12.9 deg from the line of sight\\)"
+  LABELS cli TIMEOUT 60)
 add_test(NAME cli.study_bad_override
   COMMAND imphoton study ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_bad_study.json -o ${CMAKE_CURRENT_BINARY_DIR}/cli/bad_study)
 set_tests_properties(cli.study_bad_override PROPERTIES

@@ -37,6 +37,6 @@ se = 4 * (hi["symbol_luminance_stderr_cd_m2"] / (hi["symbol_luminance_cd_m2"] - 
           lo["symbol_luminance_stderr_cd_m2"] / (lo["symbol_luminance_cd_m2"] - lo["spot_luminance_cd_m2"]))
 assert abs(r / (200 / 6) - 1) < se + 0.02, (r, se)
 html = open(os.path.join(out, "report.html")).read()
-assert "night, LED 200" in html and "What the study shows" in html
+assert "night, LED 200" in html and "What the study shows" in html and "<h2>The sun</h2>" in html
 PY
 echo "study test passed"

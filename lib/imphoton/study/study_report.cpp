@@ -148,6 +148,21 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
           << io::escapeMarkup(hud::ledRangeText(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
           << num(100 * r.estimatedError, 2) << " %</td></tr>\n";
     }
+    h << "</table>\n<h2>The sun</h2>\n<p>The solar disc as the eye sees it through the "
+         "windshield (added to the fisheye's glare analysis at its true luminance and size), "
+         "and its reflex: sunlight the optics bring onto the LCD, reflected by the panel back "
+         "into the virtual image.</p>\n<table><tr><th>condition</th><th>disc open</th><th>from "
+         "the line of sight</th><th>direct eye illuminance lx</th><th>Ev lx</th><th>veiling "
+         "cd/m²</th><th>LCD illuminance lx</th><th>reflex cd/m²</th></tr>\n";
+    for (const StudyResult& r : results) {
+        h << "<tr><td>" << io::escapeMarkup(r.name) << "</td><td>"
+          << num(100 * r.sunVisibleFraction, 3) << " %</td><td>"
+          << (r.sunAngleFromViewDeg ? num(*r.sunAngleFromViewDeg, 3) + "°" : "–") << "</td><td>"
+          << num(r.sunEyeIlluminanceLx) << "</td><td>" << num(r.evLx) << " ± "
+          << num(r.evStdErrLx, 2) << "</td><td>" << num(r.metrics.veilingCdM2) << "</td><td>"
+          << num(r.sunLcdIlluminanceLx) << "</td><td>" << num(r.sunReflexCdM2) << " ± "
+          << num(r.sunReflexStdErrCdM2, 2) << "</td></tr>\n";
+    }
     h << "</table>\n<h2>What the study shows</h2>\n<ul>\n";
     for (const std::string& f : studyFindings(study, results))
         h << "<li>" << io::escapeMarkup(f) << "</li>\n";

@@ -159,8 +159,7 @@ std::string seriesPlot(const std::vector<sun::SeriesPoint>& pts, bool day,
         peak.x.push_back(h), peak.y.push_back(p.load.peak * k);
         if (p.inAcceptance) {
             const double half = pts.size() > 1 ? 12 * (pts[1].moment.julianDayUt - t0) : 0.1;
-            bands.push_back(
-                {h - half, h + half, bands.empty() ? "sun in acceptance" : ""});
+            bands.push_back({h - half, h + half, bands.empty() ? "sun in acceptance" : ""});
         }
     }
     return io::linearPlotSvg({peak, mean}, "Sun-load on the LCD, " + what,
@@ -286,7 +285,8 @@ Runner addSunloadCommand(CLI::App& app) {
         "mean over the panel with their standard errors, the concentration E_lcd / E_normal,\n"
         "and the luminance the sun-lit panel adds to the virtual image. Prints the worst\n"
         "direction as JSON. The map is the HUD's: the car and its optics, not the world's "
-        "objects.");
+        "objects.\nWith --date (a parked day) or --route (a drive): the time series of the "
+        "sun-load instead, as JSON\nand an SVG plot (--plot).");
     c->add_option("scene", o->scene, "Scene file with a \"hud\" block")
         ->required()
         ->check(CLI::ExistingFile);

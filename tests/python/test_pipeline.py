@@ -211,6 +211,10 @@ class Pipeline(unittest.TestCase):
         self.assertEqual(table.GetValueByName(1, "SpotNoticed").ToDouble(), 0)
         self.assertGreater(table.GetValueByName(0, "SpotVisibilityLevel").ToDouble(), 1)
         self.assertLess(table.GetValueByName(1, "SpotVisibilityLevel").ToDouble(), 1)
+        # At night the sun is below the horizon: no disc, no light from it.
+        self.assertEqual(table.GetValueByName(0, "SunVisibleFraction").ToDouble(), 0)
+        self.assertEqual(table.GetValueByName(0, "SunEyeIlluminance").ToDouble(), 0)
+        self.assertEqual(table.GetValueByName(0, "SunReflexLuminance").ToDouble(), 0)
         summary = table.GetFieldData().GetAbstractArray("SummaryPath").GetValue(0)
         with open(summary) as f:
             conditions = json.load(f)["conditions"]

@@ -52,7 +52,8 @@ void addField(vtkTable* t, const char* name, const std::string& value) {
 void fillTable(const study::StudyRun& run, vtkTable* out) {
     std::vector<std::string> names, methods, environments;
     std::vector<double> led, black, time, error, dgp, ev, bg, symbol, spot, veil, cr, symbolVl,
-        spotVl, passes, noticed;
+        spotVl, passes, noticed, sunOpen, sunAngle, sunEye, sunReflex;
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
     for (const study::StudyResult& r : run.results) {
         const hud::HudMetrics& m = r.metrics;
         names.push_back(r.name);
@@ -68,11 +69,15 @@ void fillTable(const study::StudyRun& run, vtkTable* out) {
         symbol.push_back(m.symbol.mean);
         spot.push_back(m.spot.mean);
         veil.push_back(m.veilingCdM2);
-        cr.push_back(m.symbolContrastRatio.value_or(std::numeric_limits<double>::quiet_NaN()));
+        cr.push_back(m.symbolContrastRatio.value_or(kNone));
         symbolVl.push_back(m.symbolVl);
         spotVl.push_back(m.spotVl);
         passes.push_back(m.symbolPasses ? 1 : 0);
         noticed.push_back(m.spotNoticed ? 1 : 0);
+        sunOpen.push_back(r.sunVisibleFraction);
+        sunAngle.push_back(r.sunAngleFromViewDeg.value_or(kNone));
+        sunEye.push_back(r.sunEyeIlluminanceLx);
+        sunReflex.push_back(r.sunReflexCdM2);
     }
     addStrings(out, "Name", names);
     addStrings(out, "Method", methods);
@@ -93,6 +98,10 @@ void fillTable(const study::StudyRun& run, vtkTable* out) {
     c.add("SpotVisibilityLevel", spotVl);
     c.add("SymbolPasses", passes);
     c.add("SpotNoticed", noticed);
+    c.add("SunVisibleFraction", sunOpen);
+    c.add("SunAngleFromView", sunAngle);
+    c.add("SunEyeIlluminance", sunEye);
+    c.add("SunReflexLuminance", sunReflex);
     addField(out, "SummaryPath", run.summaryPath);
     addField(out, "ReportPath", run.reportPath);
 }

@@ -6,7 +6,9 @@
  * Method, Environment (strings) and LedLuminance, BlackLevel (cd/m², fraction), Time (s),
  * EstimatedError, DGP, EyeIlluminance (lx), BackgroundLuminance, SymbolLuminance,
  * SpotLuminance, VeilingLuminance (cd/m²), SymbolContrastRatio, SymbolVisibilityLevel,
- * SpotVisibilityLevel, SymbolPasses, SpotNoticed (0/1). Field data: "SummaryPath" and
+ * SpotVisibilityLevel, SymbolPasses, SpotNoticed (0/1), SunVisibleFraction, SunAngleFromView
+ * (degrees, NaN without a solar position), SunEyeIlluminance (lx), SunReflexLuminance
+ * (cd/m²). Field data: "SummaryPath" and
  * "ReportPath", the files written to OutputDirectory (per condition also its EXR, false-colour
  * PNG, fisheye EXR and convergence log, as the command line writes them).
  *

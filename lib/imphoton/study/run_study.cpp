@@ -34,23 +34,22 @@ std::string slug(const std::string& s) {
     return o.empty() ? "condition" : o.substr(0, 48);
 }
 
-analysis::LuminanceImage luminance(const Film& f) {
+// A film's per-pixel mean luminance (clamped at 0: noise can make it negative) or its
+// standard error, as an image for the analysis.
+analysis::LuminanceImage filmImage(const Film& f, bool stdErr) {
     analysis::LuminanceImage img;
     img.width = f.width();
     img.height = f.height();
     img.Y.resize(static_cast<size_t>(img.width) * img.height);
     for (size_t i = 0; i < img.Y.size(); ++i)
-        img.Y[i] = static_cast<float>(std::max(0.0, f.meanY(i)));
+        img.Y[i] = static_cast<float>(stdErr ? f.stdErrY(i) : std::max(0.0, f.meanY(i)));
     return img;
 }
-
+analysis::LuminanceImage luminance(const Film& f) {
+    return filmImage(f, false);
+}
 analysis::LuminanceImage luminanceStdErr(const Film& f) {
-    analysis::LuminanceImage img;
-    img.width = f.width();
-    img.height = f.height();
-    img.Y.resize(static_cast<size_t>(img.width) * img.height);
-    for (size_t i = 0; i < img.Y.size(); ++i) img.Y[i] = static_cast<float>(f.stdErrY(i));
-    return img;
+    return filmImage(f, true);
 }
 
 // One condition's two renders: the driver's view and the fisheye from the eye.
@@ -160,12 +159,13 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
 void measureSunReflex(const ConditionRenders& cr, uint64_t seed, StudyResult* res) {
     const SunLight* sunLight = sun::findSun(*cr.scene);
     if (!sunLight || !cr.file.hud) return;
-    const sun::HudSunload h = sun::makeHudSunload(cr.file.scene, *cr.file.hud, 2.5, false);
+    // The condition's own scene: its street shades the LCD too.
+    const sun::HudLcd h = sun::hudLcd(*cr.file.hud, cr.scene->origin());
     sun::LoadSettings ls;
     ls.photons = 200000;
     ls.seed = seed;
     const sun::ReceiverLoad l =
-        sun::sunOnReceiver(*h.scene, h.lcd, h.aim, sunLight->direction, ls, 0);
+        sun::sunOnReceiver(*cr.scene, h.lcd, h.aim, sunLight->direction, ls, 0);
     const double en = cr.sunView->normalIlluminanceLx;
     res->sunLcdIlluminanceLx = l.mean * en;
     res->sunReflexCdM2 = l.mean * en * h.reflexPerLx;

@@ -34,22 +34,8 @@ Vec3d vehicleSunDirection(double azimuthDeg, double elevationDeg) {
     return {std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e)};
 }
 
-HudSunload makeHudSunload(const SceneDescription& full, const hud::HudBuild& hud, double binMm,
-                          bool hudOnly) {
-    HudSunload h;
-    if (hudOnly) {
-        SceneDescription d;
-        d.camera = full.camera;
-        d.materials = full.materials;
-        for (size_t i = 0; i < hud.objectCount; ++i)
-            d.objects.push_back(full.objects[hud.firstObject + i]);
-        h.scene = Scene::build(d);
-    } else {
-        SceneDescription d = full;
-        d.lights.clear();  // the sun comes from the caller; the scene only shades
-        h.scene = Scene::build(d);
-    }
-    const Vec3d origin = h.scene->origin();
+HudLcd hudLcd(const hud::HudBuild& hud, Vec3d origin, double binMm) {
+    HudLcd h;
     const hud::HudOptics& o = hud.optics;
     // The LCD as built: it faces the fold mirror, its u axis reversed when mirrored.
     const hud::Rect& r = o.pgu;
@@ -71,6 +57,18 @@ HudSunload makeHudSunload(const SceneDescription& full, const hud::HudBuild& hud
     const double cosI = std::cos(o.incidenceDeg * kRad);
     h.reflexPerLx =
         hud::chainFactor(hud.params, cosI) * hud.params.pguReflectance / std::numbers::pi;
+    return h;
+}
+
+HudSunload makeHudSunload(const SceneDescription& full, const hud::HudBuild& hud, double binMm) {
+    SceneDescription d;
+    d.camera = full.camera;
+    d.materials = full.materials;
+    for (size_t i = 0; i < hud.objectCount; ++i)
+        d.objects.push_back(full.objects[hud.firstObject + i]);
+    HudSunload h;
+    h.scene = Scene::build(d);
+    static_cast<HudLcd&>(h) = hudLcd(hud, h.scene->origin(), binMm);
     return h;
 }
 

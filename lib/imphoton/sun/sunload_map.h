@@ -20,8 +20,8 @@ namespace imphoton::sun {
 /// Handbook; 90–105 lm/W as air mass varies). Outputs state it.
 inline constexpr double kBeamEfficacyLmPerW = 95;
 
-struct HudSunload {
-    std::unique_ptr<Scene> scene;  ///< the car and its optics only
+/// The HUD's LCD as a receiver, in the render coordinates of a scene built with the HUD.
+struct HudLcd {
     Receiver lcd;
     Aim aim;  ///< the dashboard opening: every path to the LCD enters the housing there
     /// Virtual-image luminance per LCD illuminance (cd/m² per lx): the optics' luminance
@@ -30,11 +30,19 @@ struct HudSunload {
     double binSizeMm = 0;  ///< the LCD bins' size, on which the peak is found
 };
 
-/// Builds the HUD alone from a scene with a built "hud" block (or, with hudOnly false, the
-/// whole scene: the sun-load of one real condition, the street's shade included). Bins of
-/// about binMm.
+/// The LCD of `hud` for a scene whose render-coordinate origin is `origin`
+/// (Scene::origin()), with bins of about binMm. Any scene built with the HUD will do: the
+/// HUD alone (makeHudSunload) or a whole condition's, its shade included.
+HudLcd hudLcd(const hud::HudBuild& hud, Vec3d origin, double binMm = 2.5);
+
+/// The HUD alone and its LCD.
+struct HudSunload : HudLcd {
+    std::unique_ptr<Scene> scene;  ///< the car and its optics only
+};
+
+/// Builds the HUD alone from a scene with a built "hud" block. Bins of about binMm.
 HudSunload makeHudSunload(const SceneDescription& scene, const hud::HudBuild& hud,
-                          double binMm = 2.5, bool hudOnly = true);
+                          double binMm = 2.5);
 
 /// The vehicle-frame direction toward a sun at azimuth (from straight ahead, clockwise seen
 /// from above) and elevation, degrees.

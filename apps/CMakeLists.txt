@@ -9,6 +9,7 @@ add_executable(imphoton
   imphoton/report_command.cpp
   imphoton/validate_command.cpp
   imphoton/hud_command.cpp
+  imphoton/hud_plot.cpp
   imphoton/progress.cpp
   imphoton/interrupt.cpp
   imphoton/study_command.cpp

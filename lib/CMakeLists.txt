@@ -64,6 +64,8 @@ set_target_properties(imphoton_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The parametric head-up display: optics design, geometry, LCD picture, regions (OpenCV).
 add_library(imphoton_hud STATIC
   imphoton/hud/hud_optics.cpp
+  imphoton/hud/chain_aim.cpp
+  imphoton/hud/eyebox_optics.cpp
   imphoton/hud/hud_build.cpp
   imphoton/hud/symbols.cpp
   imphoton/hud/hud_regions.cpp
@@ -95,6 +97,7 @@ add_library(imphoton_io STATIC
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp
   imphoton/io/svg_plot.cpp
+  imphoton/io/figure.cpp
   imphoton/io/markup.cpp
   imphoton/io/analysis_input.cpp)
 add_library(imphoton::io ALIAS imphoton_io)

@@ -94,7 +94,7 @@ target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PR
 gtest_discover_tests(imphoton_method_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS method)
 
 # The parametric HUD: optics, bad parameters, rendered symbol and spot.
-add_executable(imphoton_hud_tests hud/hud_test.cpp)
+add_executable(imphoton_hud_tests hud/hud_test.cpp hud/eyebox_optics_test.cpp)
 target_link_libraries(imphoton_hud_tests PRIVATE imphoton_study imphoton_scenefile imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_hud_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_hud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hud)
@@ -253,6 +253,30 @@ set_tests_properties(cli.study_bad_override PROPERTIES
 add_test(NAME cli.hud_describe COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json)
 set_tests_properties(cli.hud_describe PROPERTIES
   PASS_REGULAR_EXPRESSION "\"magnification\": 5.11.*\"verified\": true.*\"incidence_deg\": 64.5" LABELS cli)
+# The optical figures over the eyebox: named eye points with their figures and units, a plot,
+# a wedge that removes the ghost, and bad grids, IPDs and wedges as errors naming the flag or key.
+add_test(NAME cli.hud_eyebox COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json
+  --json ${CMAKE_CURRENT_BINARY_DIR}/cli/hud_eyebox.json --plot ${CMAKE_CURRENT_BINARY_DIR}/cli/hud_eyebox.png)
+set_tests_properties(cli.hud_eyebox PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"across_eyebox\".*\"dynamic_distortion_max_mrad_per_10mm\".*\"eyebox\": \\[.*\"ghost_ratio\".*\"ghost_separation_arcmin\".*\"name\": \"UL1\".*\"virtual_image_distance_m\".*\"name\": \"CE5\"" LABELS cli)
+add_test(NAME cli.hud_wedge_auto COMMAND imphoton hud ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_wedge_auto.json --eyebox-grid 1x1 --image-grid 3x3)
+set_tests_properties(cli.hud_wedge_auto PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"ghost_separation_arcmin\": 0\\.[0-4].*\"model\": \"wedge\".*\"wedge_auto\": true" LABELS cli)
+add_test(NAME cli.hud_bad_wedge COMMAND imphoton hud ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_bad_wedge.json)
+set_tests_properties(cli.hud_bad_wedge PROPERTIES
+  PASS_REGULAR_EXPRESSION "hud_bad_wedge.json: hud.windshield.wedge_mrad: -20.000 mrad makes the glass -7.709 mm thick at the windshield's top edge: the two surfaces would cross" LABELS cli)
+add_test(NAME cli.hud_zero_grid COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json --eyebox-grid 0x3)
+set_tests_properties(cli.hud_zero_grid PROPERTIES
+  PASS_REGULAR_EXPRESSION "--eyebox-grid 0x3: each count must be in 1 \\.\\. 25" LABELS cli)
+add_test(NAME cli.hud_huge_grid COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json --eyebox-grid 1000x1000)
+set_tests_properties(cli.hud_huge_grid PROPERTIES
+  PASS_REGULAR_EXPRESSION "--eyebox-grid 1000x1000: each count must be in 1 \\.\\. 25" LABELS cli)
+add_test(NAME cli.hud_grid_syntax COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json --image-grid 9by5)
+set_tests_properties(cli.hud_grid_syntax PROPERTIES
+  PASS_REGULAR_EXPRESSION "--image-grid 9by5: must be COLUMNSxROWS, e.g. 3x3" LABELS cli)
+add_test(NAME cli.hud_wide_ipd COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json --ipd 0.2)
+set_tests_properties(cli.hud_wide_ipd PROPERTIES
+  PASS_REGULAR_EXPRESSION "--ipd 0.200 m is wider than the eyebox \\(hud.eye.eyebox: 0.130 m wide\\): both eyes cannot be inside it" LABELS cli)
 
 # The VTK module's filters in C++ pipelines.
 if (IMPHOTON_VTK)

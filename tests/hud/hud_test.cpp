@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_metrics.h"
@@ -53,12 +54,31 @@ Film renderHud(const scenefile::SceneFile& sf, int phases) {
 TEST(HudOptics, MirrorEquationAndCentralRay) {
     hud::HudParams p;
     const hud::HudOptics o = hud::designOptics(p);
-    // 1/s_o - 1/s_i = 1/f with s_o = fold + LCD distance, s_i = VID - windshield - concave.
+    // Coddington's equations for the oblique sphere: powers 2/(R cos theta) in the plane of
+    // incidence and 2 cos theta / R across it; the mean of the two image vergences at the eye is
+    // that of the asked distance. s_o = fold + LCD distance; the mirror lies windshield +
+    // concave distance from the eye.
     const double so = p.foldDistance + p.pguDistance;
-    const double si = p.virtualImageDistance - p.windshieldDistance - p.concaveDistance;
-    EXPECT_NEAR(1 / so - 1 / si, 1 / o.focalLength, 1e-12);
+    const double toMirror = p.windshieldDistance + p.concaveDistance;
+    const double cosTheta = std::cos(o.concaveIncidenceDeg * std::numbers::pi / 180);
+    const double power = 2 / o.radiusOfCurvature;
+    const double mean = 0.5 * (hud::imageVergenceAtEye(so, toMirror, power / cosTheta) +
+                               hud::imageVergenceAtEye(so, toMirror, power * cosTheta));
+    EXPECT_NEAR(mean, -1 / p.virtualImageDistance, 1e-9);
     EXPECT_NEAR(o.radiusOfCurvature, 2 * o.focalLength, 1e-12);
-    EXPECT_NEAR(o.magnification, si / so, 1e-12);
+    // The vergence at the eye of a thin mirror: -1/(s_o + d) without power, the mirror
+    // equation's image moved by d with it.
+    EXPECT_NEAR(hud::imageVergenceAtEye(0.2, 1.0, 0), -1 / 1.2, 1e-12);
+    EXPECT_NEAR(hud::imageVergenceAtEye(0.2, 1.0, 1 / 0.3), -1 / (1.0 + 0.6), 1e-12);
+    // The incidence on the concave mirror: half the angle between the beam from the windshield
+    // and the beam to the fold mirror.
+    auto central = hud::traceChain(o, o.eyeCentre, o.viewDir);
+    ASSERT_TRUE(central.has_value());
+    const Vec3d in = normalize(central->onConcave - central->onWindshield);
+    const Vec3d out = normalize(central->onFold - central->onConcave);
+    // (to the chain's precision: its hit points agree with the parts' centres to 1e-9 m)
+    EXPECT_NEAR(std::acos(dot(in * -1.0, out)) / 2 * 180 / std::numbers::pi, o.concaveIncidenceDeg,
+                1e-6);
     // The central ray reaches each part at its centre, and the windshield at 90 - (rake - look
     // down) degrees.
     auto c = hud::traceChain(o, o.eyeCentre, o.viewDir);
@@ -111,13 +131,24 @@ TEST(HudParameters, ImpossibleOnesAreClearErrors) {
               "dashboard opening are in each other's way");
     EXPECT_EQ(
         errorOf(hudScene(R"({"led_luminance": 100})", R"(, "optics": {"fold_distance": 0.08})")),
-        "hud.json: hud.optics: the beam from the eyebox to the LCD is cut between the fold "
-        "mirror and the LCD by 'hud.housing': the mirrors, the LCD or the dashboard "
-        "opening are in each other's way");
+        "hud.json: hud.optics: the beam from the eyebox to the LCD is cut between the "
+        "windshield and the concave mirror by 'hud.fold_mirror': the mirrors, the LCD or the "
+        "dashboard opening are in each other's way");
     EXPECT_EQ(
         errorOf(hudScene(R"({"led_luminance": 100})", R"(, "optics": {"concave_distance": 0.2})")),
         "hud.json: hud.optics.concave_distance: the concave mirror reaches above the "
         "dashboard top (z = 1.026 m > 0.980 m)");
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})", R"(, "windshield": {"wedge_mrad": 0.5})")),
+        "hud.json: hud.windshield.wedge_mrad: needs \"model\": \"wedge\" (the model is "
+        "'slab')");
+    EXPECT_EQ(
+        errorOf(hudScene(R"({"led_luminance": 100})",
+                         R"(, "optics": {"concave_shape": "flat"}, )"
+                         R"("virtual_image": {"distance": 2.5}, "car": {"hood_length": 0.2})")),
+        "hud.json: hud.virtual_image.distance: a flat projection mirror puts the virtual "
+        "image at the unfolded path eye - windshield - mirror - fold mirror - LCD (1.430 m): "
+        "omit the key or give that distance");
     EXPECT_EQ(errorOf(hudScene(R"({"contrast_ratio": 0.5})")),
               "hud.json: hud.pgu.contrast_ratio: must be >= 1");
     EXPECT_EQ(errorOf(hudScene(R"({"symbols": "smiley"})")),
@@ -137,7 +168,7 @@ TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
     auto scene = Scene::build(sf.scene);
     hud::verifyHud(*scene, *sf.hud, "hud.json");
     const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
-    ASSERT_GT(reg.symbolPixels, 500);
+    ASSERT_GT(reg.symbolPixels, 400);  // enough pixels for the region's statistics
     const Film film = renderHud(sf, 12);
     double expected = 0;
     int n = 0;

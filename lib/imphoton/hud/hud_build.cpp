@@ -26,11 +26,14 @@ void addObject(SceneDescription* s, const std::string& name, MeshD mesh, uint32_
     s->objects.push_back(std::move(o));
 }
 
-// A closed slab between two parallel quads (inner q and q + n t), faces outward.
-MeshD makeSlab(const std::array<Vec3d, 4>& q, Vec3d n, double t) {
+// A closed slab between the inner quad q and the outer surface (a point on it and its normal),
+// each inner corner moved along n to the outer plane: parallel faces for the slab, a wedge when
+// the outer normal is tilted. Faces outward.
+MeshD makeSlab(const std::array<Vec3d, 4>& q, Vec3d n, Vec3d outerPoint, Vec3d outerNormal) {
     MeshD m;
     for (const Vec3d& p : q) m.positions.push_back(p);
-    for (const Vec3d& p : q) m.positions.push_back(p + n * t);
+    for (const Vec3d& p : q)
+        m.positions.push_back(p + n * (dot(outerPoint - p, outerNormal) / dot(n, outerNormal)));
     const std::array<std::array<uint32_t, 4>, 6> faces = {
         {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
     Vec3d c{0, 0, 0};
@@ -55,13 +58,12 @@ MeshD makeConcave(const HudOptics& o, int nu, int nv) {
         for (int i = 0; i <= nu; ++i) {
             const double u = (2.0 * i / nu - 1) * r.halfU, v = (2.0 * j / nv - 1) * r.halfV;
             const Vec3d q = r.centre + r.axisU * u + r.axisV * v;
-            const Vec3d dir = normalize(q - o.centreOfCurvature);
-            const Vec3d p = o.centreOfCurvature + dir * o.radiusOfCurvature;
+            const Vec3d p = concaveSurfacePoint(o, q);
             m.positions.push_back(p);
-            m.normals.push_back(toFloat(dir * -1.0));
+            m.normals.push_back(toFloat(concaveNormalAt(o, p)));
             m.uvs.push_back({static_cast<float>(i) / nu, static_cast<float>(j) / nv});
         }
-    const Vec3d facing = o.centreOfCurvature - o.concave.centre;
+    const Vec3d facing = o.concaveNormal;
     for (int j = 0; j < nv; ++j)
         for (int i = 0; i < nu; ++i) {
             const auto a = static_cast<uint32_t>(j * (nu + 1) + i), b = a + 1,
@@ -94,6 +96,8 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
     HudBuild b;
     b.params = p;
     b.optics = designOptics(p);
+    b.params.virtualImageDistance = b.optics.virtualImageDistance;  // a flat mirror's follows
+    b.params.wedgeMrad = b.optics.wedgeMrad;                        // "auto" resolved
     const HudOptics& o = b.optics;
 
     // --- the picture on the LCD ----------------------------------------------------------
@@ -144,7 +148,7 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
     if (p.windshieldModel == "coated")
         addObject(s, "windshield", makeQuad(inner), b.windshieldMaterial);
     else
-        addObject(s, "windshield", makeSlab(inner, o.windshieldNormal, p.windshieldThickness),
+        addObject(s, "windshield", makeSlab(inner, o.windshieldNormal, o.outerPoint, o.outerNormal),
                   b.windshieldMaterial);
     addObject(s, "concave mirror", makeConcave(o, 32, 16), b.concaveMaterial, false);
     addObject(s, "fold mirror", rectMesh(o.fold), b.foldMaterial);

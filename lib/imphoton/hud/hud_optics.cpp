@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <tuple>
 #include <vector>
 
 #include "imphoton/core/error.h"
+#include "imphoton/hud/chain_aim.h"
 #include "imphoton/materials/fresnel.h"
 
 namespace imphoton::hud {
@@ -102,19 +104,83 @@ Vec3d viewDirection(const HudOptics& o, double rightDeg, double upDeg) {
     return normalize(o.viewDir + right * std::tan(rightDeg * kDeg) + up * std::tan(upDeg * kDeg));
 }
 
-std::optional<ChainTrace> traceChain(const HudOptics& o, Vec3d origin, Vec3d dir) {
-    ChainTrace c;
+Vec3d concaveSurfacePoint(const HudOptics& o, Vec3d q) {
+    if (o.flatConcave) return q;
+    return o.centreOfCurvature + normalize(q - o.centreOfCurvature) * o.radiusOfCurvature;
+}
+
+Vec3d concaveNormalAt(const HudOptics& o, Vec3d onSurface) {
+    if (o.flatConcave) return o.concaveNormal;
+    return normalize(o.centreOfCurvature - onSurface);
+}
+
+namespace {
+
+// Refraction of the travelling direction d at a surface whose normal m faces the incoming ray
+// (dot(m, d) < 0), eta = n_incident / n_transmitted. Nullopt under total internal reflection.
+std::optional<Vec3d> refractDir(Vec3d d, Vec3d m, double eta) {
+    const double cosI = -dot(m, d);
+    const double sin2T = eta * eta * (1 - cosI * cosI);
+    if (sin2T >= 1) return std::nullopt;
+    return normalize(d * eta + m * (eta * cosI - std::sqrt(1 - sin2T)));
+}
+
+// The windshield leg of a ray from the eye: sets the hit, the leaving point and the path's
+// s/p factors; returns the direction towards the concave mirror.
+std::optional<Vec3d> throughWindshield(const HudOptics& o, Vec3d origin, Vec3d dir,
+                                       WindshieldPath path, ChainTrace* c) {
     auto tw = hitPlane(origin, dir, o.windshieldPoint, o.windshieldNormal);
     if (!tw) return std::nullopt;
-    c.onWindshield = origin + dir * *tw;
-    c.cosWindshield = std::abs(dot(dir, o.windshieldNormal));
-    const Vec3d d1 = reflect(dir, o.windshieldNormal);
-    auto tc =
-        hitCap(c.onWindshield, d1, o.centreOfCurvature, o.radiusOfCurvature, o.concave.centre);
+    c->onWindshield = c->leavingWindshield = origin + dir * *tw;
+    const double cosI = dot(dir, o.windshieldNormal);
+    c->cosWindshield = std::abs(cosI);
+    if (path == WindshieldPath::Primary) {
+        if (o.twoSurfaces) {
+            const FresnelSP r = fresnelDielectricSP(c->cosWindshield, o.windshieldIor);
+            c->windshieldS = r.s, c->windshieldP = r.p;
+        } else {
+            c->windshieldS = c->windshieldP = o.combinerReflectance;
+        }
+        return reflect(dir, o.windshieldNormal);
+    }
+    if (!o.twoSurfaces) return std::nullopt;
+    // Into the glass, off the outer surface, and out through the inner one again.
+    const Vec3d n = cosI > 0 ? o.windshieldNormal : o.windshieldNormal * -1.0;
+    const FresnelSP r1 = fresnelDielectricSP(c->cosWindshield, o.windshieldIor);
+    auto t1 = refractDir(dir, n * -1.0, 1 / o.windshieldIor);
+    if (!t1) return std::nullopt;
+    auto t2 = hitPlane(c->onWindshield, *t1, o.outerPoint, o.outerNormal);
+    if (!t2) return std::nullopt;
+    const Vec3d onOuter = c->onWindshield + *t1 * *t2;
+    const FresnelSP r2 = fresnelDielectricSP(-std::abs(dot(*t1, o.outerNormal)), o.windshieldIor);
+    const Vec3d back = reflect(*t1, o.outerNormal);
+    auto t3 = hitPlane(onOuter, back, o.windshieldPoint, o.windshieldNormal);
+    if (!t3) return std::nullopt;
+    c->leavingWindshield = onOuter + back * *t3;
+    const FresnelSP r3 = fresnelDielectricSP(-std::abs(dot(back, n)), o.windshieldIor);
+    auto out = refractDir(back, n, o.windshieldIor);
+    if (!out) return std::nullopt;
+    c->windshieldS = (1 - r1.s) * r2.s * (1 - r3.s);
+    c->windshieldP = (1 - r1.p) * r2.p * (1 - r3.p);
+    return out;
+}
+
+}  // namespace
+
+std::optional<ChainTrace> traceChain(const HudOptics& o, Vec3d origin, Vec3d dir,
+                                     WindshieldPath path) {
+    ChainTrace c;
+    auto d1 = throughWindshield(o, origin, dir, path, &c);
+    if (!d1) return std::nullopt;
+    std::optional<double> tc;
+    if (o.flatConcave)
+        tc = hitPlane(c.leavingWindshield, *d1, o.concave.centre, o.concaveNormal);
+    else
+        tc = hitCap(c.leavingWindshield, *d1, o.centreOfCurvature, o.radiusOfCurvature,
+                    o.concave.centre);
     if (!tc) return std::nullopt;
-    c.onConcave = c.onWindshield + d1 * *tc;
-    const Vec3d nc = normalize(o.centreOfCurvature - c.onConcave);
-    const Vec3d d2 = reflect(d1, nc);
+    c.onConcave = c.leavingWindshield + *d1 * *tc;
+    const Vec3d d2 = reflect(*d1, concaveNormalAt(o, c.onConcave));
     auto tf = hitPlane(c.onConcave, d2, o.fold.centre, o.fold.normal());
     if (!tf) return std::nullopt;
     c.onFold = c.onConcave + d2 * *tf;
@@ -125,10 +191,36 @@ std::optional<ChainTrace> traceChain(const HudOptics& o, Vec3d origin, Vec3d dir
     return c;
 }
 
+double imageVergenceAtEye(double objectDistance, double toMirror, double power) {
+    // Light leaves the LCD diverging (vergence -1/s_o at the mirror), gains the mirror's power,
+    // and travels toMirror to the eye: V' = V / (1 - d V).
+    const double v = power - 1 / objectDistance;
+    return v / (1 - toMirror * v);
+}
+
+double mirrorPowerForImage(double objectDistance, double toMirror, double incidence,
+                           double imageDistance) {
+    const double c = std::cos(incidence);
+    const double target = -1 / imageDistance;
+    auto mean = [&](double power) {
+        return 0.5 * (imageVergenceAtEye(objectDistance, toMirror, power / c) +
+                      imageVergenceAtEye(objectDistance, toMirror, power * c));
+    };
+    // The mean vergence rises monotonically from -1/(s_o + d) (no power) to +infinity (the
+    // tangential image at the eye); bisect.
+    double lo = 0, hi = (1 / toMirror + 1 / objectDistance) * c * (1 - 1e-9);
+    for (int i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (mean(mid) < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 namespace {
 
 void checkParameterRanges(const HudParams& p) {
-    if (!(p.virtualImageDistance > 0)) fail("virtual_image.distance", "must be > 0");
+    if (!(p.virtualImageDistance > 0) && !(p.concaveShape == "flat" && p.virtualImageDistance == 0))
+        fail("virtual_image.distance", "must be > 0");
     if (!(p.imageFovHDeg > 0 && p.imageFovHDeg < 40 && p.imageFovVDeg > 0 && p.imageFovVDeg < 20))
         fail("virtual_image.fov_deg", "must be [horizontal, vertical] in (0, 40) x (0, 20)");
     if (!(p.lookDownDeg > -10 && p.lookDownDeg < 20))
@@ -138,8 +230,11 @@ void checkParameterRanges(const HudParams& p) {
     if (!(p.windshieldThickness > 0 && p.windshieldThickness < 0.05))
         fail("windshield.thickness", "must be in (0, 0.05) m");
     if (!(p.windshieldIor > 1 && p.windshieldIor < 3)) fail("windshield.ior", "must be in (1, 3)");
-    if (p.windshieldModel != "slab" && p.windshieldModel != "coated")
-        fail("windshield.model", "must be 'slab' or 'coated', got '" + p.windshieldModel + "'");
+    if (p.windshieldModel != "slab" && p.windshieldModel != "wedge" &&
+        p.windshieldModel != "coated")
+        fail("windshield.model",
+             "must be 'slab', 'wedge' or 'coated', got '" + p.windshieldModel + "'");
+    if (!(std::abs(p.wedgeMrad) < 50)) fail("windshield.wedge_mrad", "must be in (-50, 50) mrad");
     if (p.combinerReflectance < 0 || p.combinerTransmittance < 0 ||
         p.combinerReflectance + p.combinerTransmittance > 1)
         fail("windshield.reflectance", "reflectance and transmittance must be >= 0 with sum <= 1");
@@ -243,21 +338,41 @@ void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
     o.pgu.centre = o.fold.centre + d3 * p.pguDistance;
 
     o.objectDistance = p.foldDistance + p.pguDistance;
-    o.imageDistance = p.virtualImageDistance - p.windshieldDistance - p.concaveDistance;
-    if (!(o.imageDistance > o.objectDistance * 1.05))
-        fail("virtual_image.distance",
-             fmt(p.virtualImageDistance) +
-                 " m is too short for this layout: it must exceed "
-                 "the unfolded path eye - windshield - concave mirror "
-                 "- fold mirror - LCD (" +
-                 fmt(p.windshieldDistance + p.concaveDistance + o.objectDistance * 1.05) +
-                 " m) for a magnified virtual image");
-    o.focalLength = o.objectDistance * o.imageDistance / (o.imageDistance - o.objectDistance);
-    o.radiusOfCurvature = 2 * o.focalLength;
-    o.magnification = o.imageDistance / o.objectDistance;
-    o.centreOfCurvature = o.concave.centre + n2 * o.radiusOfCurvature;
-    if (p.virtualImageDistance * std::cos(delta) <= o.hoodFrontY - eye.y)
-        fail("virtual_image.distance", fmt(p.virtualImageDistance) +
+    o.concaveNormal = n2;
+    o.concaveIncidenceDeg = std::acos(std::clamp(dot(r1 * -1.0, d2), -1.0, 1.0)) / 2 / kDeg;
+    const double toMirror = p.windshieldDistance + p.concaveDistance;
+    if (p.concaveShape == "flat") {
+        o.flatConcave = true;
+        o.virtualImageDistance = toMirror + o.objectDistance;
+        if (p.virtualImageDistance != 0 &&
+            std::abs(p.virtualImageDistance - o.virtualImageDistance) > 1e-3)
+            fail("virtual_image.distance",
+                 "a flat projection mirror puts the virtual image at the unfolded path eye - "
+                 "windshield - mirror - fold mirror - LCD (" +
+                     fmt(o.virtualImageDistance) + " m): omit the key or give that distance");
+        o.imageDistance = o.objectDistance;
+        o.focalLength = o.radiusOfCurvature = std::numeric_limits<double>::infinity();
+        o.magnification = 1;
+        o.centreOfCurvature = o.concave.centre;
+    } else {
+        o.virtualImageDistance = p.virtualImageDistance;
+        o.imageDistance = p.virtualImageDistance - toMirror;
+        if (!(o.imageDistance > o.objectDistance * 1.05))
+            fail("virtual_image.distance",
+                 fmt(p.virtualImageDistance) +
+                     " m is too short for this layout: it must exceed "
+                     "the unfolded path eye - windshield - concave mirror "
+                     "- fold mirror - LCD (" +
+                     fmt(toMirror + o.objectDistance * 1.05) + " m) for a magnified virtual image");
+        const double power = mirrorPowerForImage(
+            o.objectDistance, toMirror, o.concaveIncidenceDeg * kDeg, p.virtualImageDistance);
+        o.focalLength = 1 / power;
+        o.radiusOfCurvature = 2 * o.focalLength;
+        o.magnification = o.imageDistance / o.objectDistance;
+        o.centreOfCurvature = o.concave.centre + n2 * o.radiusOfCurvature;
+    }
+    if (o.virtualImageDistance * std::cos(delta) <= o.hoodFrontY - eye.y)
+        fail("virtual_image.distance", fmt(o.virtualImageDistance) +
                                            " m puts the virtual image inside the car: the hood "
                                            "ends " +
                                            fmt(o.hoodFrontY - eye.y) + " m ahead of the eye");
@@ -285,16 +400,21 @@ void fitLcd(const HudParams& p, HudOptics& o) {
                  "mirrors to the LCD: the parts do not face each other");
         return c->onPgu;
     };
-    const Vec3d pc = onPgu(0, 0), pr = onPgu(hh, 0), pu = onPgu(0, hv);
+    // The image axes from the edge midpoints on either side: the image of the horizontal
+    // centre line bows on the LCD (the mirror's field curvature), so the centre and one side
+    // would tilt them.
+    const Vec3d pc = onPgu(0, 0), pr = onPgu(hh, 0), pl = onPgu(-hh, 0);
+    const Vec3d pu = onPgu(0, hv), pd = onPgu(0, -hv);
     const Vec3d np = d3 * -1.0;
     auto inPlane = [&](Vec3d v) { return v - np * dot(v, np); };
-    const Vec3d u = normalize(inPlane(pr - pc));
-    const Vec3d v = normalize(inPlane(pu - pc) - u * dot(inPlane(pu - pc), u));
+    const Vec3d u = normalize(inPlane(pr - pl));
+    const Vec3d v = normalize(inPlane(pu - pd) - u * dot(inPlane(pu - pd), u));
     o.pgu.centre = pc;
     o.pgu.axisU = u;
     o.pgu.axisV = v;
     o.pguMirrored = dot(cross(u, v), np) < 0;
-    fitRect(&o.pgu, {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv)}, 0, 0);
+    fitRect(&o.pgu,
+            {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv), pr, pl, pu, pd}, 0, 0);
 }
 
 // Mirror and dashboard apertures from the eyebox over the field of view.
@@ -310,7 +430,7 @@ void fitApertures(const HudParams& p, HudOptics& o) {
                     const Vec3d e = eye + Vec3d{ex * p.eyeboxWidth / 2, 0, ez * p.eyeboxHeight / 2};
                     // Aim each eye position at the same virtual image point.
                     const Vec3d target =
-                        eye + viewDirection(o, a * hh, b * hv) * p.virtualImageDistance;
+                        eye + viewDirection(o, a * hh, b * hv) * o.virtualImageDistance;
                     auto c = traceChain(o, e, normalize(target - e));
                     if (!c)
                         fail("optics",
@@ -382,6 +502,75 @@ void checkInsideDashboard(const HudParams& p, HudOptics& o) {
         fail("optics", "the optics reach below 0.33 m: deeper than a dashboard");
 }
 
+// The glass's outer surface for a wedge angle: through the point thickness t0 outside the
+// inner one along the look-down ray, its normal tilted by the angle about the horizontal so that
+// the glass thickens up the windshield (t = t0 + s tan(wedge), s measured up the slope).
+void setOuterSurface(const HudParams& p, HudOptics& o, double wedgeRad) {
+    const double beta = p.rakeDeg * kDeg;
+    const Vec3d upSlope{0, -std::cos(beta), std::sin(beta)};
+    o.wedgeMrad = wedgeRad * 1000;
+    o.outerPoint = o.windshieldPoint + o.windshieldNormal * p.windshieldThickness;
+    o.outerNormal =
+        normalize(o.windshieldNormal * std::cos(wedgeRad) - upSlope * std::sin(wedgeRad));
+}
+
+// The glass's thickness where the inner surface meets the dashboard and the roof; both must be
+// positive, or the two surfaces cross inside the windshield.
+void checkWedgeThickness(const HudParams& p, const HudOptics& o) {
+    for (auto [edge, z] :
+         {std::pair{"bottom", p.dashboardHeight}, std::pair{"top", p.roofHeight}}) {
+        const double beta = p.rakeDeg * kDeg;
+        const double y = o.windshieldPoint.y - (z - o.windshieldPoint.z) / std::tan(beta);
+        const Vec3d q{o.windshieldPoint.x, y, z};
+        const double t =
+            dot(o.outerPoint - q, o.outerNormal) / dot(o.windshieldNormal, o.outerNormal);
+        if (!(t > 1e-4))
+            fail("windshield.wedge_mrad",
+                 fmt(o.wedgeMrad) + " mrad makes the glass " + fmt(t * 1000) +
+                     " mm thick at the windshield's " + edge +
+                     " edge: the two surfaces would cross (the glass must stay > 0.1 mm thick)");
+    }
+}
+
+// The vertical offset (rad, up positive) of the ghost from the primary image of the LCD's centre
+// seen from the eyebox centre.
+double ghostVerticalOffset(const HudOptics& o, const HudParams& p) {
+    const Vec3d up = normalize(cross(Vec3d{1, 0, 0}, o.viewDir));
+    auto primary = aimAtLcd(o, o.eyeCentre, {}, WindshieldPath::Primary, o.viewDir);
+    if (!primary) fail("optics", "the LCD's centre cannot be aimed at from the eyebox centre");
+    auto ghost = aimAtLcd(o, o.eyeCentre, {}, WindshieldPath::Ghost, primary->dir);
+    if (!ghost)
+        fail("windshield.wedge_mrad",
+             "the ghost of the LCD's centre cannot be traced through the glass");
+    (void)p;
+    return dot(ghost->dir - primary->dir, up);
+}
+
+// The wedge: the given angle, or the one that puts the ghost of the image centre onto the
+// primary image at the eyebox centre (secant iteration; the offset is nearly linear in it).
+void designWedge(const HudParams& p, HudOptics& o) {
+    o.twoSurfaces = p.windshieldModel != "coated";
+    o.windshieldIor = p.windshieldIor;
+    o.combinerReflectance = p.combinerReflectance;
+    setOuterSurface(p, o, p.windshieldModel == "wedge" && !p.wedgeAuto ? p.wedgeMrad / 1000 : 0);
+    if (p.windshieldModel == "wedge" && p.wedgeAuto) {
+        double w0 = 0, f0 = ghostVerticalOffset(o, p);
+        double w1 = 5e-4;
+        setOuterSurface(p, o, w1);
+        double f1 = ghostVerticalOffset(o, p);
+        for (int i = 0; i < 20 && std::abs(f1) > 1e-9; ++i) {
+            if (f1 == f0) break;
+            const double w2 = w1 - f1 * (w1 - w0) / (f1 - f0);
+            w0 = w1, f0 = f1, w1 = w2;
+            if (!(std::abs(w1) < 0.05))
+                fail("windshield.wedge_mrad", "no wedge angle within 50 mrad removes the ghost");
+            setOuterSurface(p, o, w1);
+            f1 = ghostVerticalOffset(o, p);
+        }
+    }
+    if (o.twoSurfaces) checkWedgeThickness(p, o);
+}
+
 }  // namespace
 
 HudOptics designOptics(const HudParams& p) {
@@ -391,6 +580,7 @@ HudOptics designOptics(const HudParams& p) {
     const Vec3d r1 = placeWindshield(p, o);
     placeMirrors(p, r1, o);
     fitLcd(p, o);
+    designWedge(p, o);
     fitApertures(p, o);
     checkInsideDashboard(p, o);
     return o;

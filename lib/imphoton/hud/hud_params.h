@@ -2,8 +2,9 @@
 // Parameters of the parametric head-up-display model (the scene file's "hud" block; keys in
 // brackets). Vehicle frame: X right, Y forward, Z up, metres, origin on the road below the
 // eyebox centre — the frame of an "environment" block with "vehicle_heading_deg".
-// Defaults are a conventional windshield HUD (industry-typical values, not a standard): virtual image 2.5 m ahead,
-// 6° x 2.5°, 4.5° look-down, windshield raked 30° (about 64° incidence), LCD 1000:1.
+// Defaults are a conventional windshield HUD (industry-typical values, not a standard): virtual
+// image 2.5 m ahead, 6° x 2.5°, 4.5° look-down, windshield raked 30° (about 64° incidence), LCD
+// 1000:1.
 #include <string>
 
 #include "imphoton/core/vec.h"
@@ -22,16 +23,22 @@ struct HudParams {
     int viewWidth = 240, viewHeight = 120;
 
     // The virtual image ["virtual_image.distance" from the eye, "look_down_deg",
-    // "fov_deg": [horizontal, vertical]].
+    // "fov_deg": [horizontal, vertical]]. 0 = follows from the layout (a flat projection
+    // mirror).
     double virtualImageDistance = 2.5;
     double lookDownDeg = 4.5;
     double imageFovHDeg = 6, imageFovVDeg = 2.5;
 
-    // The windshield ["windshield.model": "slab" (thick glass, two surfaces: the ghost image
-    // where it physically is) or "coated" (one thin partial reflector, no ghost), "rake_deg"
-    // from horizontal, "distance" from the eye along the look-down ray, "thickness", "ior",
+    // The windshield ["windshield.model": "slab" (thick glass, two parallel surfaces: the ghost
+    // image where it physically is), "wedge" (the outer surface tilted by "wedge_mrad" about
+    // the horizontal, thicker towards the top, as a wedged PVB interlayer makes it; "auto"
+    // finds the angle that collapses the ghost at the eyebox centre) or "coated" (one thin
+    // partial reflector, no ghost), "rake_deg" from horizontal, "distance" from the eye along
+    // the look-down ray, "thickness" (where the look-down ray meets it), "ior",
     // "reflectance"/"transmittance" of the coated model].
     std::string windshieldModel = "slab";
+    double wedgeMrad = 0;
+    bool wedgeAuto = false;
     double rakeDeg = 30;
     double windshieldDistance = 0.85;
     double windshieldThickness = 0.00496;
@@ -42,7 +49,10 @@ struct HudParams {
     // windshield -> concave mirror ("concave_distance"), concave -> fold mirror
     // ("fold_distance", beam elevation "fold_beam_elevation_deg", heading backwards),
     // fold mirror -> LCD ("pgu_distance", elevation "pgu_beam_elevation_deg", heading
-    // forwards); mirror reflectances ("concave_reflectance", "fold_reflectance").
+    // forwards); mirror reflectances ("concave_reflectance", "fold_reflectance"); the projection
+    // mirror's shape ("concave_shape": "spherical", its radius from the virtual image distance,
+    // or "flat", a plane mirror: the virtual image then lies at the unfolded path's length).
+    std::string concaveShape = "spherical";
     double concaveDistance = 0.32, foldDistance = 0.16, pguDistance = 0.10;
     double foldBeamElevationDeg = -15, pguBeamElevationDeg = -60;
     double concaveReflectance = 0.9, foldReflectance = 0.9;

@@ -198,8 +198,7 @@ void verifyHud(const Scene& scene, const HudBuild& hud, const std::string& label
     checkOutline(outline(o.fold, 1), hud.foldMaterial, "fold mirror");
     checkOutline(outline(o.pgu, 1), hud.pguMaterial, "LCD");
     std::vector<Vec3d> rim = outline(o.concave, 8);
-    for (Vec3d& q : rim)
-        q = o.centreOfCurvature + normalize(q - o.centreOfCurvature) * o.radiusOfCurvature;
+    for (Vec3d& q : rim) q = concaveSurfacePoint(o, q);
     checkOutline(rim, hud.concaveMaterial, "concave mirror");
 }
 

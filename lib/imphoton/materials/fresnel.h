@@ -1,5 +1,7 @@
 #pragma once
 // Fresnel equations for unpolarised light (Born & Wolf §1.5; pbrt-v4 FrDielectric).
+#include <algorithm>
+
 #include "imphoton/core/math.h"
 #include "imphoton/core/rgb.h"
 #include "imphoton/core/vec.h"
@@ -22,6 +24,26 @@ inline float fresnelDielectric(float cosThetaI, float eta) {
     const float rParl = (eta * cosThetaI - cosThetaT) / (eta * cosThetaI + cosThetaT);
     const float rPerp = (cosThetaI - eta * cosThetaT) / (cosThetaI + eta * cosThetaT);
     return 0.5f * (rParl * rParl + rPerp * rPerp);
+}
+
+/// Reflectances of a smooth dielectric interface for light polarised perpendicular (s) and
+/// parallel (p) to the plane of incidence, in double precision (the HUD's optical analysis);
+/// arguments as fresnelDielectric. Their mean is fresnelDielectric.
+struct FresnelSP {
+    double s = 1, p = 1;
+};
+inline FresnelSP fresnelDielectricSP(double cosThetaI, double eta) {
+    cosThetaI = std::clamp(cosThetaI, -1.0, 1.0);
+    if (cosThetaI < 0) {
+        eta = 1 / eta;
+        cosThetaI = -cosThetaI;
+    }
+    const double sin2ThetaT = (1 - cosThetaI * cosThetaI) / (eta * eta);
+    if (sin2ThetaT >= 1) return {};
+    const double cosThetaT = std::sqrt(1 - sin2ThetaT);
+    const double rp = (eta * cosThetaI - cosThetaT) / (eta * cosThetaI + cosThetaT);
+    const double rs = (cosThetaI - eta * cosThetaT) / (cosThetaI + eta * cosThetaT);
+    return {rs * rs, rp * rp};
 }
 
 /// Refraction of w (pointing away from the surface, on the side of n) through the

@@ -52,6 +52,18 @@ hud::HudParams parseHudBlock(Node n,
         p.windshieldIor = w.number("ior", p.windshieldIor);
         p.combinerReflectance = w.number("reflectance", p.combinerReflectance);
         p.combinerTransmittance = w.number("transmittance", p.combinerTransmittance);
+        if (w.has("wedge_mrad")) {
+            if (p.windshieldModel != "wedge")
+                w.failAt(w.keyPath("wedge_mrad"),
+                         "needs \"model\": \"wedge\" (the model is '" + p.windshieldModel + "')");
+            const json& v = w.get("wedge_mrad");
+            if (v.is_string() && v.get<std::string>() == "auto")
+                p.wedgeAuto = true;
+            else
+                p.wedgeMrad = w.number("wedge_mrad");
+        } else if (p.windshieldModel == "wedge") {
+            p.wedgeAuto = true;  // a wedge without an angle: the one that removes the ghost
+        }
         w.finish();
     }
     if (n.has("optics")) {
@@ -63,6 +75,10 @@ hud::HudParams parseHudBlock(Node n,
         p.pguBeamElevationDeg = o.number("pgu_beam_elevation_deg", p.pguBeamElevationDeg);
         p.concaveReflectance = o.number("concave_reflectance", p.concaveReflectance);
         p.foldReflectance = o.number("fold_reflectance", p.foldReflectance);
+        p.concaveShape = o.string("concave_shape", p.concaveShape);
+        if (p.concaveShape != "spherical" && p.concaveShape != "flat")
+            o.failAt(o.keyPath("concave_shape"),
+                     "must be 'spherical' or 'flat', got '" + p.concaveShape + "'");
         o.finish();
     }
     if (n.has("pgu")) {
@@ -89,6 +105,11 @@ hud::HudParams parseHudBlock(Node n,
         p.bodyReflectance = c.number("body_reflectance", p.bodyReflectance);
         c.finish();
     }
+    // A flat projection mirror puts the image where the layout does; an explicit distance must
+    // agree with it (checked by the design).
+    if (p.concaveShape == "flat" &&
+        !(n.has("virtual_image") && n.get("virtual_image").contains("distance")))
+        p.virtualImageDistance = 0;
     n.finish();
     return p;
 }

@@ -534,7 +534,7 @@ void checkWedgeThickness(const HudParams& p, const HudOptics& o) {
 
 // The vertical offset (rad, up positive) of the ghost from the primary image of the LCD's centre
 // seen from the eyebox centre.
-double ghostVerticalOffset(const HudOptics& o, const HudParams& p) {
+double ghostVerticalOffset(const HudOptics& o) {
     const Vec3d up = normalize(cross(Vec3d{1, 0, 0}, o.viewDir));
     auto primary = aimAtLcd(o, o.eyeCentre, {}, WindshieldPath::Primary, o.viewDir);
     if (!primary) fail("optics", "the LCD's centre cannot be aimed at from the eyebox centre");
@@ -542,7 +542,6 @@ double ghostVerticalOffset(const HudOptics& o, const HudParams& p) {
     if (!ghost)
         fail("windshield.wedge_mrad",
              "the ghost of the LCD's centre cannot be traced through the glass");
-    (void)p;
     return dot(ghost->dir - primary->dir, up);
 }
 
@@ -554,10 +553,10 @@ void designWedge(const HudParams& p, HudOptics& o) {
     o.combinerReflectance = p.combinerReflectance;
     setOuterSurface(p, o, p.windshieldModel == "wedge" && !p.wedgeAuto ? p.wedgeMrad / 1000 : 0);
     if (p.windshieldModel == "wedge" && p.wedgeAuto) {
-        double w0 = 0, f0 = ghostVerticalOffset(o, p);
+        double w0 = 0, f0 = ghostVerticalOffset(o);
         double w1 = 5e-4;
         setOuterSurface(p, o, w1);
-        double f1 = ghostVerticalOffset(o, p);
+        double f1 = ghostVerticalOffset(o);
         for (int i = 0; i < 20 && std::abs(f1) > 1e-9; ++i) {
             if (f1 == f0) break;
             const double w2 = w1 - f1 * (w1 - w0) / (f1 - f0);
@@ -565,7 +564,7 @@ void designWedge(const HudParams& p, HudOptics& o) {
             if (!(std::abs(w1) < 0.05))
                 fail("windshield.wedge_mrad", "no wedge angle within 50 mrad removes the ghost");
             setOuterSurface(p, o, w1);
-            f1 = ghostVerticalOffset(o, p);
+            f1 = ghostVerticalOffset(o);
         }
     }
     if (o.twoSurfaces) checkWedgeThickness(p, o);

@@ -222,3 +222,37 @@ TEST(EyeboxOptics, SelfIntersectingWedgeIsAnError) {
               "windshield's top edge: the two surfaces would cross (the glass must stay > 0.1 mm "
               "thick)");
 }
+
+TEST(EyeboxOptics, TiltedLcdTurnsItsTopTowardsTheFoldMirror) {
+    HudParams p;
+    p.pguTiltDeg = 10;
+    const HudOptics o = designOptics(p);
+    // The central ray arrives along the beam from the fold mirror; the panel's normal is 10°
+    // off it, and the image's top edge (axisV) leans towards the mirror.
+    const Vec3d towardsFold = normalize(o.fold.centre - o.pgu.centre);
+    EXPECT_NEAR(std::acos(std::abs(dot(o.pgu.normal(), towardsFold))) / kDeg, 10, 1e-6);
+    EXPECT_GT(dot(o.pgu.axisV, towardsFold), 0.1);
+    EXPECT_NEAR(o.pguTiltDeg, 10, 1e-12);
+}
+
+TEST(EyeboxOptics, LcdTiltLeavesTheObliqueSpheresFieldCurvature) {
+    // Square to the beam, the image's vertical vergence changes by tenths of a dioptre from the
+    // top row to the bottom one. A tilted panel (the Scheimpflug remedy for a leaning image)
+    // changes that spread by a few hundredths per 10 degrees only: it comes from the sphere's
+    // obliquity varying over the field, which the mirror must correct.
+    auto spread = [](double tiltDeg) {
+        HudParams p;
+        p.pguTiltDeg = tiltDeg;
+        const EyePointOptics& e = centreEye(analyseEyebox(p, designOptics(p), {}));
+        double lo = INFINITY, hi = -INFINITY;
+        for (const ImagePointOptics& q : e.points)
+            if (q.lcd.u == 0 && q.traced)
+                lo = std::min(lo, q.vergenceVDpt), hi = std::max(hi, q.vergenceVDpt);
+        return hi - lo;
+    };
+    const double square = spread(0), back = spread(-10), forward = spread(10);
+    EXPECT_GT(square, 0.3);
+    EXPECT_LT(back, square);
+    EXPECT_GT(forward, square);
+    EXPECT_LT(forward - back, 0.25 * square);
+}

@@ -58,6 +58,18 @@ std::optional<Aim> aimAtLcd(const HudOptics& o, Vec3d eye, LcdPoint target, Wind
     return std::nullopt;
 }
 
+std::optional<double> imageVergence(const HudOptics& o, Vec3d eye, Vec3d dir, Vec3d axis,
+                                    LcdPoint target, double step) {
+    double t[2];
+    for (int k = 0; k < 2; ++k) {
+        const double h = k == 0 ? step : -step;
+        auto a = aimAtLcd(o, eye + axis * h, target, WindshieldPath::Primary, dir);
+        if (!a) return std::nullopt;
+        t[k] = dot(a->dir, axis) / dot(a->dir, dir);
+    }
+    return (t[0] - t[1]) / (2 * step);
+}
+
 Vec3d guessDirection(const HudOptics& o, const HudParams& p, LcdPoint target) {
     const double hh = p.imageFovHDeg / 2, hv = p.imageFovVDeg / 2;
     return viewDirection(o, hh * target.u / o.pgu.halfU, hv * target.v / o.pgu.halfV);

@@ -26,6 +26,13 @@ struct Aim {
 std::optional<Aim> aimAtLcd(const HudOptics& o, Vec3d eye, LcdPoint target, WindshieldPath path,
                             Vec3d guess);
 
+/// Vergence (dioptres; < 0: a virtual image -1/V away) at `eye` of the primary image of
+/// `target`, seen along `dir`, in the plane of the unit vector `axis` across it: the eye moved
+/// by ±step along `axis` sees the point with tangent t(±step) about dir, and dt/dh = V (exact
+/// for a point image, whose tangent is -h/D). Nullopt when the moved eye cannot aim at it.
+std::optional<double> imageVergence(const HudOptics& o, Vec3d eye, Vec3d dir, Vec3d axis,
+                                    LcdPoint target, double step = 0.002);
+
 /// A first guess for the primary image of an LCD point: its place in the designed field of view.
 Vec3d guessDirection(const HudOptics& o, const HudParams& p, LcdPoint target);
 

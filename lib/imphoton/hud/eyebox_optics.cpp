@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -64,19 +65,11 @@ double luminanceFactor(const HudParams& p, const ChainTrace& c) {
     return p.concaveReflectance * p.foldReflectance * 0.5 * (c.windshieldS + c.windshieldP);
 }
 
-// Vergence (dioptres) of the image of an LCD point at the eye in the plane of `axis`: the eye
-// moved by ±h along it sees the point with tangent t(±h) about the central direction d;
-// dt/dh = V (exact for a point image: t = -h/D).
+// Vergence in the plane of `axis` from neighbouring rays 2 mm to either side: small against
+// a pupil's reach, large against the aiming's 1e-10 m.
 std::optional<double> vergence(const HudOptics& o, Vec3d eye, Vec3d d, Vec3d axis,
                                LcdPoint target) {
-    double t[2];
-    for (int k = 0; k < 2; ++k) {
-        const double h = k == 0 ? kVergenceStep : -kVergenceStep;
-        auto a = aimAtLcd(o, eye + axis * h, target, WindshieldPath::Primary, d);
-        if (!a) return std::nullopt;
-        t[k] = dot(a->dir, axis) / dot(a->dir, d);
-    }
-    return (t[0] - t[1]) / (2 * kVergenceStep);
+    return imageVergence(o, eye, d, axis, target, kVergenceStep);
 }
 
 struct LineSight {
@@ -254,15 +247,16 @@ void imageCentre(const HudParams& p, const HudOptics& o, EyePointOptics& e) {
             if (pc.windshieldP > 1e-12) e.ghostRatioCentreP = gc.windshieldP / pc.windshieldP;
         }
     }
-    // The field of view between the images of the LCD's edge midpoints.
-    auto edge = [&](double u, double v) {
-        auto a =
-            aimAtLcd(o, e.position, {u, v}, WindshieldPath::Primary, guessDirection(o, p, {u, v}));
-        if (!a) throw InputError("hud: the LCD's edge cannot be seen from eye point " + e.name);
-        return a->dir;
+    // The field of view between the images of the LCD's edge midpoints (NaN, written null,
+    // where an edge cannot be aimed at from this eye point).
+    auto fov = [&](LcdPoint a, LcdPoint b) {
+        auto da = aimAtLcd(o, e.position, a, WindshieldPath::Primary, guessDirection(o, p, a));
+        auto db = aimAtLcd(o, e.position, b, WindshieldPath::Primary, guessDirection(o, p, b));
+        return da && db ? angleBetween(da->dir, db->dir) / kDeg
+                        : std::numeric_limits<double>::quiet_NaN();
     };
-    e.fovHDeg = angleBetween(edge(-o.pgu.halfU, 0), edge(o.pgu.halfU, 0)) / kDeg;
-    e.fovVDeg = angleBetween(edge(0, -o.pgu.halfV), edge(0, o.pgu.halfV)) / kDeg;
+    e.fovHDeg = fov({-o.pgu.halfU, 0}, {o.pgu.halfU, 0});
+    e.fovVDeg = fov({0, -o.pgu.halfV}, {0, o.pgu.halfV});
 }
 
 void summarisePoints(EyePointOptics& e) {

@@ -387,10 +387,12 @@ void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
     o.pgu.axisV = normalize(cross(d3 * -1.0, xAxis));
 }
 
-// The LCD: the field of view traced from the eyebox centre.
-void fitLcd(const HudParams& p, HudOptics& o) {
+// The LCD: square to the beam, then tilted by `tilt` (radians) about its horizontal axis, the
+// top edge of the image towards the fold mirror for tilt > 0; its frame and size from the
+// field of view traced from the eyebox centre onto that plane.
+void fitLcd(const HudParams& p, HudOptics& o, double tilt) {
     const Vec3d eye = o.eyeCentre;
-    const Vec3d d3 = pguBeam(p);
+    const Vec3d np = pguBeam(p) * -1.0;  // facing the fold mirror
     const double hh = p.imageFovHDeg / 2, hv = p.imageFovVDeg / 2;
     auto onPgu = [&](double a, double b) {
         auto c = traceChain(o, eye, viewDirection(o, a, b));
@@ -400,21 +402,39 @@ void fitLcd(const HudParams& p, HudOptics& o) {
                  "mirrors to the LCD: the parts do not face each other");
         return c->onPgu;
     };
-    // The image axes from the edge midpoints on either side: the image of the horizontal
-    // centre line bows on the LCD (the mirror's field curvature), so the centre and one side
-    // would tilt them.
-    const Vec3d pc = onPgu(0, 0), pr = onPgu(hh, 0), pl = onPgu(-hh, 0);
-    const Vec3d pu = onPgu(0, hv), pd = onPgu(0, -hv);
-    const Vec3d np = d3 * -1.0;
-    auto inPlane = [&](Vec3d v) { return v - np * dot(v, np); };
-    const Vec3d u = normalize(inPlane(pr - pl));
-    const Vec3d v = normalize(inPlane(pu - pd) - u * dot(inPlane(pu - pd), u));
-    o.pgu.centre = pc;
-    o.pgu.axisU = u;
-    o.pgu.axisV = v;
-    o.pguMirrored = dot(cross(u, v), np) < 0;
+    // placeMirrors left a provisional plane square to the beam. The image axes come from the
+    // edge midpoints on either side: the image of the horizontal centre line bows on the LCD
+    // (the mirror's field curvature), so the centre and one side would tilt them.
+    Vec3d n = np;
+    for (int pass = 0; pass < 2; ++pass) {
+        const Vec3d pc = onPgu(0, 0), pr = onPgu(hh, 0), pl = onPgu(-hh, 0);
+        const Vec3d pu = onPgu(0, hv), pd = onPgu(0, -hv);
+        auto inPlane = [&](Vec3d w) { return w - n * dot(w, n); };
+        const Vec3d u = normalize(inPlane(pr - pl));
+        const Vec3d v = normalize(inPlane(pu - pd) - u * dot(inPlane(pu - pd), u));
+        o.pgu.centre = pc;
+        o.pgu.axisU = u;
+        o.pgu.axisV = v;
+        if (pass == 1 || tilt == 0) break;
+        o.pguMirrored = dot(cross(u, v), np) < 0;
+        // The tilted plane through the centre: its normal turned about u, away from v.
+        n = normalize(np * std::cos(tilt) - v * std::sin(tilt));
+        Vec3d vt = normalize(cross(n, u));
+        if (dot(vt, v) < 0) vt = vt * -1.0;
+        o.pgu.axisV = vt;
+    }
+    if (tilt == 0) o.pguMirrored = dot(cross(o.pgu.axisU, o.pgu.axisV), np) < 0;
+    o.pguTiltDeg = tilt / kDeg;
     fitRect(&o.pgu,
-            {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv), pr, pl, pu, pd}, 0, 0);
+            {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv), onPgu(hh, 0),
+             onPgu(-hh, 0), onPgu(0, hv), onPgu(0, -hv)},
+            0, 0);
+}
+
+// The LCD at the asked tilt.
+void designLcd(const HudParams& p, HudOptics& o) {
+    if (!(std::abs(p.pguTiltDeg) < 45)) fail("optics.pgu_tilt_deg", "must be in (-45, 45) deg");
+    fitLcd(p, o, p.pguTiltDeg * kDeg);
 }
 
 // Mirror and dashboard apertures from the eyebox over the field of view.
@@ -578,7 +598,7 @@ HudOptics designOptics(const HudParams& p) {
     placeCarAndEye(p, o);
     const Vec3d r1 = placeWindshield(p, o);
     placeMirrors(p, r1, o);
-    fitLcd(p, o);
+    designLcd(p, o);
     designWedge(p, o);
     fitApertures(p, o);
     checkInsideDashboard(p, o);

@@ -47,6 +47,7 @@ struct HudOptics {
     Rect fold;
     Rect pgu;                   ///< axisU = image right, axisV = image up (as seen)
     bool pguMirrored = false;   ///< image right x up points away from the fold mirror
+    double pguTiltDeg = 0;      ///< from square to the beam (resolved when "auto")
     Rect dashOpening;           ///< in the dashboard's top plane
     double objectDistance = 0;  ///< LCD to concave mirror, unfolded
     double imageDistance = 0;   ///< virtual image behind the concave mirror

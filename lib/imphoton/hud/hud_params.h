@@ -53,6 +53,9 @@ struct HudParams {
     // mirror's shape ("concave_shape": "spherical", its radius from the virtual image distance,
     // or "flat", a plane mirror: the virtual image then lies at the unfolded path's length).
     std::string concaveShape = "spherical";
+    // The LCD's tilt about its horizontal axis from square to the beam ["optics.pgu_tilt_deg":
+    // degrees, positive turns the top edge of the image towards the fold mirror].
+    double pguTiltDeg = 0;
     double concaveDistance = 0.32, foldDistance = 0.16, pguDistance = 0.10;
     double foldBeamElevationDeg = -15, pguBeamElevationDeg = -60;
     double concaveReflectance = 0.9, foldReflectance = 0.9;

@@ -4,6 +4,7 @@ add_library(imphoton_core STATIC
   imphoton/geometry/shapes.cpp
   imphoton/geometry/embree_scene.cpp
   imphoton/materials/material.cpp
+  imphoton/polarization/mueller.cpp
   imphoton/lights/area.cpp
   imphoton/lights/envmap.cpp
   imphoton/lights/emission.cpp

@@ -9,6 +9,7 @@ target_compile_options(imphoton_test_warnings INTERFACE -Wall -Wextra)
 add_executable(imphoton_unit_tests
   unit/sampling_test.cpp
   unit/bsdf_test.cpp
+  unit/polarization_test.cpp
   unit/light_test.cpp
   unit/film_test.cpp
   unit/camera_material_test.cpp

@@ -22,7 +22,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kArcmin = std::numbers::pi / (180 * 60);
 
-const EyePointOptics& centreEye(const EyeboxOptics& r) {
+// By value: callers pass the temporary analysis.
+EyePointOptics centreEye(const EyeboxOptics& r) {
     for (const EyePointOptics& e : r.eyes)
         if (e.name == "CE5") return e;
     throw std::runtime_error("no CE5");

@@ -15,6 +15,7 @@ add_library(imphoton_core STATIC
   imphoton/integrators/direct_lighting.cpp
   imphoton/integrators/method_registry.cpp
   imphoton/integrators/path_tracer.cpp
+  imphoton/integrators/polarized_chain.cpp
   imphoton/integrators/photon_common.cpp
   imphoton/integrators/photon_mapper.cpp
   imphoton/integrators/cpim/cpim.cpp

@@ -88,7 +88,7 @@ gtest_discover_tests(imphoton_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS c
 
 # pt, pm and cpim against the committed path-traced references.
 add_executable(imphoton_method_tests scenes/method_agreement_test.cpp scenes/environment_test.cpp
-  scenes/light_balance_test.cpp)
+  scenes/light_balance_test.cpp scenes/polarization_test.cpp)
 target_link_libraries(imphoton_method_tests PRIVATE imphoton_scenefile imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_method_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_method_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

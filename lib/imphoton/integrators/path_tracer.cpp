@@ -3,6 +3,7 @@
 #include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/polarized_chain.h"
 #include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
@@ -22,6 +23,13 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
     Rgb L;
     CameraPathState st;
     st.view.start(ray.d);
+    // Polarization along the camera's specular chain, in polarized scenes only.
+    PolarizedChain chain;
+    PolarizedChain* polar = nullptr;
+    if (scene.transport().polarized) {
+        chain.start(scene, ray.d);
+        polar = &chain;
+    }
     const Rgb& beta = st.beta;
     *truncated = false;
 
@@ -30,22 +38,30 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         ++*rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
             const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
-            L += beta * (st.cameraChain
-                             ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
-                             : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf));
+            Rgb e = st.cameraChain ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
+                                   : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf);
+            if (polar && polar->active) e *= static_cast<float>(polar->depolarize());
+            L += beta * e;
             break;
         }
         const Vec3 wo = -ray.d;
 
         // Emission seen by this ray.
-        if (hit.lightId >= 0)
-            L += beta * emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevPdf);
+        if (hit.lightId >= 0) {
+            Rgb e = emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevPdf);
+            if (polar && polar->active)
+                e *= static_cast<float>(polar->emitted(scene.material(hit.materialId), ray.d));
+            L += beta * e;
+        }
         if (depth + 1 >= maxDepth) {
             *truncated = true;
             break;
         }
         const SurfaceBsdf bsdf = surfaceBsdf(scene, hit);
         if (isAbsorber(bsdf.bsdf)) break;
+        // A diffuse or glossy vertex depolarizes before its direct light is estimated.
+        if (polar && polar->active && !bsdf.isDelta())
+            st.beta *= static_cast<float>(polar->depolarize());
         if (!bsdf.isDelta())
             L += beta * (depth == 0 && firstDirect
                              ? *firstDirect
@@ -54,6 +70,9 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
 
         const auto next = st.scatter(scene, hit, bsdf, wo, rng);
         if (!next) break;
+        if (polar && polar->active)  // a delta event: the non-delta ones depolarized above
+            polar->deltaEvent(scene.material(hit.materialId), hit.ng, ray.d, next->d,
+                              dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
         ray = *next;
         if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, rng)) break;
         if (beta.isBlack()) break;

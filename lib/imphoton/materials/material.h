@@ -36,6 +36,11 @@ struct Material {
     Rgb luminance{0.f};
     std::shared_ptr<const ImageRgb> texture;
     float blackLevel = 0.f;
+    // Emitter only: linearly polarized light, its E field along polarizationAxis projected
+    // perpendicular to each emitted ray (zero: unpolarized), with degree polarizationDegree
+    // (an LCD's polarizer: 1). The luminance above is the total (Stokes S0).
+    Vec3 polarizationAxis{0.f, 0.f, 0.f};
+    float polarizationDegree = 1.f;
     bool twoSided = false;
 
     static Material diffuse(Rgb rho) { return make(MaterialType::Diffuse, rho); }
@@ -53,6 +58,10 @@ struct Material {
                (type == MaterialType::Coated && !transmittance.isBlack());
     }
     bool isEmissive() const { return type == MaterialType::Emitter && !luminance.isBlack(); }
+    bool isPolarizedEmitter() const {
+        return type == MaterialType::Emitter && dot(polarizationAxis, polarizationAxis) > 0.f &&
+               polarizationDegree > 0.f;
+    }
     /// Scatters only into discrete directions (mirror, glass, coating): its BSDF is delta.
     bool isDelta() const;
     /// Scatters into a continuum of directions (diffuse, glossy, a reflecting emitter).

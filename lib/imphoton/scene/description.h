@@ -2,6 +2,7 @@
 // The plain-data scene description: what the scene-file builder (scenefile/) produces and
 // what tests build directly in C++. World coordinates in metres (double),
 // Z up; angles in degrees, as in the file. Scene::build turns it into render objects.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -21,6 +22,11 @@ struct CameraDesc {
     Vec3d position{0, -3, 1}, lookAt{0, 0, 1}, up{0, 0, 1};
     double fovDeg = 40;
     int width = 320, height = 240;
+    /// A linear polarizer in front of the lens (polarized sunglasses, an analyzer): its
+    /// transmission axis (zero: none), its transmittance along the axis and its extinction
+    /// ratio (infinite: ideal).
+    Vec3d analyzerAxis{0, 0, 0};
+    double analyzerTransmittance = 1, analyzerExtinction = INFINITY;
 };
 
 struct ObjectDesc {

@@ -35,6 +35,16 @@ TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
                 cameraInsideDiffuseSphere = true;
         }
     }
+    for (const Material& m : d.materials)
+        if (m.isPolarizedEmitter()) {
+            t.polarized = true;
+            t.polarizedReason = "material '" + m.name + "' emits polarized light";
+            break;
+        }
+    if (!t.polarized && dot(d.camera.analyzerAxis, d.camera.analyzerAxis) > 0) {
+        t.polarized = true;
+        t.polarizedReason = "the camera looks through a polarizer";
+    }
     if (noLights) {
         t.causticsReason = t.indirectReason = "the scene has no light";
         return t;
@@ -240,6 +250,9 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
     if (s->m_lights.empty())
         rep.warnings.push_back("the scene has no light: the image will be black");
     s->m_transport = analyseTransport(desc, s->m_lights.empty());
+    s->m_analyzerAxis = toFloat(desc.camera.analyzerAxis);
+    s->m_analyzerTransmittance = desc.camera.analyzerTransmittance;
+    s->m_analyzerExtinction = desc.camera.analyzerExtinction;
     return s;
 }
 

@@ -25,6 +25,10 @@ struct TransportAnalysis {
     bool caustics = false;  ///< a delta surface can carry light to a non-delta one (L S+ D)
     bool indirect = false;  ///< light can reach a non-delta surface after a non-delta bounce
     std::string causticsReason, indirectReason;
+    /// A polarized emitter or a camera analyzer: camera paths carry polarization along their
+    /// specular chains (integrators/polarized_chain.h); without, the scalar path runs.
+    bool polarized = false;
+    std::string polarizedReason;
 };
 
 struct SceneBuildReport {
@@ -53,6 +57,10 @@ class Scene {
     std::optional<Ray> shadowRay(const SurfaceHit& from, const LightSample& ls) const;
 
     const Camera& camera() const { return m_camera; }
+    /// The camera's analyzer (CameraDesc); axis zero when there is none.
+    Vec3 analyzerAxis() const { return m_analyzerAxis; }
+    double analyzerTransmittance() const { return m_analyzerTransmittance; }
+    double analyzerExtinction() const { return m_analyzerExtinction; }
     const Material& material(uint32_t id) const { return m_materials[id]; }
     const std::vector<Light>& lights() const { return m_lights; }
     /// Lights chosen by flux: for emitting photons.
@@ -135,6 +143,8 @@ class Scene {
     Distribution1D m_lightSelection;
     DirectLightSelector m_directLights;
     Camera m_camera;
+    Vec3 m_analyzerAxis{0.f, 0.f, 0.f};
+    double m_analyzerTransmittance = 1, m_analyzerExtinction = INFINITY;
     Vec3d m_origin;
     float m_radius = 1;
     Vec3 m_center;

@@ -29,6 +29,26 @@ CameraDesc parseCamera(Node n) {
             n.failAt(n.keyPath("projection"),
                      "unknown projection '" + proj + "' (expected equidistant or equisolid)");
     }
+    if (n.has("polarizer")) {
+        // An analyzer in front of the lens (polarized sunglasses: axis straight up).
+        Node p = n.child("polarizer");
+        const Vec3d axis = p.vec3("axis");
+        if (!(length(axis) > 0)) p.failAt(p.keyPath("axis"), "must not be zero");
+        const Vec3d view = c.lookAt - c.position;
+        if (length(view) > 0 && length(cross(normalize(axis), normalize(view))) < 1e-3)
+            p.failAt(p.keyPath("axis"),
+                     "lies along the line of sight: a polarizer's axis must lie across it");
+        c.analyzerAxis = normalize(axis);
+        c.analyzerTransmittance = p.number("transmittance", 1.0);
+        if (!(c.analyzerTransmittance > 0 && c.analyzerTransmittance <= 1))
+            p.failAt(p.keyPath("transmittance"), "must be in (0, 1]");
+        if (p.has("extinction_ratio")) {
+            c.analyzerExtinction = p.number("extinction_ratio");
+            if (!(c.analyzerExtinction >= 1))
+                p.failAt(p.keyPath("extinction_ratio"), "must be >= 1");
+        }
+        p.finish();
+    }
     n.finish();
     return c;
 }

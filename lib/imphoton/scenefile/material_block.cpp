@@ -28,6 +28,17 @@ Material parseMaterial(Node n, const std::string& name, const ParseContext& ctx)
     } else if (type == "emitter") {
         m = Material::emitter(n.rgb("luminance", 0, kInf), n.rgb("reflectance", 0, 1, Rgb(0.f)));
         m.twoSided = n.boolean("two_sided", false);
+        if (n.has("polarization")) {
+            // Linearly polarized emission: E along the axis projected across each ray.
+            Node p = n.child("polarization");
+            const Vec3d axis = p.vec3("axis");
+            if (!(length(axis) > 0)) p.failAt(p.keyPath("axis"), "must not be zero");
+            const double degree = p.number("degree", 1.0);
+            if (!(degree >= 0 && degree <= 1)) p.failAt(p.keyPath("degree"), "must be in [0, 1]");
+            p.finish();
+            m.polarizationAxis = toFloat(normalize(axis));
+            m.polarizationDegree = static_cast<float>(degree);
+        }
         m.blackLevel = static_cast<float>(n.number("black_level", 0.0));
         if (m.blackLevel < 0 || m.blackLevel > 1)
             n.failAt(n.keyPath("black_level"), "must be in [0, 1]");

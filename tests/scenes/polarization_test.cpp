@@ -168,3 +168,46 @@ TEST(Polarization, BadPolarizationInputIsAClearError) {
               "polar.json: camera.polarizer.axis: lies along the line of sight: a polarizer's "
               "axis must lie across it");
 }
+
+TEST(Polarization, PileOfPlatesPolarizesByStokesFormula) {
+    // m glass plates at Brewster's angle between an unpolarized emitter and the camera: p light
+    // passes every surface whole, s light keeps (1 - R) / (1 + (2m - 1) R) of itself with the
+    // reflections between the surfaces summed incoherently (Stokes' pile-of-plates formula;
+    // the path tracer follows those reflections too). Seen through an s and a p analyzer.
+    const double n = 1.52, brewster = std::atan(n);
+    const double Rs = fresnelDielectricSP(std::cos(brewster), n).s;
+    const int m = 4;
+    // The camera looks along +y; plate normals tilted by Brewster's angle in the YZ plane; the
+    // lamp (6 m square, 8 m away) is seen only through the plates, not in their reflections.
+    const double c = std::cos(brewster), s = std::sin(brewster);
+    auto scene = [&](const std::string& axis) {
+        std::string objects;
+        for (int k = 0; k < m; ++k) {
+            const double y = 1 + 0.05 * k;  // close: reflections between plates stay in view
+            // Front face: outward normal (0, -c, -s) towards the camera; back face 1 cm behind.
+            for (int face = 0; face < 2; ++face) {
+                const double yy = y + face * 0.01 * c, zz = face * 0.01 * s;
+                // u = x, v = (0, -s, c) (in the plate); u × v = (0, -c, -s) for the front face.
+                const std::string u = face == 0 ? "[8, 0, 0]" : vec(0, -8 * s, 8 * c);
+                const std::string v = face == 0 ? vec(0, -8 * s, 8 * c) : "[8, 0, 0]";
+                objects += R"({"shape": "rectangle", "corner": )" +
+                           vec(-4, yy + 4 * s, zz - 4 * c) + R"(, "u": )" + u + R"(, "v": )" + v +
+                           R"(, "material": "glass"}, )";
+            }
+        }
+        return R"({"camera": {"position": [0, 0, 0], "look_at": [0, 1, 0], "up": [0, 0, 1], "fov_deg": 0.5, "width": 8, "height": 8, "polarizer": {"axis": )" +
+               axis +
+               R"(}}, "materials": {"glass": {"type": "dielectric", "ior": 1.52}, "lamp": {"type": "emitter", "luminance": 1}},
+               "objects": [)" +
+               objects +
+               R"({"shape": "rectangle", "corner": [-3, 8, -3], "u": [6, 0, 0], "v": [0, 0, 6], "material": "lamp"}],
+               "render": {"method": "pt", "seed": 9}})";
+    };
+    const Measured ls = render(scene("[1, 0, 0]"));
+    const Measured lp = render(scene("[0, 0, 1]"));
+    const double ts = (1 - Rs) / (1 + (2 * m - 1) * Rs);
+    expectNear(ls, 0.5 * ts, "s through the pile");
+    expectNear(lp, 0.5, "p through the pile");
+    const double degree = (lp.mean - ls.mean) / (lp.mean + ls.mean);
+    EXPECT_NEAR(degree, (1 - ts) / (1 + ts), 0.01) << "degree of polarization";
+}

@@ -16,7 +16,6 @@
 #include "imphoton/hud/eyebox_optics.h"
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/png.h"
-#include "imphoton/materials/fresnel.h"
 
 namespace imphoton::cli {
 
@@ -140,19 +139,6 @@ nlohmann::json acrossJson(const hud::EyeboxOptics& r) {
             {"binocular_within_limits", r.binocularWithinLimits}};
 }
 
-// The optics factor for light polarized s or p at the windshield (an LCD's polarization turned
-// so), the two images overlapping as in hud::chainFactor: R + (1 - R)² R for that state. The
-// renders are still unpolarized (docs/polarization.md).
-double polarizedChainFactor(const hud::HudParams& p, double cosI, bool s) {
-    double w = p.combinerReflectance;
-    if (p.windshieldModel != "coated") {
-        const FresnelSP r = fresnelDielectricSP(cosI, p.windshieldIor);
-        const double R = s ? r.s : r.p;
-        w = R + (1 - R) * (1 - R) * R;
-    }
-    return p.concaveReflectance * p.foldReflectance * w;
-}
-
 int run(const HudOptions& o) {
     hud::EyeboxSettings settings;
     std::tie(settings.eyeboxColumns, settings.eyeboxRows) =
@@ -209,8 +195,8 @@ int run(const HudOptions& o) {
         {"magnification", op.magnification},
         {"dashboard_opening", rect(op.dashOpening)},
         {"optics_factor_centre", hud::chainFactor(p, cosI)},
-        {"optics_factor_centre_s", polarizedChainFactor(p, cosI, true)},
-        {"optics_factor_centre_p", polarizedChainFactor(p, cosI, false)},
+        {"optics_factor_centre_s", hud::polarizedChainFactor(p, cosI, true)},
+        {"optics_factor_centre_p", hud::polarizedChainFactor(p, cosI, false)},
         {"symbol_luminance_centre_cd_m2", p.ledLuminance * hud::chainFactor(p, cosI)},
         {"spot_luminance_centre_cd_m2",
          p.ledLuminance / p.contrastRatio * hud::chainFactor(p, cosI)},

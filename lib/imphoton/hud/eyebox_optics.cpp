@@ -181,6 +181,31 @@ double lookOverDeg(const HudParams& p, const HudOptics& o, Vec3d eye) {
     return std::min(dash, hood) / kDeg;
 }
 
+// The windshield's second-surface image of an LCD point whose primary image `primary` shows:
+// its direction, its separation from the primary and its luminance relative to it
+// (unpolarized light: the two states' sums; s and p apart where the primary has light of that
+// state). None for the coated model or where the ghost path cannot be traced.
+struct Ghost {
+    Vec3d dir;
+    double separationArcmin = 0, ratio = 0;
+    std::optional<double> ratioS, ratioP;
+};
+
+std::optional<Ghost> ghostOf(const HudOptics& o, Vec3d eye, LcdPoint lcd, const Aim& primary) {
+    if (!o.twoSurfaces) return std::nullopt;
+    auto g = aimAtLcd(o, eye, lcd, WindshieldPath::Ghost, primary.dir);
+    if (!g) return std::nullopt;
+    const ChainTrace& pc = primary.chain;
+    const ChainTrace& gc = g->chain;
+    Ghost r;
+    r.dir = g->dir;
+    r.separationArcmin = angleBetween(primary.dir, g->dir) * kArcminPerRad;
+    r.ratio = (gc.windshieldS + gc.windshieldP) / (pc.windshieldS + pc.windshieldP);
+    if (pc.windshieldS > 0) r.ratioS = gc.windshieldS / pc.windshieldS;
+    if (pc.windshieldP > 1e-12) r.ratioP = gc.windshieldP / pc.windshieldP;
+    return r;
+}
+
 void imagePoints(const HudParams& p, const HudOptics& o, const EyeboxSettings& s,
                  const ViewFrame& f, EyePointOptics& e) {
     for (int row = 0; row < s.imageRows; ++row)
@@ -202,18 +227,11 @@ void imagePoints(const HudParams& p, const HudOptics& o, const EyeboxSettings& s
                 const LineSight ls = lineSight(q.dir);
                 q.vergenceHDpt = vergence(o, e.position, q.dir, ls.right, q.lcd).value_or(NAN);
                 q.vergenceVDpt = vergence(o, e.position, q.dir, ls.up, q.lcd).value_or(NAN);
-                if (o.twoSurfaces) {
-                    auto g = aimAtLcd(o, e.position, q.lcd, WindshieldPath::Ghost, q.dir);
-                    if (g) {
-                        q.ghostSeparationArcmin = angleBetween(q.dir, g->dir) * kArcminPerRad;
-                        const ChainTrace& pc = a->chain;
-                        const ChainTrace& gc = g->chain;
-                        q.ghostRatio =
-                            (gc.windshieldS + gc.windshieldP) / (pc.windshieldS + pc.windshieldP);
-                        if (pc.windshieldS > 0) q.ghostRatioS = gc.windshieldS / pc.windshieldS;
-                        if (pc.windshieldP > 1e-12) q.ghostRatioP = gc.windshieldP / pc.windshieldP;
-                        q.ghostTanX = f.tanX(g->dir), q.ghostTanY = f.tanY(g->dir);
-                    }
+                if (auto g = ghostOf(o, e.position, q.lcd, *a)) {
+                    q.ghostSeparationArcmin = g->separationArcmin;
+                    q.ghostRatio = g->ratio;
+                    q.ghostRatioS = g->ratioS, q.ghostRatioP = g->ratioP;
+                    q.ghostTanX = f.tanX(g->dir), q.ghostTanY = f.tanY(g->dir);
                 }
             }
             e.points.push_back(q);
@@ -235,17 +253,10 @@ void imageCentre(const HudParams& p, const HudOptics& o, EyePointOptics& e) {
     e.lookDownDeg = -std::asin(std::clamp(c->dir.z, -1.0, 1.0)) / kDeg;
     e.lookOverDeg = lookOverDeg(p, o, e.position);
     e.luminanceFactorCentre = luminanceFactor(p, c->chain);
-    if (o.twoSurfaces) {
-        auto g = aimAtLcd(o, e.position, {}, WindshieldPath::Ghost, c->dir);
-        if (g) {
-            e.ghostSeparationCentreArcmin = angleBetween(c->dir, g->dir) * kArcminPerRad;
-            const ChainTrace& pc = c->chain;
-            const ChainTrace& gc = g->chain;
-            e.ghostRatioCentre =
-                (gc.windshieldS + gc.windshieldP) / (pc.windshieldS + pc.windshieldP);
-            e.ghostRatioCentreS = gc.windshieldS / pc.windshieldS;
-            if (pc.windshieldP > 1e-12) e.ghostRatioCentreP = gc.windshieldP / pc.windshieldP;
-        }
+    if (auto g = ghostOf(o, e.position, {}, *c)) {
+        e.ghostSeparationCentreArcmin = g->separationArcmin;
+        e.ghostRatioCentre = g->ratio;
+        e.ghostRatioCentreS = g->ratioS, e.ghostRatioCentreP = g->ratioP;
     }
     // The field of view between the images of the LCD's edge midpoints (NaN, written null,
     // where an edge cannot be aimed at from this eye point).

@@ -86,15 +86,25 @@ double surfaceReflectance(const HudParams& p, double cosI) {
                              static_cast<float>(p.windshieldIor));
 }
 
-double chainFactor(const HudParams& p, double cosI) {
-    double w;
-    if (p.windshieldModel == "coated") {
-        w = p.combinerReflectance;
-    } else {
-        const double R = surfaceReflectance(p, cosI);
-        w = R + (1 - R) * (1 - R) * R;
-    }
+namespace {
+
+// Mirrors x the windshield's reflection for one surface reflectance R: the slab's inner
+// surface plus its ghost, R + (1 - R)² R, or the coating's reflectance.
+double chainFactorFor(const HudParams& p, double R) {
+    const double w =
+        p.windshieldModel == "coated" ? p.combinerReflectance : R + (1 - R) * (1 - R) * R;
     return p.concaveReflectance * p.foldReflectance * w;
+}
+
+}  // namespace
+
+double chainFactor(const HudParams& p, double cosI) {
+    return chainFactorFor(p, surfaceReflectance(p, cosI));
+}
+
+double polarizedChainFactor(const HudParams& p, double cosI, bool s) {
+    const FresnelSP r = fresnelDielectricSP(std::abs(cosI), p.windshieldIor);
+    return chainFactorFor(p, s ? r.s : r.p);
 }
 
 Vec3d viewDirection(const HudOptics& o, double rightDeg, double upDeg) {
@@ -415,15 +425,15 @@ void fitLcd(const HudParams& p, HudOptics& o, double tilt) {
         o.pgu.centre = pc;
         o.pgu.axisU = u;
         o.pgu.axisV = v;
-        if (pass == 1 || tilt == 0) break;
-        o.pguMirrored = dot(cross(u, v), np) < 0;
+        if (pass == 1) break;
+        o.pguMirrored = dot(cross(u, v), np) < 0;  // from the untilted frame
+        if (tilt == 0) break;
         // The tilted plane through the centre: its normal turned about u, away from v.
         n = normalize(np * std::cos(tilt) - v * std::sin(tilt));
         Vec3d vt = normalize(cross(n, u));
         if (dot(vt, v) < 0) vt = vt * -1.0;
         o.pgu.axisV = vt;
     }
-    if (tilt == 0) o.pguMirrored = dot(cross(o.pgu.axisU, o.pgu.axisV), np) < 0;
     o.pguTiltDeg = tilt / kDeg;
     fitRect(&o.pgu,
             {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv), onPgu(hh, 0),
@@ -537,10 +547,8 @@ void setOuterSurface(const HudParams& p, HudOptics& o, double wedgeRad) {
 // The glass's thickness where the inner surface meets the dashboard and the roof; both must be
 // positive, or the two surfaces cross inside the windshield.
 void checkWedgeThickness(const HudParams& p, const HudOptics& o) {
-    for (auto [edge, z] :
-         {std::pair{"bottom", p.dashboardHeight}, std::pair{"top", p.roofHeight}}) {
-        const double beta = p.rakeDeg * kDeg;
-        const double y = o.windshieldPoint.y - (z - o.windshieldPoint.z) / std::tan(beta);
+    for (auto [edge, y, z] : {std::tuple{"bottom", o.windshieldBottomY, p.dashboardHeight},
+                              std::tuple{"top", o.windshieldTopY, p.roofHeight}}) {
         const Vec3d q{o.windshieldPoint.x, y, z};
         const double t =
             dot(o.outerPoint - q, o.outerNormal) / dot(o.windshieldNormal, o.outerNormal);

@@ -107,5 +107,8 @@ double surfaceReflectance(const HudParams& p, double cosI);
 /// concave R x fold R x windshield reflection, where the slab's reflection is the inner
 /// surface's plus the ghost from the outer one, (1 - R)² R (where the two images overlap).
 double chainFactor(const HudParams& p, double cosI);
+/// The same for light polarized s (perpendicular to the windshield's plane of incidence) or p
+/// — an LCD's polarization turned so — with that state's Fresnel reflectance in both images.
+double polarizedChainFactor(const HudParams& p, double cosI, bool s);
 
 }  // namespace imphoton::hud

@@ -149,6 +149,9 @@ TEST(HudParameters, ImpossibleOnesAreClearErrors) {
         "hud.json: hud.virtual_image.distance: a flat projection mirror puts the virtual "
         "image at the unfolded path eye - windshield - mirror - fold mirror - LCD (1.430 m): "
         "omit the key or give that distance");
+    EXPECT_EQ(errorOf(hudScene(R"({"led_luminance": 100})",
+                               R"(, "optics": {"concave_shape": "toroidal"})")),
+              "hud.json: hud.optics.concave_shape: must be 'spherical' or 'flat', got 'toroidal'");
     EXPECT_EQ(errorOf(hudScene(R"({"contrast_ratio": 0.5})")),
               "hud.json: hud.pgu.contrast_ratio: must be >= 1");
     EXPECT_EQ(errorOf(hudScene(R"({"symbols": "smiley"})")),

@@ -245,6 +245,8 @@ void checkParameterRanges(const HudParams& p) {
         fail("windshield.model",
              "must be 'slab', 'wedge' or 'coated', got '" + p.windshieldModel + "'");
     if (!(std::abs(p.wedgeMrad) < 50)) fail("windshield.wedge_mrad", "must be in (-50, 50) mrad");
+    if (p.concaveShape != "spherical" && p.concaveShape != "flat")
+        fail("optics.concave_shape", "must be 'spherical' or 'flat', got '" + p.concaveShape + "'");
     if (p.combinerReflectance < 0 || p.combinerTransmittance < 0 ||
         p.combinerReflectance + p.combinerTransmittance > 1)
         fail("windshield.reflectance", "reflectance and transmittance must be >= 0 with sum <= 1");

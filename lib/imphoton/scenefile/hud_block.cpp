@@ -77,9 +77,6 @@ hud::HudParams parseHudBlock(Node n,
         p.foldReflectance = o.number("fold_reflectance", p.foldReflectance);
         p.concaveShape = o.string("concave_shape", p.concaveShape);
         p.pguTiltDeg = o.number("pgu_tilt_deg", p.pguTiltDeg);
-        if (p.concaveShape != "spherical" && p.concaveShape != "flat")
-            o.failAt(o.keyPath("concave_shape"),
-                     "must be 'spherical' or 'flat', got '" + p.concaveShape + "'");
         o.finish();
     }
     if (n.has("pgu")) {

@@ -80,7 +80,7 @@ TEST(SceneFile, UnknownMaterialType) {
     EXPECT_EQ(
         messageOf(withBody(R"("materials": {"m": {"type": "velvet"}}, )" + kLight)),
         "scene.json: materials.m.type: unknown material type 'velvet' (expected diffuse, mirror, "
-        "dielectric, coated, glossy, emitter or absorber)");
+        "dielectric, coated, glossy, emitter, absorber or polarizer)");
 }
 
 TEST(SceneFile, NaNAndInfiniteCoordinates) {

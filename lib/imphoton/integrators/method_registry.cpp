@@ -51,17 +51,9 @@ MethodChoice chooseMethod(const std::string& requested, const TransportAnalysis&
     if (!isMethodName(requested))
         throw InputError("render.method: unknown method '" + requested + "' (expected " +
                          methodNameList() + ")");
-    if (const Method* m = findMethod(requested)) {
-        if (t.polarized && m != &pathTracerMethod())
-            throw InputError("render.method: " + std::string(m->name) +
-                             " does not carry polarized light yet (" + t.polarizedReason +
-                             "); use pt or auto");
-        return {m, "requested"};
-    }
-    if (t.polarized)
-        return {&pathTracerMethod(),
-                "auto: polarized light (" + t.polarizedReason +
-                    "): path tracing, the one method that carries it along specular chains"};
+    // All three methods carry polarized light along their specular chains, camera and light
+    // side alike (polarized_chain.h): the choice does not depend on it.
+    if (const Method* m = findMethod(requested)) return {m, "requested"};
     if (t.caustics)
         return {&cpimMethod(), "auto: caustics are possible (" + t.causticsReason + "): cpim"};
     if (!t.indirect)

@@ -23,7 +23,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
     Rgb L;
     CameraPathState st;
     st.view.start(ray.d);
-    // Polarization along the camera's specular chain, in polarized scenes only.
+    // Polarization along the path's specular chains, in polarized scenes only.
     PolarizedChain chain;
     PolarizedChain* polar = nullptr;
     if (scene.transport().polarized) {
@@ -40,7 +40,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
             const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
             Rgb e = st.cameraChain ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
                                    : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf);
-            if (polar && polar->active) e *= static_cast<float>(polar->depolarize());
+            if (polar) e *= static_cast<float>(polar->depolarize());
             L += beta * e;
             break;
         }
@@ -49,7 +49,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         // Emission seen by this ray.
         if (hit.lightId >= 0) {
             Rgb e = emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevPdf);
-            if (polar && polar->active)
+            if (polar)
                 e *= static_cast<float>(polar->emitted(scene.material(hit.materialId), ray.d));
             L += beta * e;
         }
@@ -60,8 +60,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         const SurfaceBsdf bsdf = surfaceBsdf(scene, hit);
         if (isAbsorber(bsdf.bsdf)) break;
         // A diffuse or glossy vertex depolarizes before its direct light is estimated.
-        if (polar && polar->active && !bsdf.isDelta())
-            st.beta *= static_cast<float>(polar->depolarize());
+        if (polar && !bsdf.isDelta()) st.beta *= static_cast<float>(polar->depolarize());
         if (!bsdf.isDelta())
             L += beta * (depth == 0 && firstDirect
                              ? *firstDirect
@@ -70,7 +69,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
 
         const auto next = st.scatter(scene, hit, bsdf, wo, rng);
         if (!next) break;
-        if (polar && polar->active)  // a delta event: the non-delta ones depolarized above
+        if (polar && bsdf.isDelta())  // the non-delta events depolarized above
             polar->deltaEvent(scene.material(hit.materialId), hit.ng, ray.d, next->d,
                               dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
         ray = *next;

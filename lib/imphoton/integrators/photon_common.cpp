@@ -33,6 +33,8 @@ std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 ce
     if (p.atInfinity && radius < scene.radius())
         p.ray = startOutside(p.ray, scene.center(), scene.radius());
     p.beta = es->weight / pmf;
+    if (const auto* area = std::get_if<AreaLight>(&scene.lights()[li]))
+        p.emitter = &area->material();
     return p;
 }
 

@@ -5,6 +5,7 @@
 
 #include "imphoton/core/rng.h"
 #include "imphoton/integrators/integrator.h"
+#include "imphoton/integrators/polarized_chain.h"
 #include "imphoton/integrators/window_chain.h"
 #include "imphoton/maps/photon_map.h"
 #include "imphoton/materials/material.h"
@@ -24,7 +25,8 @@ float progressiveRadiusScale(uint32_t phase, float alpha);
 struct EmittedPath {
     Ray ray;
     Rgb beta;
-    bool atInfinity = false;  ///< from a light at infinity (sun, sky)
+    bool atInfinity = false;            ///< from a light at infinity (sun, sky)
+    const Material* emitter = nullptr;  ///< an area light's material (its polarization)
 };
 /// Lights at infinity send their paths from a disc facing them that covers the sphere
 /// (center, radius): by default the scene's.
@@ -127,18 +129,30 @@ enum class LightWalk { Scatter, Stop };
 /// scatters (scatterLightPath: importance sampling, roulette) and the next hit is found, for
 /// at most maxDepth scattering events. `window` follows the window chain when given; `rays`
 /// counts the intersection queries.
+/// In a polarized scene the walk carries the light's polarization along its delta chains
+/// (polarized_chain.h), from `emitter`'s state (nullptr: unpolarized): the factor is folded
+/// into beta at each non-delta hit, before `visit` sees it.
 template <class Visit>
 void walkLightPathFrom(const Scene& scene, SurfaceHit hit, Vec3 d, Rgb beta, Pcg32& rng,
-                       int maxDepth, WindowChain* window, uint64_t* rays, Visit&& visit) {
+                       int maxDepth, WindowChain* window, uint64_t* rays, Visit&& visit,
+                       const Material* emitter = nullptr) {
+    PolarizedLight polar;
+    polar.start(scene, emitter, d);
     for (int depth = 0; depth < maxDepth; ++depth) {
         const Material& mat = scene.material(hit.materialId);
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) return;
+        if (polar.active && !bsdf.isDelta()) {
+            beta *= static_cast<float>(polar.depolarize());
+            if (beta.isBlack()) return;
+        }
         if (visit(static_cast<const SurfaceHit&>(hit), bsdf, d, static_cast<const Rgb&>(beta),
                   depth) == LightWalk::Stop)
             return;
         const auto ray = scatterLightPath(scene, hit, bsdf, d, beta, rng, window);
         if (!ray) return;
+        if (polar.active && bsdf.isDelta())
+            polar.deltaEvent(mat, hit.ng, d, ray->d, dot(ray->d, hit.ng) * dot(d, hit.ng) > 0);
         ++*rays;
         if (!scene.intersect(*ray, &hit)) return;
         d = ray->d;
@@ -152,7 +166,8 @@ void walkLightPath(const Scene& scene, const EmittedPath& path, Pcg32& rng, int 
     SurfaceHit hit;
     ++*rays;
     if (!scene.intersect(path.ray, &hit)) return;
-    walkLightPathFrom(scene, hit, path.ray.d, path.beta, rng, maxDepth, window, rays, visit);
+    walkLightPathFrom(scene, hit, path.ray.d, path.beta, rng, maxDepth, window, rays, visit,
+                      path.emitter);
 }
 
 }  // namespace imphoton

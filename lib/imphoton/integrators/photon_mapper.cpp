@@ -12,6 +12,7 @@
 #include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
+#include "imphoton/integrators/polarized_chain.h"
 #include "imphoton/integrators/quarter_split.h"
 #include "imphoton/integrators/window_chain.h"
 
@@ -82,6 +83,8 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
     Ray ray = cameraRay;
     CameraPathState st;
     st.view.start(ray.d);
+    PolarizedChain polar;  // along the delta chain, in polarized scenes only
+    polar.start(scene, ray.d);
     const Rgb& beta = st.beta;
     Rgb L;
     float pathLength = 0;
@@ -89,6 +92,7 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
         SurfaceHit hit;
         ++row.rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
+            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
             for (uint32_t li : infiniteLightsSeenByCamera(scene, st.view.unbentTo(ray.d)))
                 L += beta * infiniteLe(scene.lights()[li], ray.d);
             break;
@@ -96,10 +100,15 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
         pathLength += hit.t;
         const Material& mat = scene.material(hit.materialId);
         const Vec3 wo = -ray.d;
-        if (hit.lightId >= 0) L += beta * mat.emission(hit.uv, dot(hit.ng, wo));
+        if (hit.lightId >= 0) {
+            Rgb e = mat.emission(hit.uv, dot(hit.ng, wo));
+            if (polar.active) e *= static_cast<float>(polar.emitted(mat, ray.d));
+            L += beta * e;
+        }
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) break;
         if (!bsdf.isDelta()) {
+            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
             // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
             L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true,
                                        &row.rays);
@@ -116,6 +125,9 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
         }
         const auto next = st.scatter(scene, hit, bsdf, wo, rng);
         if (!next) break;
+        if (polar.active)
+            polar.deltaEvent(mat, hit.ng, ray.d, next->d,
+                             dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
         ray = *next;
     }
     return L;

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "imphoton/polarization/mueller.h"
-
 namespace imphoton {
 
 namespace {
@@ -32,30 +30,69 @@ Mueller relative(Mueller m) {
     return m;
 }
 
-// The glass: light comes from dOut's side (for a reflection, the camera's side) to the
-// camera's side. n is the outward normal: the camera ray enters when it runs against it.
-Mueller dielectric(const Material& m, Vec3d n, Vec3d dIn, Vec3d dOut, bool transmission) {
+// The glass: n_near is the index on the side the light comes from.
+Mueller dielectric(const Material& m, Vec3d n, Vec3d lightIn, bool transmission) {
     const double ior = m.ior;
-    const bool cameraOutside = dot(dIn, n) < 0;
-    const double nCamera = cameraOutside ? 1 : ior, nFar = cameraOutside ? ior : 1;
-    if (!transmission)
-        return relative(polarization::fresnelReflection(std::abs(dot(dIn, n)), nFar / nCamera));
-    return relative(polarization::fresnelTransmission(std::abs(dot(dOut, n)), nCamera / nFar));
+    const bool fromOutside = dot(lightIn, n) < 0;
+    const double eta = fromOutside ? ior : 1 / ior;  // n_far / n_near
+    const double cosI = std::abs(dot(lightIn, n));
+    return relative(transmission ? polarization::fresnelTransmission(cosI, eta)
+                                 : polarization::fresnelReflection(cosI, eta));
+}
+
+// The unit vector along a polarization axis projected across the ray w, or nothing when the
+// axis lies along the ray.
+std::optional<Vec3d> across(Vec3 axis, Vec3d w) {
+    const Vec3d a = toDouble(axis);
+    const Vec3d p = a - w * dot(a, w);
+    if (dot(p, p) < 1e-12) return std::nullopt;
+    return normalize(p);
+}
+
+// The s direction of an event; at normal incidence any, best the current frame's.
+Vec3d sOf(Vec3d ray, Vec3d n, Vec3d frame) {
+    const Vec3d s = cross(ray, n);
+    if (dot(s, s) > 1e-18) return normalize(s);
+    return dot(frame, frame) > 0 ? frame : anyPerpendicular(ray);
 }
 
 }  // namespace
 
-void PolarizedChain::startChain(const Scene& scene, Vec3 d) {
+Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, Vec3d lightOut,
+                          bool transmission, Vec3d s) {
+    (void)lightOut;
+    switch (m.type) {
+        case MaterialType::Dielectric:
+            return dielectric(m, n, lightIn, transmission);
+        case MaterialType::Polarizer: {
+            const auto a = across(m.polarizationAxis, lightIn);
+            if (!a || !transmission) return Mueller::identity();
+            return relative(polarization::linearPolarizer(polarization::basisAngle(s, *a, lightIn),
+                                                          1, m.extinctionRatio));
+        }
+        case MaterialType::Coated:
+            if (m.hasSP())
+                return relative(
+                    transmission
+                        ? polarization::diattenuator(m.transmittanceS, m.transmittanceP)
+                        : polarization::mirrorDiattenuator(m.reflectanceS, m.reflectanceP));
+            [[fallthrough]];
+        default:
+            // Mirrors and unpolarizing coatings: a reflection reverses the handedness.
+            return transmission ? Mueller::identity() : polarization::idealMirror();
+    }
+}
+
+void PolarizedChain::startChain(const Scene& scene, Vec3 d, bool analyzer) {
     const Vec3d w = toDouble(d) * -1.0;  // the light's direction, towards the eye
-    const Vec3d a = toDouble(scene.analyzerAxis());
-    const Vec3d aPerp = a - w * dot(a, w);
-    if (dot(aPerp, aPerp) > 1e-12) {
-        x = normalize(aPerp);
+    const auto a = analyzer ? across(scene.analyzerAxis(), w) : std::nullopt;
+    if (a) {
+        x = *a;
         const Mueller p = polarization::linearPolarizer(0, scene.analyzerTransmittance(),
                                                         scene.analyzerExtinction());
         row = {p(0, 0), p(0, 1), p(0, 2), p(0, 3)};
     } else {
-        x = anyPerpendicular(w);
+        x = {};
         row = {1, 0, 0, 0};
     }
 }
@@ -64,13 +101,8 @@ void PolarizedChain::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut
                                 bool transmission) {
     const Vec3d n = toDouble(n3), dIn = toDouble(dIn3), dOut = toDouble(dOut3);
     const Vec3d wLeave = dIn * -1.0;  // the light leaving the event towards the eye
-    Vec3d s = cross(dIn, n);
-    s = dot(s, s) > 1e-18 ? normalize(s) : x;  // normal incidence: any s
-    Mueller e = Mueller::identity();
-    if (m.type == MaterialType::Dielectric)
-        e = dielectric(m, n, dIn, dOut, transmission);
-    else if (!transmission)
-        e = polarization::idealMirror();  // mirrors and coatings: handedness reversed
+    const Vec3d s = sOf(dIn, n, x);
+    const Mueller e = deltaEventMueller(m, n, dOut * -1.0, wLeave, transmission, s);
     row = times(times(row, polarization::rotator(polarization::basisAngle(s, x, wLeave))), e);
     x = s;
 }
@@ -78,13 +110,36 @@ void PolarizedChain::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut
 double PolarizedChain::emitted(const Material& m, Vec3 dIn3) const {
     if (!m.isPolarizedEmitter()) return row[0];
     const Vec3d w = toDouble(dIn3) * -1.0;
-    const Vec3d a = toDouble(m.polarizationAxis);
-    const Vec3d aPerp = a - w * dot(a, w);
-    if (dot(aPerp, aPerp) < 1e-12) return row[0];  // E along the ray: no preferred axis
+    const auto a = across(m.polarizationAxis, w);
+    if (!a) return row[0];  // E along the ray: no preferred axis
     const polarization::Stokes se{{1, m.polarizationDegree, 0, 0}};
     const polarization::Stokes sx =
-        polarization::rotateBasis(se, polarization::basisAngle(normalize(aPerp), x, w));
+        polarization::rotateBasis(se, polarization::basisAngle(*a, x, w));
     return row[0] * sx[0] + row[1] * sx[1] + row[2] * sx[2] + row[3] * sx[3];
+}
+
+void PolarizedLight::start(const Scene& scene, const Material* emitter, Vec3 d3) {
+    active = scene.transport().polarized;
+    if (!active) return;
+    const Vec3d d = toDouble(d3);
+    const auto a = emitter && emitter->isPolarizedEmitter() ? across(emitter->polarizationAxis, d)
+                                                            : std::nullopt;
+    if (a) {
+        x = *a;
+        s = {{1, emitter->polarizationDegree, 0, 0}};
+    } else {
+        x = {};
+        s = polarization::Stokes::unpolarized(1);
+    }
+}
+
+void PolarizedLight::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut3,
+                                bool transmission) {
+    const Vec3d n = toDouble(n3), dIn = toDouble(dIn3), dOut = toDouble(dOut3);
+    const Vec3d sp = sOf(dIn, n, x);
+    s = deltaEventMueller(m, n, dIn, dOut, transmission, sp) *
+        polarization::rotateBasis(s, polarization::basisAngle(x, sp, dIn));
+    x = sp;
 }
 
 }  // namespace imphoton

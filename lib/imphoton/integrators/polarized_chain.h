@@ -1,49 +1,92 @@
 #pragma once
-// Polarization along a camera path's specular chain. A camera path is traced from the eye;
-// light runs it backwards. What the camera records of light arriving along the path's current
-// segment is row · S, where S is that light's Stokes vector in the segment's reference frame
-// (polarization/stokes.h) and `row` the first row of (analyzer · M_1 · ... · M_k), M_i the
-// Mueller matrices of the delta events passed so far, each relative to the unpolarized factor
-// the path's scalar throughput already carries (M / M00: beta stays what it is in a scalar
-// scene, and beta · row · S is the polarized estimate; the dielectric's choice of reflection
-// or transmission with its unpolarized probability stays unbiased). Each event is taken in
-// its s/p basis (s = the camera ray × the normal, perpendicular to the plane of incidence),
-// and the row is turned from the segment's frame to it; the light arriving at the event then
-// has s as its frame. The first diffuse or glossy event depolarizes: its BRDF is for
-// unpolarized light, so the row collapses to its first element, folded into beta, and the rest
-// of the path is scalar. Emitters give S = (1, d, 0, 0) in the basis of their axis projected
-// perpendicular to the ray (d the degree); lights at infinity are unpolarized.
+// Polarization along a path's specular chain, from the camera (PolarizedChain) and from a
+// light (PolarizedLight). Each delta event is taken in its s/p basis: s = the ray × the
+// normal, perpendicular to the plane of incidence (polarization/stokes.h for the frames); the
+// state is turned into it from the frame it arrived in, and leaves with s as its frame.
+// Mueller matrices are used relative to the unpolarized factor the path's scalar throughput
+// already carries (M / M00): beta stays what it is in a scalar scene, and beta times the
+// polarized factor is the estimate; the dielectric's choice of reflection or transmission
+// with its unpolarized probability stays unbiased. The first diffuse or glossy event
+// depolarizes (their BRDFs are for unpolarized light): the factor is folded into beta and the
+// path goes on unpolarized; a later delta chain (glass between a wall and a polarized lamp, a
+// polarizer sheet) is followed again from there.
+//
+// Camera side: a camera path is traced from the eye and light runs it backwards. What the
+// camera records of light arriving along the current segment is row · S, S the light's Stokes
+// vector in the segment's frame and `row` the first row of (analyzer · M_1 · ... · M_k).
+// Emitters give S = (1, d, 0, 0) in the basis of their axis projected perpendicular to the
+// ray (d the degree); lights at infinity are unpolarized.
+//
+// Light side: a light path carries S itself, relative, from its emitter to its first
+// non-delta hit, where the photon (or the forward ray) gets S0 as its factor.
 #include <array>
 
+#include "imphoton/polarization/mueller.h"
 #include "imphoton/scene/scene.h"
 
 namespace imphoton {
 
+/// The Mueller matrix of a delta event at a surface of material m with unit normal n (either
+/// side), for light travelling along lightIn and leaving along lightOut, in the s/p basis
+/// with s (unit, perpendicular to both rays), relative to its unpolarized factor.
+polarization::Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, Vec3d lightOut,
+                                        bool transmission, Vec3d s);
+
 struct PolarizedChain {
     bool active = false;
     std::array<double, 4> row{1, 0, 0, 0};
-    Vec3d x;  ///< reference direction of the current segment's light, perpendicular to it
+    /// Reference direction of the current segment's light, perpendicular to it; zero while
+    /// the state is unpolarized (no frame needed).
+    Vec3d x;
 
     /// At the camera ray `d` (from the eye): active in a polarized scene, with the analyzer.
     void start(const Scene& scene, Vec3 d) {
         active = scene.transport().polarized;
-        if (active) startChain(scene, d);
+        if (active) startChain(scene, d, true);
     }
-    /// A delta event at a surface with unit outward normal n (SurfaceHit::ng): the camera ray
-    /// arrived along dIn and leaves along dOut. Only while active.
+    /// A shadow ray along d from a point that depolarizes (next-event estimation through
+    /// windows): active in a polarized scene, no analyzer.
+    void startAtSurface(const Scene& scene, Vec3 d) {
+        active = scene.transport().polarized;
+        if (active) startChain(scene, d, false);
+    }
+    /// A delta event at a surface with unit normal n (either side): the camera ray arrived
+    /// along dIn and leaves along dOut. Only while active.
     void deltaEvent(const Material& m, Vec3 n, Vec3 dIn, Vec3 dOut, bool transmission);
     /// The factor for an emitter's light arriving along the current segment (camera ray dIn).
     /// Only while active.
     double emitted(const Material& m, Vec3 dIn) const;
-    /// Unpolarized light arriving (a light at infinity) or the first non-delta event: the
-    /// factor, and the chain ends. Only while active.
+    /// Unpolarized light arriving (a light at infinity) or a non-delta event: the factor; the
+    /// chain starts again, unpolarized. Only while active.
     double depolarize() {
-        active = false;
-        return row[0];
+        const double f = row[0];
+        row = {1, 0, 0, 0};
+        x = {};
+        return f;
     }
 
   private:
-    void startChain(const Scene& scene, Vec3 d);
+    void startChain(const Scene& scene, Vec3 d, bool analyzer);
+};
+
+struct PolarizedLight {
+    bool active = false;
+    polarization::Stokes s{{1, 0, 0, 0}};
+    Vec3d x;  ///< reference direction of s, perpendicular to the current segment; zero: none
+
+    /// Light leaving its light along d: active in a polarized scene; polarized when the
+    /// emitter is (nullptr: unpolarized).
+    void start(const Scene& scene, const Material* emitter, Vec3 d);
+    /// A delta event at a surface with unit normal n (either side): the light arrived along
+    /// dIn and leaves along dOut. Only while active.
+    void deltaEvent(const Material& m, Vec3 n, Vec3 dIn, Vec3 dOut, bool transmission);
+    /// At a non-delta hit: the light's factor; it leaves unpolarized.
+    double depolarize() {
+        const double f = s[0];
+        s = polarization::Stokes::unpolarized(1);
+        x = {};
+        return f;
+    }
 };
 
 }  // namespace imphoton

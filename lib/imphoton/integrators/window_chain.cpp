@@ -1,5 +1,6 @@
 #include "imphoton/integrators/window_chain.h"
 
+#include "imphoton/integrators/polarized_chain.h"
 #include "imphoton/materials/material.h"
 
 namespace imphoton {
@@ -8,11 +9,16 @@ Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit,
                         SurfaceHit* stoppedAt) {
     const Vec3 w = ray.d;
     Rgb T(1.f);
+    // In a polarized scene the panes' s/p transmittances act in sequence on light that the
+    // surface at the ray's origin depolarizes and that comes unpolarized from infinity.
+    PolarizedChain polar;
+    polar.startAtSurface(scene, ray.d);
     for (int faces = 0;; ++faces) {
         SurfaceHit hit;
         ++*rays;
         if (!scene.intersect(ray, &hit)) {
             if (exit) *exit = ray.d;
+            if (polar.active) T *= static_cast<float>(polar.depolarize());
             return sameDirection(ray.d, w) ? T : Rgb();
         }
         if (faces == kMaxWindowFaces) return {};
@@ -25,6 +31,7 @@ Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit,
         const auto t = bsdf.deltaTransmit(-ray.d, TransportMode::Radiance);
         if (!t) return {};
         T *= t->weight;
+        if (polar.active) polar.deltaEvent(mat, hit.ng, ray.d, t->wi, true);
         ray = scene.spawnRay(hit, t->wi);
     }
 }

@@ -12,6 +12,19 @@ Material Material::coated(Rgb r, Rgb t) {
     m.transmittance = t;
     return m;
 }
+Material Material::polarizer(Vec3 axis, float k1, double extinctionRatio) {
+    Material m = make(MaterialType::Polarizer, Rgb(0.f));
+    m.polarizationAxis = axis;
+    m.transmittance = Rgb(k1);
+    m.extinctionRatio = extinctionRatio;
+    return m;
+}
+Material Material::coatedSP(double Rs, double Rp, double Ts, double Tp) {
+    Material m =
+        coated(Rgb(static_cast<float>((Rs + Rp) / 2)), Rgb(static_cast<float>((Ts + Tp) / 2)));
+    m.reflectanceS = Rs, m.reflectanceP = Rp, m.transmittanceS = Ts, m.transmittanceP = Tp;
+    return m;
+}
 Material Material::glossy(Rgb f0, float roughness) {
     Material m = make(MaterialType::Glossy, f0);
     m.roughness = roughness;
@@ -81,6 +94,13 @@ Bsdf Material::bsdfAt(Vec2) const {
             return DiffuseBsdf{reflectance};
         case MaterialType::Absorber:
             return AbsorberBsdf{};
+        case MaterialType::Polarizer: {
+            // Unpolarized light passes the mean of the principal transmittances.
+            const float k2 = std::isinf(extinctionRatio)
+                                 ? 0.f
+                                 : transmittance[0] / static_cast<float>(extinctionRatio);
+            return CoatedBsdf{Rgb(0.f), Rgb((transmittance[0] + k2) / 2)};
+        }
     }
     return AbsorberBsdf{};
 }

@@ -21,7 +21,16 @@ namespace imphoton {
 using Bsdf =
     std::variant<DiffuseBsdf, MirrorBsdf, DielectricBsdf, CoatedBsdf, GgxBsdf, AbsorberBsdf>;
 
-enum class MaterialType { Diffuse, Mirror, Dielectric, Coated, Glossy, Emitter, Absorber };
+enum class MaterialType {
+    Diffuse,
+    Mirror,
+    Dielectric,
+    Coated,
+    Glossy,
+    Emitter,
+    Absorber,
+    Polarizer
+};
 
 struct Material {
     std::string name;
@@ -39,8 +48,14 @@ struct Material {
     // Emitter only: linearly polarized light, its E field along polarizationAxis projected
     // perpendicular to each emitted ray (zero: unpolarized), with degree polarizationDegree
     // (an LCD's polarizer: 1). The luminance above is the total (Stokes S0).
+    // A polarizer sheet's transmission axis, projected across each ray, too.
     Vec3 polarizationAxis{0.f, 0.f, 0.f};
     float polarizationDegree = 1.f;
+    // Polarizer only: the ratio of the principal transmittances k1 / k2 (k1 = transmittance).
+    double extinctionRatio = INFINITY;
+    // Coated only, optional: power reflectances and transmittances for s and p light (the
+    // unpolarized pair above is their mean); negative when not given.
+    double reflectanceS = -1, reflectanceP = -1, transmittanceS = -1, transmittanceP = -1;
     bool twoSided = false;
 
     static Material diffuse(Rgb rho) { return make(MaterialType::Diffuse, rho); }
@@ -50,12 +65,25 @@ struct Material {
     static Material glossy(Rgb f0, float roughness);
     static Material emitter(Rgb luminance, Rgb reflectance = Rgb(0.f));
     static Material absorber() { return make(MaterialType::Absorber, Rgb()); }
+    /// A sheet polarizer: straight-through transmission k1 for E along the axis (projected
+    /// across the ray), k1 / extinctionRatio across it; no reflection.
+    static Material polarizer(Vec3 axis, float k1, double extinctionRatio = INFINITY);
+    /// A coating with s and p reflectances and transmittances.
+    static Material coatedSP(double Rs, double Rp, double Ts, double Tp);
 
     /// Glass or a transmitting coating: a delta surface that lets light through unbent
     /// when it is a pane (integrators/window_chain.h).
     bool isWindow() const {
-        return type == MaterialType::Dielectric ||
+        return type == MaterialType::Dielectric || type == MaterialType::Polarizer ||
                (type == MaterialType::Coated && !transmittance.isBlack());
+    }
+    /// A coating with separate s and p figures.
+    bool hasSP() const { return type == MaterialType::Coated && reflectanceS >= 0; }
+    /// Changes the polarization of light it passes (beyond what a dielectric's or a mirror's
+    /// geometry does): a polarizer sheet or a coating with unequal s and p figures.
+    bool polarizes() const {
+        return type == MaterialType::Polarizer ||
+               (hasSP() && (reflectanceS != reflectanceP || transmittanceS != transmittanceP));
     }
     bool isEmissive() const { return type == MaterialType::Emitter && !luminance.isBlack(); }
     bool isPolarizedEmitter() const {

@@ -109,6 +109,14 @@ Mueller fresnelTransmission(double cosThetaI, double eta) {
     return m;
 }
 
+Mueller mirrorDiattenuator(double Rs, double Rp) {
+    return fromAmplitudes(-std::sqrt(std::max(Rs, 0.0)), std::sqrt(std::max(Rp, 0.0)));
+}
+
+Mueller diattenuator(double Ts, double Tp) {
+    return fromAmplitudes(std::sqrt(std::max(Ts, 0.0)), std::sqrt(std::max(Tp, 0.0)));
+}
+
 Mueller idealMirror(double reflectance) {
     return Mueller::diagonal(reflectance, reflectance, -reflectance, -reflectance);
 }

@@ -43,6 +43,11 @@ Mueller fresnelReflection(double cosThetaI, double eta);
 Mueller fresnelTransmission(double cosThetaI, double eta);
 /// The ideal mirror.
 Mueller idealMirror(double reflectance = 1);
+/// A coating's reflection with power reflectances Rs, Rp and a mirror's phase (r_s < 0 < r_p,
+/// as the ideal mirror: handedness reversed); in the s/p basis.
+Mueller mirrorDiattenuator(double Rs, double Rp);
+/// Transmission with power transmittances Ts, Tp and no retardance; in the s/p basis.
+Mueller diattenuator(double Ts, double Tp);
 /// A linear polarizer with its transmission axis at `axisAngle` (radians from x towards y),
 /// transmitting k1 of light polarized along the axis and k2 = k1 / extinctionRatio across it.
 Mueller linearPolarizer(double axisAngle, double k1 = 1, double extinctionRatio = INFINITY);

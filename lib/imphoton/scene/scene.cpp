@@ -41,6 +41,11 @@ TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
             t.polarizedReason = "material '" + m.name + "' emits polarized light";
             break;
         }
+    for (const Material& m : d.materials)
+        if (!t.polarized && m.polarizes()) {
+            t.polarized = true;
+            t.polarizedReason = "material '" + m.name + "' polarizes light";
+        }
     if (!t.polarized && dot(d.camera.analyzerAxis, d.camera.analyzerAxis) > 0) {
         t.polarized = true;
         t.polarizedReason = "the camera looks through a polarizer";

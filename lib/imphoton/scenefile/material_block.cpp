@@ -1,4 +1,5 @@
-// "materials": named materials (diffuse, mirror, dielectric, coated, glossy, emitter, absorber).
+// "materials": named materials (diffuse, mirror, dielectric, coated, glossy, emitter, absorber,
+// polarizer).
 #include "imphoton/core/error.h"
 #include "imphoton/io/png.h"
 #include "imphoton/scenefile/blocks.h"
@@ -16,11 +17,41 @@ Material parseMaterial(Node n, const std::string& name, const ParseContext& ctx)
         const double ior = n.number("ior", 1.5);
         if (!(ior > 1)) n.failAt(n.keyPath("ior"), "must be > 1");
         m = Material::dielectric(static_cast<float>(ior));
+    } else if (type == "coated" && (n.has("reflectance_s") || n.has("reflectance_p"))) {
+        // A coating that treats s and p light apart: the four figures, grey.
+        for (const char* k : {"reflectance", "transmittance"})
+            if (n.has(k))
+                n.failAt(n.keyPath(k),
+                         "not allowed with reflectance_s/_p (the unpolarized "
+                         "figures are their means)");
+        auto fraction = [&](const char* k) {
+            const double v = n.has(k) ? n.number(k) : 0.0;
+            if (!(v >= 0 && v <= 1)) n.failAt(n.keyPath(k), "must be in [0, 1]");
+            return v;
+        };
+        const double Rs = fraction("reflectance_s"), Rp = fraction("reflectance_p");
+        const double Ts = fraction("transmittance_s"), Tp = fraction("transmittance_p");
+        if (Rs + Ts > 1 + 1e-9) n.fail("reflectance_s + transmittance_s must not exceed 1");
+        if (Rp + Tp > 1 + 1e-9) n.fail("reflectance_p + transmittance_p must not exceed 1");
+        m = Material::coatedSP(Rs, Rp, Ts, Tp);
     } else if (type == "coated") {
         const Rgb r = n.rgb("reflectance", 0, 1), t = n.rgb("transmittance", 0, 1);
         for (int i = 0; i < 3; ++i)
             if (r[i] + t[i] > 1.f + 1e-6f) n.fail("reflectance + transmittance must not exceed 1");
         m = Material::coated(r, t);
+    } else if (type == "polarizer") {
+        // An ideal sheet polarizer (no thickness, no reflection): E along the axis, projected
+        // across each ray, passes `transmittance`; across it, transmittance / extinction_ratio.
+        const Vec3d axis = n.vec3("axis");
+        if (!(length(axis) > 0)) n.failAt(n.keyPath("axis"), "must not be zero");
+        const double k1 = n.number("transmittance", 1.0);
+        if (!(k1 > 0 && k1 <= 1)) n.failAt(n.keyPath("transmittance"), "must be in (0, 1]");
+        double ext = INFINITY;
+        if (n.has("extinction_ratio")) {
+            ext = n.number("extinction_ratio");
+            if (!(ext >= 1)) n.failAt(n.keyPath("extinction_ratio"), "must be >= 1");
+        }
+        m = Material::polarizer(toFloat(normalize(axis)), static_cast<float>(k1), ext);
     } else if (type == "glossy") {
         const double rough = n.number("roughness", 0.2);
         if (!(rough > 0 && rough <= 1)) n.failAt(n.keyPath("roughness"), "must be in (0, 1]");
@@ -55,7 +86,8 @@ Material parseMaterial(Node n, const std::string& name, const ParseContext& ctx)
         n.failAt(
             n.keyPath("type"),
             "unknown material type '" + type +
-                "' (expected diffuse, mirror, dielectric, coated, glossy, emitter or absorber)");
+                "' (expected diffuse, mirror, dielectric, coated, glossy, emitter, absorber or "
+                "polarizer)");
     }
     m.name = name;
     n.finish();

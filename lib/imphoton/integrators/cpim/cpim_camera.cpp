@@ -4,6 +4,7 @@
 
 #include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
+#include "imphoton/integrators/polarized_chain.h"
 #include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
@@ -32,6 +33,8 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
     Ray ray = cameraRay;
     CameraPathState st;
     st.view.start(ray.d);
+    PolarizedChain polar;  // along the delta chain, in polarized scenes only
+    polar.start(scene, ray.d);
     const Rgb& beta = st.beta;
     float pathLength = 0;
     int diffuse = 0;
@@ -46,6 +49,7 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         // light at infinity, next-event estimation's (window_chain.h).
         const bool countEmission = diffuse == 0 || !st.lastDelta;
         if (!found) {
+            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
             if (diffuse == 0)
                 *m_cameraOut += beta * infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d));
             else if (countEmission || st.window.unbentTo(ray.d))
@@ -57,12 +61,14 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         const Material& mat = scene.material(hit.materialId);
         const Vec3 wo = -ray.d;
         if (hit.lightId >= 0 && countEmission)
-            *m_cameraOut +=
-                beta * emissionFound(scene, ray, &hit, diffuse > 0, st.prevP, st.prevPdf);
+            *m_cameraOut += beta *
+                            emissionFound(scene, ray, &hit, diffuse > 0, st.prevP, st.prevPdf) *
+                            (polar.active ? static_cast<float>(polar.emitted(mat, ray.d)) : 1.f);
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) break;
         const bool delta = bsdf.isDelta();
         if (!delta) {
+            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
             ++diffuse;
             if (m_set.caustics.size()) {
                 Rgb parts[2];
@@ -97,6 +103,9 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         }
         const auto next = st.scatter(scene, hit, bsdf, wo, m_rng);
         if (!next) break;
+        if (polar.active && delta)
+            polar.deltaEvent(mat, hit.ng, ray.d, next->d,
+                             dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
         ray = *next;
         if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, m_rng)) break;
     }

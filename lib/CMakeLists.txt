@@ -66,6 +66,7 @@ set_target_properties(imphoton_analysis PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The parametric head-up display: optics design, geometry, LCD picture, regions (OpenCV).
 add_library(imphoton_hud STATIC
   imphoton/hud/hud_optics.cpp
+  imphoton/hud/hud_polarization.cpp
   imphoton/hud/chain_aim.cpp
   imphoton/hud/eyebox_optics.cpp
   imphoton/hud/hud_build.cpp

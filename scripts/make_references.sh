@@ -17,8 +17,8 @@ for s in single_plane cornell glass_sphere mirror_room; do
     --threads "$THREADS" -o "data/references/${s}_pt.exr" --log "data/references/${s}_pt.log.json" --quiet
 done
 # The head-up display at its own size (240 x 120, data/hud/hud.json); the committed one ran
-# 720 s on two threads (2026-12-18, after the concave mirror's radius came from Coddington's
-# oblique-mirror equations and the LCD's axes from both edges of the field).
+# 600 s on two threads (2026-12-19, 37 200 samples per pixel, after the LCD became s-polarized
+# at the windshield by default).
 "$BIN" render data/hud/hud.json --method pt --seed 12345 --time $((T * 3 / 2)) --target-error 0 \
   --threads "$THREADS" -o data/references/hud_pt.exr --log data/references/hud_pt.log.json --quiet
 # The EXR headers keep method, seed, samples and time; the per-phase logs are too big to commit.

@@ -14,6 +14,7 @@
 #include "hud_plot.h"
 #include "imphoton/core/error.h"
 #include "imphoton/hud/eyebox_optics.h"
+#include "imphoton/hud/hud_polarization.h"
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/png.h"
 
@@ -160,6 +161,26 @@ int run(const HudOptions& o) {
     const hud::HudOptics& op = sf.hud->optics;
     const double cosI = std::cos(op.incidenceDeg * std::numbers::pi / 180.0);
     const hud::EyeboxOptics eyebox = hud::analyseEyebox(p, op, settings);
+    // The chosen polarization state's factor (the renderer's unpolarized one without any).
+    const double sunglasses = hud::sunglassesAngle(p, op.viewDir * -1.0, op.windshieldNormal);
+    const hud::StateFactor state = hud::stateChainFactor(p, cosI, sunglasses);
+    const double factor = hud::hudIsPolarized(p) ? state.total() : hud::chainFactor(p, cosI);
+    nlohmann::json polar = {
+        {"lcd", !p.pguPolarized                ? "unpolarized"
+                : p.pguPolarizationDeg == 0.0  ? "s"
+                : p.pguPolarizationDeg == 90.0 ? "p"
+                                               : "angle"},
+        {"p_film_reflectance", p.pFilmReflectance},
+        {"sunglasses", p.sunglasses},
+        {"ghost_ratio_centre", state.primary > 0 ? state.ghost / state.primary : 0.0}};
+    if (p.pguPolarized) {
+        polar["lcd_e_field_from_s_deg"] = p.pguPolarizationDeg;
+        polar["lcd_axis"] = vec(hud::pguPolarizationAxis(op, p));
+    }
+    if (p.sunglasses) {
+        polar["sunglasses_axis"] = vec(p.sunglassesAxis);
+        polar["sunglasses_axis_from_s_deg"] = sunglasses * 180 / std::numbers::pi;
+    }
     nlohmann::json j = {
         {"scene", o.scene},
         {"eye", vec(op.eye)},
@@ -194,12 +215,13 @@ int run(const HudOptions& o) {
         {"image_distance_behind_mirror_m", op.imageDistance},
         {"magnification", op.magnification},
         {"dashboard_opening", rect(op.dashOpening)},
-        {"optics_factor_centre", hud::chainFactor(p, cosI)},
+        {"polarization", polar},
+        {"optics_factor_centre", factor},
+        {"optics_factor_centre_unpolarized", hud::chainFactor(p, cosI)},
         {"optics_factor_centre_s", hud::polarizedChainFactor(p, cosI, true)},
         {"optics_factor_centre_p", hud::polarizedChainFactor(p, cosI, false)},
-        {"symbol_luminance_centre_cd_m2", p.ledLuminance * hud::chainFactor(p, cosI)},
-        {"spot_luminance_centre_cd_m2",
-         p.ledLuminance / p.contrastRatio * hud::chainFactor(p, cosI)},
+        {"symbol_luminance_centre_cd_m2", p.ledLuminance * factor},
+        {"spot_luminance_centre_cd_m2", p.ledLuminance / p.contrastRatio * factor},
         {"verified", problem.empty()},
         {"eyebox_grid", {settings.eyeboxColumns, settings.eyeboxRows}},
         {"image_grid", {settings.imageColumns, settings.imageRows}},
@@ -224,7 +246,9 @@ Runner addHudCommand(CLI::App& app) {
         "hud",
         "Describe and check the head-up display of a scene's \"hud\" block: mirror positions and\n"
         "sizes, concave mirror radius, magnification, LCD size, windshield incidence and the\n"
-        "optics' luminance factor (symbol luminance = LED luminance x factor). Exit status 1 if\n"
+        "optics' luminance factor (symbol luminance = LED luminance x factor) for the HUD's\n"
+        "polarization (the LCD's state at the windshield, a p film, sunglasses), with the ghost\n"
+        "ratio for it, and for s and p light and unpolarized. Exit status 1 if\n"
         "the parameters are impossible or the built optics do not pass the beam.\n"
         "Then the optical figures over the eyebox, traced through the specular chain without\n"
         "noise: for each eye point (\"eyebox\", 3 x 3 by default, named as SAE J1757-2 names its\n"

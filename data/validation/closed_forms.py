@@ -100,5 +100,16 @@ for i in range(N):
 f = 1.5 * 0.02 / (4 * 0.5)
 e = 1e5 * 4e-6 * (tsum / N / N) / (math.pi * (f * math.tan(math.radians(0.2665))) ** 2)
 cases["ball lens focusing the sun (caustic)"] = 0.5 * e / math.pi
+# Polarization. Glass n = 1.52 at 64.5°: Fresnel's s and p power reflectances; a lamp of 100
+# cd/m² polarized s gives R_s L, an unpolarized one through a p analyzer R_p L / 2; two ideal
+# polarizer sheets at 60° pass L / 2 cos² 60° (Malus).
+ci = math.cos(math.radians(64.5))
+ct = math.sqrt(1 - (1 - ci * ci) / 1.52**2)
+r_s = ((ci - 1.52 * ct) / (ci + 1.52 * ct)) ** 2
+r_p = ((1.52 * ci - ct) / (1.52 * ci + ct)) ** 2
+assert abs(r_s - 0.2297) < 1e-4 and abs(r_p - 0.0106) < 1e-4  # the HUD's 23.0 % and 1.1 %
+cases["s-polarized lamp seen in glass at 64.5 deg (n 1.52)"] = 100 * r_s
+cases["unpolarized lamp in glass at 64.5 deg through a vertical analyzer (p)"] = 100 * r_p / 2
+cases["two polarizer sheets at 60 deg (Malus)"] = 100 / 2 * math.cos(math.radians(60)) ** 2
 for k, v in cases.items():
     print("%-60s %.12g" % (k, v))

@@ -158,20 +158,37 @@ TEST(HudParameters, ImpossibleOnesAreClearErrors) {
               "hud.json: unknown symbols 'smiley' (expected speed-arrow, full-white or "
               "full-black)");
     EXPECT_EQ(errorOf(hudScene(R"({"led": 5})")), "hud.json: hud.pgu.led: unknown key");
+    EXPECT_EQ(errorOf(hudScene(R"({"polarization": "circular"})")),
+              "hud.json: hud.pgu.polarization: must be \"s\", \"p\", \"unpolarized\" or an "
+              "angle in degrees from s");
+    EXPECT_EQ(errorOf(hudScene(R"({"polarization": 200})")),
+              "hud.json: hud.pgu.polarization: must be in [-180, 180] degrees from s");
+    EXPECT_EQ(errorOf(hudScene(
+                  "{}", R"(, "windshield": {"model": "coated", "p_film_reflectance": 0.2})")),
+              "hud.json: hud.windshield.p_film_reflectance: needs a glass windshield (\"model\": "
+              "\"slab\" or \"wedge\"), not 'coated'");
+    EXPECT_EQ(errorOf(hudScene("{}", R"(, "windshield": {"p_film_reflectance": 1})")),
+              "hud.json: hud.windshield.p_film_reflectance: must be in [0, 1)");
+    EXPECT_EQ(errorOf(hudScene("{}", R"(, "eye": {"sunglasses": {"axis": [0, 0, 0]}})")),
+              "hud.json: hud.eye.sunglasses.axis: must not be zero");
+    EXPECT_EQ(errorOf(hudScene("{}", R"(, "eye": {"sunglasses": "yes"})")),
+              "hud.json: hud.eye.sunglasses: must be true, false or {\"axis\": [x, y, z], "
+              "\"transmittance\", \"extinction_ratio\"}");
     EXPECT_EQ(errorOf(R"({"hud": {}, "camera": {"position": [0, 0, 1]}})"),
               "hud.json: camera: not allowed with a 'hud' block (the driver's eye is the camera; "
               "set hud.view and hud.eye instead)");
 }
 
 // The symbol as rendered equals the LED luminance times the optics' factor, per pixel
-// (mirror reflectances x the windshield's inner-surface Fresnel reflection plus its ghost).
-TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
-    const scenefile::SceneFile sf =
-        load(hudScene(R"({"led_luminance": 5000, "symbols": "full-white"})"));
+// (mirror reflectances x the windshield's inner-surface Fresnel reflection plus its ghost), in
+// the HUD's polarization state. Returns the mean expected factor.
+double expectSymbolIsLedTimesOptics(const std::string& extraPgu, const std::string& extraHud) {
+    const scenefile::SceneFile sf = load(
+        hudScene(R"({"led_luminance": 5000, "symbols": "full-white")" + extraPgu + "}", extraHud));
     auto scene = Scene::build(sf.scene);
     hud::verifyHud(*scene, *sf.hud, "hud.json");
     const hud::HudRegions reg = hud::traceRegions(*scene, *sf.hud);
-    ASSERT_GT(reg.symbolPixels, 400);  // enough pixels for the region's statistics
+    EXPECT_GT(reg.symbolPixels, 400);  // enough pixels for the region's statistics
     const Film film = renderHud(sf, 12);
     double expected = 0;
     int n = 0;
@@ -182,11 +199,51 @@ TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
         return reg.symbol[static_cast<size_t>(y) * reg.width + x] != 0;
     });
     // The issue's criterion (5 %) and the render's own error (4 SE).
-    EXPECT_NEAR(got.mean, expected, 0.05 * expected);
-    EXPECT_NEAR(got.mean, expected, 4 * got.stdErr + 1e-3 * expected);
-    // The factor itself: 0.9 x 0.9 x (R + (1 - R)² R) at about 64.5° incidence.
+    EXPECT_NEAR(got.mean, expected, 0.05 * expected) << extraPgu << extraHud;
+    EXPECT_NEAR(got.mean, expected, 4 * got.stdErr + 1e-3 * expected) << extraPgu << extraHud;
+    return expected / 5000;
+}
+
+TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
+    // The default, an s-polarized LCD: 0.9 x 0.9 x (R_s + (1 - R_s)² R_s) at about 64.5°.
+    const double incidence = 64.5 * kPi / 180;
+    const FresnelSP r = fresnelDielectricSP(std::cos(incidence), 1.52);
+    auto slab = [](double R) { return 0.81 * (R + (1 - R) * (1 - R) * R); };
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics("", ""), slab(r.s), 0.01);
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": "p")", ""), slab(r.p), 0.003);
+    // Unpolarized: the renderer's scalar path, with the unpolarized Fresnel reflectance.
     const double R = fresnelDielectric(std::cos(64.5f * kPi / 180), 1.52f);
-    EXPECT_NEAR(expected / 5000, 0.81 * (R + (1 - R) * (1 - R) * R), 0.01);
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": "unpolarized")", ""), slab(R),
+                0.01);
+    // E at 45° from s: the mean of the two states.
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": 45)", ""),
+                (slab(r.s) + slab(r.p)) / 2, 0.01);
+}
+
+TEST(HudRender, PolarizedSunglassesDimTheSPolarizedHud) {
+    // Sunglasses passing vertical E (transmittance 0.8, extinction ratio 20): the s light of the
+    // HUD, horizontal, passes only 0.8 / 20 of itself; p light would pass 0.8.
+    const double incidence = 64.5 * kPi / 180;
+    const FresnelSP r = fresnelDielectricSP(std::cos(incidence), 1.52);
+    auto slab = [](double R) { return 0.81 * (R + (1 - R) * (1 - R) * R); };
+    const std::string glasses =
+        R"(, "eye": {"sunglasses": {"axis": [0, 0, 1], "transmittance": 0.8, "extinction_ratio": 20}})";
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics("", glasses), slab(r.s) * 0.8 / 20, 0.002);
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": "p")", glasses), slab(r.p) * 0.8,
+                0.003);
+}
+
+TEST(HudRender, PFilmReflectsThePPolarizedHud) {
+    // A p film of reflectance 0.2 midway in the glass: p light gets R_p + (1 - R_p)² (0.2 +
+    // 0.8² R_p) of the windshield; s light passes the film and sees the bare glass.
+    const double incidence = 64.5 * kPi / 180;
+    const FresnelSP r = fresnelDielectricSP(std::cos(incidence), 1.52);
+    const std::string film = R"(, "windshield": {"p_film_reflectance": 0.2})";
+    const double Rp = r.p, Rs = r.s;
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": "p")", film),
+                0.81 * (Rp + (1 - Rp) * (1 - Rp) * (0.2 + 0.64 * Rp)), 0.005);
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics("", film), 0.81 * (Rs + (1 - Rs) * (1 - Rs) * Rs),
+                0.01);
 }
 
 // The coated combiner has no ghost: its factor is exactly R_concave R_fold R_coating.

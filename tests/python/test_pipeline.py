@@ -218,7 +218,7 @@ class Pipeline(unittest.TestCase):
         summary = table.GetFieldData().GetAbstractArray("SummaryPath").GetValue(0)
         with open(summary) as f:
             conditions = json.load(f)["conditions"]
-        self.assertEqual([c["name"] for c in conditions], ["night, LED 200", "night, LED 6"])
+        self.assertEqual([c["name"] for c in conditions], ["night, LED 200", "night, LED 3"])
         self.assertAlmostEqual(conditions[1]["spot_visibility_level"],
                                table.GetValueByName(1, "SpotVisibilityLevel").ToDouble(), places=9)
         self.assertTrue(os.path.getsize(os.path.join(out, conditions[0]["image"])) > 0)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "imphoton/hud/hud_polarization.h"
 #include "imphoton/hud/symbols.h"
 
 namespace imphoton::hud {
@@ -128,6 +129,7 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
     Material lcd = Material::emitter(Rgb(static_cast<float>(p.ledLuminance)),
                                      Rgb(static_cast<float>(p.pguReflectance)));
     lcd.blackLevel = static_cast<float>(1.0 / p.contrastRatio);
+    if (p.pguPolarized) lcd.polarizationAxis = toFloat(pguPolarizationAxis(o, p));
     lcd.texture = o.pguMirrored ? std::make_shared<ImageRgb>(mirrored(*b.picture)) : b.picture;
     b.pguMaterial = addMaterial(s, std::move(lcd), "hud.lcd");
     const uint32_t dash = addMaterial(
@@ -150,6 +152,17 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
     else
         addObject(s, "windshield", makeSlab(inner, o.windshieldNormal, o.outerPoint, o.outerNormal),
                   b.windshieldMaterial);
+    if (p.pFilmReflectance > 0) {
+        // The p-reflecting film, midway between the glass's surfaces: s light passes it whole.
+        const uint32_t film =
+            addMaterial(s, Material::coatedSP(0, p.pFilmReflectance, 1, 1 - p.pFilmReflectance),
+                        "hud.windshield_film");
+        std::array<Vec3d, 4> mid = inner;
+        for (Vec3d& q : mid)
+            q = q + o.windshieldNormal * (0.5 * dot(o.outerPoint - q, o.outerNormal) /
+                                          dot(o.windshieldNormal, o.outerNormal));
+        addObject(s, "windshield film", makeQuad(mid), film);
+    }
     addObject(s, "concave mirror", makeConcave(o, 32, 16), b.concaveMaterial, false);
     addObject(s, "fold mirror", rectMesh(o.fold), b.foldMaterial);
     // The LCD faces the fold mirror with the picture upright as seen through the optics:
@@ -202,6 +215,11 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
     s->camera.fovDeg = p.viewFovDeg;
     s->camera.width = p.viewWidth;
     s->camera.height = p.viewHeight;
+    if (p.sunglasses) {
+        s->camera.analyzerAxis = p.sunglassesAxis;
+        s->camera.analyzerTransmittance = p.sunglassesTransmittance;
+        s->camera.analyzerExtinction = p.sunglassesExtinction;
+    }
     return b;
 }
 

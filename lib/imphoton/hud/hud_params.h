@@ -5,6 +5,7 @@
 // Defaults are a conventional windshield HUD (industry-typical values, not a standard): virtual
 // image 2.5 m ahead, 6° x 2.5°, 4.5° look-down, windshield raked 30° (about 64° incidence), LCD
 // 1000:1.
+#include <cmath>
 #include <string>
 
 #include "imphoton/core/vec.h"
@@ -17,6 +18,11 @@ struct HudParams {
     Vec3d eyePosition{0, 0, 1.2};
     double eyeOffsetX = 0, eyeOffsetZ = 0;
     double eyeboxWidth = 0.13, eyeboxHeight = 0.05;
+    // Polarized sunglasses ["eye.sunglasses": true (a vertical axis, ideal), or
+    // {"axis": [x, y, z], "transmittance", "extinction_ratio"}]: an analyzer before the eye.
+    bool sunglasses = false;
+    Vec3d sunglassesAxis{0, 0, 1};
+    double sunglassesTransmittance = 1, sunglassesExtinction = INFINITY;
 
     // The view from the eye ["view.fov_deg" vertical, "view.width", "view.height"].
     double viewFovDeg = 10;
@@ -44,6 +50,9 @@ struct HudParams {
     double windshieldThickness = 0.00496;
     double windshieldIor = 1.52;
     double combinerReflectance = 0.2, combinerTransmittance = 0.72;
+    // A p-reflecting film in the glass, midway between its surfaces, for p-polarized HUDs
+    // ["windshield.p_film_reflectance": its reflectance for p light; s light passes it].
+    double pFilmReflectance = 0;
 
     // Projection optics, unfolded from the windshield back to the LCD ["optics.*"]:
     // windshield -> concave mirror ("concave_distance"), concave -> fold mirror
@@ -69,6 +78,11 @@ struct HudParams {
     std::string symbols = "speed-arrow";
     std::string imagePath;  ///< resolved path, empty = built-in symbols
     double pguReflectance = 0.04;
+    // The LCD's polarization, turned so that at the windshield (centre ray) its E field lies
+    // pguPolarizationDeg from s (perpendicular to the plane of incidence) towards p
+    // ["pgu.polarization": "s" (the usual TFT HUD), "p", "unpolarized" or degrees from s].
+    bool pguPolarized = true;
+    double pguPolarizationDeg = 0;
 
     // The car around the driver ["car.*"]: dashboard top height, cabin width, roof height,
     // hood length, the driver's lateral offset from the car's centre line (left-hand drive:

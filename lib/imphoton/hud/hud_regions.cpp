@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "imphoton/core/error.h"
+#include "imphoton/hud/hud_polarization.h"
 
 namespace imphoton::hud {
 
@@ -21,6 +22,7 @@ Vec3 reflect(Vec3 d, Vec3 n) {
 struct ChainResult {
     Seen seen = Seen::World;
     float cosWindshield = 0;
+    Vec3d toEye, windshieldNormal;    ///< the reflected light's direction and the surface's
     uint32_t blockedBy = UINT32_MAX;  ///< material met instead of the expected one
     int stage = 0;                    ///< how many optical parts were reached
 };
@@ -38,7 +40,11 @@ ChainResult followChain(const Scene& scene, const HudBuild& hud, Ray ray) {
             return out;
         }
         out.stage = stage + 1;
-        if (stage == 0) out.cosWindshield = std::abs(dot(ray.d, h.ng));
+        if (stage == 0) {
+            out.cosWindshield = std::abs(dot(ray.d, h.ng));
+            out.toEye = toDouble(-ray.d);
+            out.windshieldNormal = toDouble(h.ng);
+        }
         if (stage == 3) {
             const Material& m = scene.material(h.materialId);
             const float full = m.luminance.luminance();
@@ -84,6 +90,7 @@ HudRegions traceRegions(const Scene& scene, const HudBuild& hud, int sub) {
     const size_t n = static_cast<size_t>(r.width) * r.height;
     std::vector<uint8_t> allSym(n, 0), allSpot(n, 0), anySym(n, 0), anyLcd(n, 0), allWorld(n, 0);
     r.chainFactor.assign(n, 0.f);
+    const bool polarized = hudIsPolarized(hud.params);
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
             int sym = 0, spot = 0;
@@ -96,7 +103,12 @@ HudRegions traceRegions(const Scene& scene, const HudBuild& hud, int sub) {
                     const ChainResult c = followChain(scene, hud, *ray);
                     if (c.seen == Seen::World) continue;
                     (c.seen == Seen::Symbol ? sym : spot) += 1;
-                    factor += chainFactor(hud.params, c.cosWindshield);
+                    // The renderer's unpolarized figure, or the polarization state's.
+                    factor += polarized ? stateChainFactor(hud.params, c.cosWindshield,
+                                                           sunglassesAngle(hud.params, c.toEye,
+                                                                           c.windshieldNormal))
+                                              .total()
+                                        : chainFactor(hud.params, c.cosWindshield);
                 }
             const size_t p = static_cast<size_t>(y) * r.width + x;
             const int all = sub * sub;

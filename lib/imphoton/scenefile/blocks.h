@@ -23,6 +23,15 @@ struct ParseContext {
 
 void positive(Node& n, const std::string& key, double v);
 
+/// A linear polarizer's keys (a camera's analyzer, a polarizer sheet, sunglasses): "axis"
+/// (not zero; required unless defaultAxis is given), "transmittance" along it in (0, 1]
+/// (default 1), "extinction_ratio" >= 1 (default ideal). The axis is returned normalized.
+struct PolarizerKeys {
+    Vec3d axis;
+    double transmittance = 1, extinctionRatio = INFINITY;
+};
+PolarizerKeys parsePolarizerKeys(Node& n, const Vec3d* defaultAxis = nullptr);
+
 CameraDesc parseCamera(Node n);
 Material parseMaterial(Node n, const std::string& name, const ParseContext& ctx);
 /// One entry of "objects": its material by name from the builder, added to it.

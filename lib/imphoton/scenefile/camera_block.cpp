@@ -3,6 +3,21 @@
 
 namespace imphoton::scenefile::detail {
 
+PolarizerKeys parsePolarizerKeys(Node& n, const Vec3d* defaultAxis) {
+    PolarizerKeys k;
+    k.axis = defaultAxis ? n.vec3("axis", *defaultAxis) : n.vec3("axis");
+    if (!(length(k.axis) > 0)) n.failAt(n.keyPath("axis"), "must not be zero");
+    k.axis = normalize(k.axis);
+    k.transmittance = n.number("transmittance", 1.0);
+    if (!(k.transmittance > 0 && k.transmittance <= 1))
+        n.failAt(n.keyPath("transmittance"), "must be in (0, 1]");
+    if (n.has("extinction_ratio")) {
+        k.extinctionRatio = n.number("extinction_ratio");
+        if (!(k.extinctionRatio >= 1)) n.failAt(n.keyPath("extinction_ratio"), "must be >= 1");
+    }
+    return k;
+}
+
 CameraDesc parseCamera(Node n) {
     CameraDesc c;
     const std::string type = n.string("type", "perspective");
@@ -32,21 +47,14 @@ CameraDesc parseCamera(Node n) {
     if (n.has("polarizer")) {
         // An analyzer in front of the lens (polarized sunglasses: axis straight up).
         Node p = n.child("polarizer");
-        const Vec3d axis = p.vec3("axis");
-        if (!(length(axis) > 0)) p.failAt(p.keyPath("axis"), "must not be zero");
+        const PolarizerKeys k = parsePolarizerKeys(p);
         const Vec3d view = c.lookAt - c.position;
-        if (length(view) > 0 && length(cross(normalize(axis), normalize(view))) < 1e-3)
+        if (length(view) > 0 && length(cross(k.axis, normalize(view))) < 1e-3)
             p.failAt(p.keyPath("axis"),
                      "lies along the line of sight: a polarizer's axis must lie across it");
-        c.analyzerAxis = normalize(axis);
-        c.analyzerTransmittance = p.number("transmittance", 1.0);
-        if (!(c.analyzerTransmittance > 0 && c.analyzerTransmittance <= 1))
-            p.failAt(p.keyPath("transmittance"), "must be in (0, 1]");
-        if (p.has("extinction_ratio")) {
-            c.analyzerExtinction = p.number("extinction_ratio");
-            if (!(c.analyzerExtinction >= 1))
-                p.failAt(p.keyPath("extinction_ratio"), "must be >= 1");
-        }
+        c.analyzerAxis = k.axis;
+        c.analyzerTransmittance = k.transmittance;
+        c.analyzerExtinction = k.extinctionRatio;
         p.finish();
     }
     n.finish();

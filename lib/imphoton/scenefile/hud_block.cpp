@@ -1,5 +1,7 @@
 #include "imphoton/scenefile/hud_block.h"
 
+#include "imphoton/scenefile/blocks.h"
+
 namespace imphoton::scenefile::detail {
 
 namespace {
@@ -26,6 +28,25 @@ hud::HudParams parseHudBlock(Node n,
         std::tie(p.eyeOffsetX, p.eyeOffsetZ) = pair2(e, "offset", {p.eyeOffsetX, p.eyeOffsetZ});
         std::tie(p.eyeboxWidth, p.eyeboxHeight) =
             pair2(e, "eyebox", {p.eyeboxWidth, p.eyeboxHeight});
+        if (e.has("sunglasses")) {
+            const json& v = e.get("sunglasses");
+            if (v.is_boolean()) {
+                p.sunglasses = v.get<bool>();
+            } else if (v.is_object()) {
+                // An analyzer in front of the eye (polarized sunglasses pass vertical E).
+                Node g = e.child("sunglasses");
+                const PolarizerKeys k = parsePolarizerKeys(g, &p.sunglassesAxis);
+                p.sunglasses = true;
+                p.sunglassesAxis = k.axis;
+                p.sunglassesTransmittance = k.transmittance;
+                p.sunglassesExtinction = k.extinctionRatio;
+                g.finish();
+            } else {
+                e.failAt(e.keyPath("sunglasses"),
+                         "must be true, false or {\"axis\": [x, y, z], \"transmittance\", "
+                         "\"extinction_ratio\"}");
+            }
+        }
         e.finish();
     }
     if (n.has("view")) {
@@ -52,6 +73,15 @@ hud::HudParams parseHudBlock(Node n,
         p.windshieldIor = w.number("ior", p.windshieldIor);
         p.combinerReflectance = w.number("reflectance", p.combinerReflectance);
         p.combinerTransmittance = w.number("transmittance", p.combinerTransmittance);
+        if (w.has("p_film_reflectance")) {
+            if (p.windshieldModel == "coated")
+                w.failAt(w.keyPath("p_film_reflectance"),
+                         "needs a glass windshield (\"model\": \"slab\" or \"wedge\"), not "
+                         "'coated'");
+            p.pFilmReflectance = w.number("p_film_reflectance");
+            if (!(p.pFilmReflectance >= 0 && p.pFilmReflectance < 1))
+                w.failAt(w.keyPath("p_film_reflectance"), "must be in [0, 1)");
+        }
         if (w.has("wedge_mrad")) {
             if (p.windshieldModel != "wedge")
                 w.failAt(w.keyPath("wedge_mrad"),
@@ -89,6 +119,22 @@ hud::HudParams parseHudBlock(Node n,
             p.imagePath = resolve(g.string("image"));
         }
         p.pguReflectance = g.number("reflectance", p.pguReflectance);
+        if (g.has("polarization")) {
+            const json& v = g.get("polarization");
+            const std::string what = v.is_string() ? v.get<std::string>() : "";
+            if (what == "s" || what == "p") {
+                p.pguPolarizationDeg = what == "s" ? 0 : 90;
+            } else if (what == "unpolarized") {
+                p.pguPolarized = false;
+            } else if (v.is_number()) {
+                p.pguPolarizationDeg = v.get<double>();
+                if (!std::isfinite(p.pguPolarizationDeg) || std::abs(p.pguPolarizationDeg) > 180)
+                    g.failAt(g.keyPath("polarization"), "must be in [-180, 180] degrees from s");
+            } else {
+                g.failAt(g.keyPath("polarization"),
+                         "must be \"s\", \"p\", \"unpolarized\" or an angle in degrees from s");
+            }
+        }
         g.finish();
     }
     if (n.has("car")) {

@@ -42,16 +42,9 @@ Material parseMaterial(Node n, const std::string& name, const ParseContext& ctx)
     } else if (type == "polarizer") {
         // An ideal sheet polarizer (no thickness, no reflection): E along the axis, projected
         // across each ray, passes `transmittance`; across it, transmittance / extinction_ratio.
-        const Vec3d axis = n.vec3("axis");
-        if (!(length(axis) > 0)) n.failAt(n.keyPath("axis"), "must not be zero");
-        const double k1 = n.number("transmittance", 1.0);
-        if (!(k1 > 0 && k1 <= 1)) n.failAt(n.keyPath("transmittance"), "must be in (0, 1]");
-        double ext = INFINITY;
-        if (n.has("extinction_ratio")) {
-            ext = n.number("extinction_ratio");
-            if (!(ext >= 1)) n.failAt(n.keyPath("extinction_ratio"), "must be >= 1");
-        }
-        m = Material::polarizer(toFloat(normalize(axis)), static_cast<float>(k1), ext);
+        const PolarizerKeys k = parsePolarizerKeys(n);
+        m = Material::polarizer(toFloat(k.axis), static_cast<float>(k.transmittance),
+                                k.extinctionRatio);
     } else if (type == "glossy") {
         const double rough = n.number("roughness", 0.2);
         if (!(rough > 0 && rough <= 1)) n.failAt(n.keyPath("roughness"), "must be in (0, 1]");

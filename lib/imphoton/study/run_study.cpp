@@ -8,6 +8,7 @@
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/analysis/glare.h"
 #include "imphoton/core/error.h"
+#include "imphoton/hud/hud_polarization.h"
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
@@ -119,6 +120,12 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     const Camera& eye = cr->scene->camera();
     if (const SunLight* sun = sun::findSun(*cr->scene))
         cr->sunView = sun::viewSun(*cr->scene, *sun, eye.position(), eye.frame().n);
+    if (cr->sunView && sf.hud->params.sunglasses) {
+        // The disc as the eye sees it through polarized sunglasses (sunlight is unpolarized).
+        const double t = hud::sunglassesUnpolarizedTransmittance(sf.hud->params);
+        cr->sunView->luminanceCdM2 *= t;
+        cr->sunView->eyeIlluminanceLx *= t;
+    }
     checkSunExpectation(c, *cr);
     if (o.onMessage)
         o.onMessage(std::string("[") + std::to_string(index + 1) + "/" +
@@ -166,8 +173,10 @@ void measureSunReflex(const ConditionRenders& cr, uint64_t seed, StudyResult* re
     ls.seed = seed;
     const sun::ReceiverLoad l =
         sun::sunOnReceiver(*cr.scene, h.lcd, h.aim, sunLight->direction, ls, 0);
-    const double en = cr.sunView->normalIlluminanceLx;
-    res->sunLcdIlluminanceLx = l.mean * en;
+    // The reflex reaches the eye by the windshield, through sunglasses if worn.
+    const double en = cr.sunView->normalIlluminanceLx *
+                      hud::sunglassesReflexFactor(cr.file.hud->params, cr.file.hud->optics);
+    res->sunLcdIlluminanceLx = l.mean * cr.sunView->normalIlluminanceLx;
     res->sunReflexCdM2 = l.mean * en * h.reflexPerLx;
     res->sunReflexStdErrCdM2 = l.meanStdErr * en * h.reflexPerLx;
     res->sunReflexPeakCdM2 = l.peak * en * h.reflexPerLx;

@@ -125,6 +125,16 @@ Study loadStudy(const std::string& path) {
             o.failAt("observer.age", "must be in (0, 75) (Adrian's age factor)");
         if (!(st.observer.exposureS > 0)) o.failAt("observer.exposure_s", "must be > 0");
         if (!(st.observer.k > 0)) o.failAt("observer.k", "must be > 0");
+        // Polarized sunglasses for every condition: the HUD block's eye.sunglasses (true, or
+        // an object with the axis), which a condition may set otherwise.
+        if (o.has("sunglasses")) {
+            const json& g = o.get("sunglasses");
+            if (!(g.is_boolean() || g.is_object()))
+                o.failAt("observer.sunglasses",
+                         "must be true, false or {\"axis\": [x, y, z], \"transmittance\", "
+                         "\"extinction_ratio\"}");
+            st.sunglasses = g;
+        }
         o.finish();
     }
     if (root.has("criteria")) {
@@ -157,6 +167,7 @@ Study loadStudy(const std::string& path) {
         for (const StudyCondition& other : st.conditions)
             if (other.name == sc.name) c.failAt(where + ".name", "'" + sc.name + "' is used twice");
         json scene = baseJson;
+        if (!st.sunglasses.is_null()) setPath(scene, "hud.eye.sunglasses", st.sunglasses);
         if (c.has("set")) {
             const json& set = c.get("set");
             if (!set.is_object()) c.failAt(where + ".set", "must be an object of path: value");

@@ -5,11 +5,12 @@
 // environment channel off). Also the observer and the pass/fail criteria of the HUD metrics.
 //
 //   {"base": "hud.json", "time": 20,
-//    "observer": {"age": 23, "exposure_s": 2, "k": 1},
+//    "observer": {"age": 23, "exposure_s": 2, "k": 1, "sunglasses": false},
 //    "criteria": {"symbol_min_contrast_ratio": 1.5, "symbol_min_vl": 7, "spot_max_vl": 1},
 //    "glare": {"fisheye_size": 96, "time_fraction": 0.2},
 //    "conditions": [{"name": "night, 200 cd/m²", "set": {"hud.pgu.led_luminance": 200}},
 //                   {"name": "low sun ahead", "set": {...}, "expect": {"sun_in_view": true}}]}
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct Study {
     std::string path, basePath, baseDir;
     double timeS = 20;  ///< per condition, both renders together
     hud::Observer observer;
+    /// The observer's polarized sunglasses ("observer": {"sunglasses": true}), given to every
+    /// condition's HUD as "hud.eye.sunglasses"; null: none.
+    nlohmann::json sunglasses;
     hud::Criteria criteria;
     int fisheyeSize = 96;
     double glareTimeFraction = 0.2;

@@ -255,7 +255,7 @@ set_tests_properties(cli.study_bad_override PROPERTIES
 # R_p = 1.06 % (Fresnel, n = 1.52).
 add_test(NAME cli.hud_describe COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json)
 set_tests_properties(cli.hud_describe PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"magnification\": 5.11.*\"optics_factor_centre\": 0.2964.*\"optics_factor_centre_p\": 0.01699.*\"optics_factor_centre_s\": 0.2964.*\"optics_factor_centre_unpolarized\": 0.172.*\"ghost_ratio_centre\": 0.593.*\"lcd\": \"s\".*\"verified\": true.*\"incidence_deg\": 64.5" LABELS cli)
+  PASS_REGULAR_EXPRESSION "\"magnification\": 5.11.*\"optics_factor_centre\": 0.3026.*\"optics_factor_centre_p\": 0.01699.*\"optics_factor_centre_s\": 0.3026.*\"optics_factor_centre_unpolarized\": 0.1737.*\"ghost_ratio_centre\": 0.593.*\"lcd\": \"s\".*\"verified\": true.*\"incidence_deg\": 64.5" LABELS cli)
 # The optical figures over the eyebox: named eye points with their figures and units, a plot,
 # a wedge that removes the ghost, and bad grids, IPDs and wedges as errors naming the flag or key.
 add_test(NAME cli.hud_eyebox COMMAND imphoton hud ${PROJECT_SOURCE_DIR}/data/hud/hud.json

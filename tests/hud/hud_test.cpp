@@ -205,10 +205,13 @@ double expectSymbolIsLedTimesOptics(const std::string& extraPgu, const std::stri
 }
 
 TEST(HudRender, SymbolLuminanceIsLedTimesOptics) {
-    // The default, an s-polarized LCD: 0.9 x 0.9 x (R_s + (1 - R_s)² R_s) at about 64.5°.
+    // The default, an s-polarized LCD: 0.9 x 0.9 x (R_s + (1 - R_s)² R_s (1 + R_s² + ...)) at
+    // about 64.5°: the inner surface, the ghost and the light reflected back and forth in the
+    // glass, whose further ghosts (2 % of the first two images for s light) overlap the first
+    // on a full-white picture.
     const double incidence = 64.5 * kPi / 180;
     const FresnelSP r = fresnelDielectricSP(std::cos(incidence), 1.52);
-    auto slab = [](double R) { return 0.81 * (R + (1 - R) * (1 - R) * R); };
+    auto slab = [](double R) { return 0.81 * (R + (1 - R) * (1 - R) * R / (1 - R * R)); };
     EXPECT_NEAR(expectSymbolIsLedTimesOptics("", ""), slab(r.s), 0.01);
     EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": "p")", ""), slab(r.p), 0.003);
     // Unpolarized: the renderer's scalar path, with the unpolarized Fresnel reflectance.
@@ -225,7 +228,7 @@ TEST(HudRender, PolarizedSunglassesDimTheSPolarizedHud) {
     // HUD, horizontal, passes only 0.8 / 20 of itself; p light would pass 0.8.
     const double incidence = 64.5 * kPi / 180;
     const FresnelSP r = fresnelDielectricSP(std::cos(incidence), 1.52);
-    auto slab = [](double R) { return 0.81 * (R + (1 - R) * (1 - R) * R); };
+    auto slab = [](double R) { return 0.81 * (R + (1 - R) * (1 - R) * R / (1 - R * R)); };
     const std::string glasses =
         R"(, "eye": {"sunglasses": {"axis": [0, 0, 1], "transmittance": 0.8, "extinction_ratio": 20}})";
     EXPECT_NEAR(expectSymbolIsLedTimesOptics("", glasses), slab(r.s) * 0.8 / 20, 0.002);
@@ -242,8 +245,8 @@ TEST(HudRender, PFilmReflectsThePPolarizedHud) {
     const double Rp = r.p, Rs = r.s;
     EXPECT_NEAR(expectSymbolIsLedTimesOptics(R"(, "polarization": "p")", film),
                 0.81 * (Rp + (1 - Rp) * (1 - Rp) * (0.2 + 0.64 * Rp)), 0.005);
-    EXPECT_NEAR(expectSymbolIsLedTimesOptics("", film), 0.81 * (Rs + (1 - Rs) * (1 - Rs) * Rs),
-                0.01);
+    EXPECT_NEAR(expectSymbolIsLedTimesOptics("", film),
+                0.81 * (Rs + (1 - Rs) * (1 - Rs) * Rs / (1 - Rs * Rs)), 0.01);
 }
 
 // The coated combiner has no ghost: its factor is exactly R_concave R_fold R_coating.

@@ -89,10 +89,13 @@ double surfaceReflectance(const HudParams& p, double cosI) {
 namespace {
 
 // Mirrors x the windshield's reflection for one surface reflectance R: the slab's inner
-// surface plus its ghost, R + (1 - R)² R, or the coating's reflectance.
+// surface plus its ghosts, R + (1 - R)² R (1 + R² + R⁴ + ...) = R + (1 - R)² R / (1 - R²)
+// (the light that the glass reflects back and forth between its surfaces: each further
+// ghost is offset by one more step, and for s light, R = 23 %, the ones after the first add
+// 2 % to the first two images), or the coating's reflectance.
 double chainFactorFor(const HudParams& p, double R) {
-    const double w =
-        p.windshieldModel == "coated" ? p.combinerReflectance : R + (1 - R) * (1 - R) * R;
+    const double w = p.windshieldModel == "coated" ? p.combinerReflectance
+                                                   : R + (1 - R) * (1 - R) * R / (1 - R * R);
     return p.concaveReflectance * p.foldReflectance * w;
 }
 

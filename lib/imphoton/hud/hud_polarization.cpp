@@ -35,14 +35,20 @@ WindshieldImages windshieldImages(const HudParams& p, double cosI) {
     const Mueller in = polarization::fresnelTransmission(cosI, n);
     const Mueller out = polarization::fresnelTransmission(cosT, 1 / n);
     const Mueller outer = polarization::fresnelReflection(cosT, 1 / n);
-    if (p.pFilmReflectance > 0) {
-        const double f = p.pFilmReflectance;
-        const Mueller pass = polarization::diattenuator(1, 1 - f);
-        w.film = out * polarization::mirrorDiattenuator(0, f) * in;
-        w.ghost = out * pass * outer * pass * in;
-    } else {
-        w.ghost = out * outer * in;
+    // The ghosts: in, (film,) the outer surface, (film,) then k - 1 round trips inner -> outer
+    // before leaving; the inner surface reflects inside the glass as the outer one does.
+    const Mueller pass = p.pFilmReflectance > 0
+                             ? polarization::diattenuator(1, 1 - p.pFilmReflectance)
+                             : Mueller::identity();
+    const Mueller roundTrip = pass * outer * pass * outer;
+    Mueller inside = pass * outer * pass * in;
+    w.ghost = out * inside;
+    for (int k = 1; k < 8; ++k) {  // R_s^16 < 1e-10: the rest is nothing
+        inside = roundTrip * inside;
+        w.furtherGhosts = sum(w.furtherGhosts, out * inside);
     }
+    if (p.pFilmReflectance > 0)
+        w.film = out * polarization::mirrorDiattenuator(0, p.pFilmReflectance) * in;
     return w;
 }
 
@@ -60,6 +66,7 @@ StateFactor stateChainFactor(const HudParams& p, double cosI, double analyzerAng
     StateFactor f;
     f.primary = mirrors * (eye * (sum(w.inner, w.film) * in))[0];
     f.ghost = mirrors * (eye * (w.ghost * in))[0];
+    f.furtherGhosts = mirrors * (eye * (w.furtherGhosts * in))[0];
     return f;
 }
 

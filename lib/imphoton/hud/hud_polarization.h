@@ -17,12 +17,14 @@ inline bool hudIsPolarized(const HudParams& p) {
     return p.pguPolarized || p.pFilmReflectance > 0 || p.sunglasses;
 }
 
-/// The three images the windshield makes of the LCD, each a Mueller matrix (s/p basis of the
-/// inner surface, incidence cosine cosI): the inner surface's reflection, the film's (zero
-/// without one) and the ghost by the outer surface. The coated model: its reflectance, no film
-/// and no ghost. Multiple reflections inside the glass are left out (each below 1e-3).
+/// The images the windshield makes of the LCD, each a Mueller matrix (s/p basis of the inner
+/// surface, incidence cosine cosI): the inner surface's reflection, the film's (zero without
+/// one) and the ghosts — the outer surface's and those of the light reflected back and forth
+/// between the surfaces (for s light they add 2 % to the first two images; the film's own
+/// back-and-forth reflections are left out). The coated model: its reflectance, no film and
+/// no ghost.
 struct WindshieldImages {
-    polarization::Mueller inner, film, ghost;
+    polarization::Mueller inner, film, ghost, furtherGhosts;
 };
 WindshieldImages windshieldImages(const HudParams& p, double cosI);
 
@@ -31,8 +33,9 @@ WindshieldImages windshieldImages(const HudParams& p, double cosI);
 /// without sunglasses (analyzerAngle NaN) or with them, their axis at analyzerAngle (radians)
 /// from s towards p in the reflected ray's basis.
 struct StateFactor {
-    double primary = 0, ghost = 0;
-    double total() const { return primary + ghost; }
+    double primary = 0, ghost = 0, furtherGhosts = 0;
+    /// Where the images overlap (a symbol wider than their offsets): all of them.
+    double total() const { return primary + ghost + furtherGhosts; }
 };
 StateFactor stateChainFactor(const HudParams& p, double cosI, double analyzerAngle = NAN);
 

@@ -103,7 +103,11 @@ void PolarizedChain::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut
     const Vec3d wLeave = dIn * -1.0;  // the light leaving the event towards the eye
     const Vec3d s = sOf(dIn, n, x);
     const Mueller e = deltaEventMueller(m, n, dOut * -1.0, wLeave, transmission, s);
-    row = times(times(row, polarization::rotator(polarization::basisAngle(s, x, wLeave))), e);
+    // row · R(angle from s to x): only the linear elements turn.
+    const polarization::DoubleAngle a = polarization::basisDoubleAngle(s, x, wLeave);
+    const std::array<double, 4> turned{row[0], a.c2 * row[1] - a.s2 * row[2],
+                                       a.s2 * row[1] + a.c2 * row[2], row[3]};
+    row = times(turned, e);
     x = s;
 }
 
@@ -114,7 +118,7 @@ double PolarizedChain::emitted(const Material& m, Vec3 dIn3) const {
     if (!a) return row[0];  // E along the ray: no preferred axis
     const polarization::Stokes se{{1, m.polarizationDegree, 0, 0}};
     const polarization::Stokes sx =
-        polarization::rotateBasis(se, polarization::basisAngle(*a, x, w));
+        polarization::rotateBasis(se, polarization::basisDoubleAngle(*a, x, w));
     return row[0] * sx[0] + row[1] * sx[1] + row[2] * sx[2] + row[3] * sx[3];
 }
 
@@ -138,7 +142,7 @@ void PolarizedLight::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut
     const Vec3d n = toDouble(n3), dIn = toDouble(dIn3), dOut = toDouble(dOut3);
     const Vec3d sp = sOf(dIn, n, x);
     s = deltaEventMueller(m, n, dIn, dOut, transmission, sp) *
-        polarization::rotateBasis(s, polarization::basisAngle(x, sp, dIn));
+        polarization::rotateBasis(s, polarization::basisDoubleAngle(x, sp, dIn));
     x = sp;
 }
 

@@ -22,13 +22,16 @@ Amplitudes amplitudes(double cosI, double eta) {
     cosI = std::clamp(cosI, 0.0, 1.0);
     const double sin2T = (1 - cosI * cosI) / (eta * eta);
     Amplitudes a;
-    Complex cosT;
     if (sin2T <= 1) {
-        cosT = std::sqrt(1 - sin2T);
-    } else {
-        cosT = Complex(0, std::sqrt(sin2T - 1));
-        a.total = true;
+        // Real amplitudes (the common case, kept out of complex arithmetic: it is on every
+        // glass event of a polarized path).
+        const double cosT = std::sqrt(1 - sin2T);
+        a.rs = (cosI - eta * cosT) / (cosI + eta * cosT);
+        a.rp = (eta * cosI - cosT) / (eta * cosI + cosT);
+        return a;
     }
+    const Complex cosT(0, std::sqrt(sin2T - 1));
+    a.total = true;
     a.rs = (cosI - eta * cosT) / (cosI + eta * cosT);
     a.rp = (eta * cosI - cosT) / (eta * cosI + cosT);
     return a;

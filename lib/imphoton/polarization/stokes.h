@@ -43,4 +43,20 @@ inline double basisAngle(Vec3d from, Vec3d to, Vec3d w) {
     return std::atan2(dot(cross(from, to), w), dot(from, to));
 }
 
+/// cos 2α and sin 2α of basisAngle for unit `from` and `to`, without trigonometry (the double
+/// angle from the cosine and sine themselves); (1, 0) when `from` is zero (no frame yet).
+struct DoubleAngle {
+    double c2 = 1, s2 = 0;
+};
+inline DoubleAngle basisDoubleAngle(Vec3d from, Vec3d to, Vec3d w) {
+    const double c = dot(from, to), s = dot(cross(from, to), w);
+    const double n2 = c * c + s * s;
+    if (!(n2 > 0)) return {};
+    return {(c * c - s * s) / n2, 2 * s * c / n2};
+}
+/// rotateBasis by the angle whose double is given.
+inline Stokes rotateBasis(const Stokes& v, DoubleAngle a) {
+    return {{v[0], a.c2 * v[1] + a.s2 * v[2], -a.s2 * v[1] + a.c2 * v[2], v[3]}};
+}
+
 }  // namespace imphoton::polarization

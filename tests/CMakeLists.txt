@@ -98,6 +98,7 @@ gtest_discover_tests(imphoton_method_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(imphoton_hud_tests hud/hud_test.cpp hud/eyebox_optics_test.cpp)
 target_link_libraries(imphoton_hud_tests PRIVATE imphoton_study imphoton_scenefile imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_hud_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(imphoton_hud_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(imphoton_hud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hud)
 
 add_test(NAME cli.interrupt_writes_outputs

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "imphoton/core/error.h"
@@ -13,6 +15,7 @@
 #include "imphoton/materials/fresnel.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/scenefile/scene_file.h"
+#include "imphoton/study/study.h"
 #include "support/stats.h"
 
 using namespace imphoton;
@@ -365,4 +368,38 @@ TEST(HudMetrics, NoiseBelowTheLedShareDoesNotRaiseTheSymbolsLedMinimum) {
     EXPECT_LT(*a.ledMinForSymbol, 0.02);
     EXPECT_GE(*b.ledMinForSymbol, *a.ledMinForSymbol);
     EXPECT_LT(*b.ledMinForSymbol, 0.05);
+}
+
+// A study's observer wears polarized sunglasses in every condition, unless a condition says
+// otherwise; a bad value names the key.
+TEST(HudStudy, ObserverSunglassesReachEveryCondition) {
+    const auto dir = std::filesystem::temp_directory_path() / "imphoton_hud_study_test";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / "study.json").string();
+    auto write = [&](const std::string& observer) {
+        std::ofstream(path) << R"({"base": ")" IMPHOTON_DATA_DIR R"(/hud/hud.json", "observer": )"
+                            << observer << R"(, "conditions": [{"name": "day"},
+              {"name": "day, no sunglasses", "set": {"hud.eye.sunglasses": false}}]})";
+    };
+    write(R"({"sunglasses": {"axis": [0, 0, 1], "extinction_ratio": 50}})");
+    const study::Study st = study::loadStudy(path);
+    ASSERT_EQ(st.conditions.size(), 2u);
+    auto params = [&](const study::StudyCondition& c) {
+        return scenefile::parseScene(c.sceneText, c.label, st.baseDir, {}).hud->params;
+    };
+    const hud::HudParams worn = params(st.conditions[0]);
+    EXPECT_TRUE(worn.sunglasses);
+    EXPECT_DOUBLE_EQ(worn.sunglassesExtinction, 50);
+    EXPECT_FALSE(params(st.conditions[1]).sunglasses);
+    write(R"({"sunglasses": "yes"})");
+    try {
+        study::loadStudy(path);
+        FAIL() << "a bad observer.sunglasses was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  path +
+                      ": observer.sunglasses: must be true, false or {\"axis\": [x, y, z], "
+                      "\"transmittance\", \"extinction_ratio\"}");
+    }
+    std::filesystem::remove_all(dir);
 }

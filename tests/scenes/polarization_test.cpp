@@ -368,3 +368,48 @@ TEST(Polarization, PathTracerAndPhotonsAgreeOnAPolarizedCaustic) {
         last = pt.mean;
     }
 }
+
+TEST(Polarization, RenderPolarizationOnLetsGlassAlonePolarize) {
+    // Four plates at Brewster's angle in front of an unpolarized lamp, no analyzer: the scalar
+    // code takes each face with the unpolarized reflectance R = R_s / 2 and passes
+    // (1 - R) / (1 + 7 R); with render.polarization "on" the p half passes whole and the s half
+    // by Stokes' formula, (1 + T_s) / 2.
+    const double n = 1.52, brewster = std::atan(n), c = std::cos(brewster), s = std::sin(brewster);
+    const double Rs = fresnelDielectricSP(c, n).s, R = Rs / 2;
+    std::string objects;
+    for (int k = 0; k < 4; ++k)
+        for (int face = 0; face < 2; ++face) {
+            const double yy = 1 + 0.05 * k + face * 0.01 * c, zz = face * 0.01 * s;
+            const std::string u = face == 0 ? "[8, 0, 0]" : vec(0, -8 * s, 8 * c);
+            const std::string v = face == 0 ? vec(0, -8 * s, 8 * c) : "[8, 0, 0]";
+            objects += R"({"shape": "rectangle", "corner": )" + vec(-4, yy + 4 * s, zz - 4 * c) +
+                       R"(, "u": )" + u + R"(, "v": )" + v + R"(, "material": "glass"}, )";
+        }
+    auto scene = [&](const std::string& polarization) {
+        return R"({"camera": {"position": [0, 0, 0], "look_at": [0, 1, 0], "up": [0, 0, 1], "fov_deg": 0.5, "width": 8, "height": 8},
+                   "materials": {"glass": {"type": "dielectric", "ior": 1.52}, "lamp": {"type": "emitter", "luminance": 1}},
+                   "objects": [)" +
+               objects +
+               R"({"shape": "rectangle", "corner": [-3, 8, -3], "u": [6, 0, 0], "v": [0, 0, 6], "material": "lamp"}],
+                   "render": {"method": "pt", "seed": 9, "polarization": ")" +
+               polarization + R"("}})";
+    };
+    expectNear(render(scene("auto")), (1 - R) / (1 + 7 * R), "scalar");
+    // The render says whether it carried polarization, and why.
+    for (const std::string mode : {"auto", "on"}) {
+        const scenefile::SceneFile sf = scenefile::parseScene(scene(mode), "polar.json", ".", {});
+        RenderSettings rs = sf.render;
+        rs.phases = 1;
+        EXPECT_EQ(imphoton::render(*Scene::build(sf.scene), rs).polarization,
+                  mode == "on" ? "render.polarization is on" : "");
+    }
+    const double ts = (1 - Rs) / (1 + 7 * Rs);
+    expectNear(render(scene("on")), (1 + ts) / 2, "polarized");
+    try {
+        scenefile::parseScene(scene("yes"), "polar.json", ".", {});
+        FAIL() << "render.polarization \"yes\" was accepted";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "polar.json: render.polarization: must be \"auto\" or \"on\", got 'yes'");
+    }
+}

@@ -38,6 +38,7 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
         passes.push_back({{"name", p.name}, {"ran", p.ran}, {"reason", p.reason}});
     j["passes"] = passes;
     j["method_reason"] = r.methodReason;
+    j["polarization"] = r.polarization.empty() ? "off (scalar transport)" : "on: " + r.polarization;
     j["stop_reason"] = r.stopReason;
     j["total_time_s"] = r.totalTimeS;
     j["dropped_samples"] = r.droppedSamples;

@@ -113,6 +113,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     res.film = Film(cam.width(), cam.height(), cam.viewMask());
     res.method = std::string(choice.method->name);
     res.methodReason = choice.reason;
+    if (scene.transport().polarized) res.polarization = scene.transport().polarizedReason;
     res.passes = choice.method->passes(scene.transport());
 
     // Without any limit a render would never end: fall back to a modest fixed budget.

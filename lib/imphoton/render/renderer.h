@@ -33,6 +33,10 @@ struct RenderSettings {
     int threads = 0;        ///< 0 = all cores
     int maxDepth = 16384;   ///< a safety net only: Russian roulette ends paths
     PhotonSettings photon;  ///< pm and cpim
+    /// Carry polarization even where nothing in the scene asks for it (render.polarization
+    /// "on"): glass alone then polarizes as it does physically. Read when the scene is built
+    /// (SceneDescription::forcePolarized).
+    bool polarization = false;
     /// Optional reference luminance (cd/m², row-major, same size as the image): each phase
     /// record then carries the true error against it.
     std::shared_ptr<const std::vector<float>> referenceY;
@@ -78,6 +82,8 @@ struct RenderResult {
     Film film;
     std::string method;
     std::string methodReason;
+    /// Why polarized transport is on (scene/scene.h TransportAnalysis); empty: scalar.
+    std::string polarization;
     std::string stopReason;
     std::vector<PhaseRecord> phases;
     std::vector<PassInfo> passes;

@@ -74,6 +74,8 @@ struct SceneDescription {
     /// pixel is then a source of its true luminance and solid angle, not a pixel of diluted
     /// luminance found by chance.
     bool cameraSeesSunDisc = true;
+    /// Polarized transport also without a polarized emitter, a polarizer or an analyzer.
+    bool forcePolarized = false;
 };
 
 }  // namespace imphoton

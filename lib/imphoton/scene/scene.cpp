@@ -50,6 +50,10 @@ TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
         t.polarized = true;
         t.polarizedReason = "the camera looks through a polarizer";
     }
+    if (!t.polarized && d.forcePolarized) {
+        t.polarized = true;
+        t.polarizedReason = "render.polarization is on";
+    }
     if (noLights) {
         t.causticsReason = t.indirectReason = "the scene has no light";
         return t;

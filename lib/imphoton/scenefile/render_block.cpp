@@ -29,6 +29,10 @@ RenderSettings parseRender(Node n) {
         static_cast<float>(n.number("filter_radius_factor", p.filterRadiusFactor));
     p.alpha = static_cast<float>(n.number("alpha", p.alpha));
     p.mergeDepth = n.integer("merge_depth", p.mergeDepth);
+    const std::string polar = n.string("polarization", "auto");
+    if (polar != "auto" && polar != "on")
+        n.failAt(n.keyPath("polarization"), "must be \"auto\" or \"on\", got '" + polar + "'");
+    r.polarization = polar == "on";
     n.finish();
     return r;
 }

@@ -118,6 +118,7 @@ void SceneBuilder::setHud(const hud::HudParams& p) {
 void SceneBuilder::setRender(const RenderSettings& s) {
     prefixed(m_label, [&] { checkRenderSettings(s); });
     m_file.render = s;
+    m_file.scene.forcePolarized = s.polarization;
 }
 
 SceneFile SceneBuilder::finish(bool requireContent) {

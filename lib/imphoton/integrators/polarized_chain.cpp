@@ -58,9 +58,7 @@ Vec3d sOf(Vec3d ray, Vec3d n, Vec3d frame) {
 
 }  // namespace
 
-Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, Vec3d lightOut,
-                          bool transmission, Vec3d s) {
-    (void)lightOut;
+Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, bool transmission, Vec3d s) {
     switch (m.type) {
         case MaterialType::Dielectric:
             return dielectric(m, n, lightIn, transmission);
@@ -102,7 +100,7 @@ void PolarizedChain::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut
     const Vec3d n = toDouble(n3), dIn = toDouble(dIn3), dOut = toDouble(dOut3);
     const Vec3d wLeave = dIn * -1.0;  // the light leaving the event towards the eye
     const Vec3d s = sOf(dIn, n, x);
-    const Mueller e = deltaEventMueller(m, n, dOut * -1.0, wLeave, transmission, s);
+    const Mueller e = deltaEventMueller(m, n, dOut * -1.0, transmission, s);
     // row · R(angle from s to x): only the linear elements turn.
     const polarization::DoubleAngle a = polarization::basisDoubleAngle(s, x, wLeave);
     const std::array<double, 4> turned{row[0], a.c2 * row[1] - a.s2 * row[2],
@@ -137,11 +135,11 @@ void PolarizedLight::start(const Scene& scene, const Material* emitter, Vec3 d3)
     }
 }
 
-void PolarizedLight::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut3,
+void PolarizedLight::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 /*dOut*/,
                                 bool transmission) {
-    const Vec3d n = toDouble(n3), dIn = toDouble(dIn3), dOut = toDouble(dOut3);
+    const Vec3d n = toDouble(n3), dIn = toDouble(dIn3);
     const Vec3d sp = sOf(dIn, n, x);
-    s = deltaEventMueller(m, n, dIn, dOut, transmission, sp) *
+    s = deltaEventMueller(m, n, dIn, transmission, sp) *
         polarization::rotateBasis(s, polarization::basisDoubleAngle(x, sp, dIn));
     x = sp;
 }

@@ -27,9 +27,9 @@
 namespace imphoton {
 
 /// The Mueller matrix of a delta event at a surface of material m with unit normal n (either
-/// side), for light travelling along lightIn and leaving along lightOut, in the s/p basis
-/// with s (unit, perpendicular to both rays), relative to its unpolarized factor.
-polarization::Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, Vec3d lightOut,
+/// side), for light arriving along lightIn and reflected or transmitted, in the s/p basis
+/// with s (unit, perpendicular to the plane of incidence), relative to its unpolarized factor.
+polarization::Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn,
                                         bool transmission, Vec3d s);
 
 struct PolarizedChain {

@@ -199,6 +199,19 @@ add_test(NAME cli.sunload_hud
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sunload_test.sh $<TARGET_FILE:imphoton>
           ${PROJECT_SOURCE_DIR}/data/hud/hud.json ${CMAKE_CURRENT_BINARY_DIR}/cli/sunload)
 set_tests_properties(cli.sunload_hud PROPERTIES PASS_REGULAR_EXPRESSION "sunload test passed" LABELS cli TIMEOUT 120)
+# Numeric flags out of range say the range in words; an image too large for imphoton is refused
+# with its numbers; --spp that is not a multiple of the samples per phase says what it rendered.
+add_test(NAME cli.negative_time COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --time -1)
+set_tests_properties(cli.negative_time PROPERTIES PASS_REGULAR_EXPRESSION "--time: must be >= 0, got -1" LABELS cli)
+add_test(NAME cli.zero_width COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --width 0)
+set_tests_properties(cli.zero_width PROPERTIES PASS_REGULAR_EXPRESSION "--width: must be > 0, got 0" LABELS cli)
+add_test(NAME cli.huge_image COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --width 100000 --height 100000)
+set_tests_properties(cli.huge_image PROPERTIES PASS_REGULAR_EXPRESSION
+  "camera: an image of 100000 x 100000 pixels \\(10000000000\\) would need at least 890 GB" LABELS cli)
+add_test(NAME cli.spp_one COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --spp 1 --width 16 --height 16
+  -o ${CMAKE_CURRENT_BINARY_DIR}/cli/spp_one.exr)
+set_tests_properties(cli.spp_one PROPERTIES PASS_REGULAR_EXPRESSION
+  "render.spp 1 is not a multiple of render.samples_per_phase \\(4\\): whole phases were rendered, 4 samples per pixel" LABELS cli)
 add_test(NAME cli.sunload_no_hud COMMAND imphoton sunload ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --quiet)
 set_tests_properties(cli.sunload_no_hud PROPERTIES
   PASS_REGULAR_EXPRESSION "cornell.json: hud: the scene has no 'hud' block \\(sunload maps a HUD's LCD\\)" LABELS cli)

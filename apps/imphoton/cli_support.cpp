@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "imphoton/core/error.h"
 
@@ -66,6 +67,37 @@ scenefile::MeshLoader meshLoader() {
 #else
     return {};
 #endif
+}
+
+namespace {
+
+// The check of a number against a bound, with the message in words.
+CLI::Validator numberCheck(bool strict, const std::string& description) {
+    return CLI::Validator(
+        [strict](std::string& text) -> std::string {
+            double v = 0;
+            try {
+                size_t used = 0;
+                v = std::stod(text, &used);
+                if (used != text.size()) throw std::invalid_argument("trailing characters");
+            } catch (const std::exception&) {
+                return "must be a number, got '" + text + "'";
+            }
+            if (!std::isfinite(v)) return "must be a finite number, got " + text;
+            if (strict ? v > 0 : v >= 0) return {};
+            return std::string(strict ? "must be > 0" : "must be >= 0") + ", got " + text;
+        },
+        description);
+}
+
+}  // namespace
+
+CLI::Validator nonNegative() {
+    return numberCheck(false, "NUMBER >= 0");
+}
+
+CLI::Validator positive() {
+    return numberCheck(true, "NUMBER > 0");
 }
 
 }  // namespace imphoton::cli

@@ -36,6 +36,11 @@ std::vector<std::string> methodChoices();
 /// comment. Throws InputError naming the file and line.
 std::vector<sky::Geodetic> readRouteFile(const std::string& path);
 
+/// Number checks whose messages say the range in words ("--time: must be >= 0, got -1"):
+/// CLI11's own print the range's bounds as a 300-digit number.
+CLI::Validator nonNegative();
+CLI::Validator positive();
+
 /// The mesh reader of this build (VTK's readers when built with VTK, else none).
 scenefile::MeshLoader meshLoader();
 

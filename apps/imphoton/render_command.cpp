@@ -145,31 +145,31 @@ Runner addRenderCommand(CLI::App& app) {
                   "against the camera samples from each side's measured variance and cost "
                   "(the log's light_balance; needs >= 2 samples per phase, else N_L = camera "
                   "samples)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--time", o->render.timeS,
                   "Wall-time budget in seconds (no new phase starts past it)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option(
          "--target-error", o->render.targetError,
          "Stop when the image's relative standard error (RMS over lit pixels) falls to this, "
          "e.g. 0.01 for 1 %")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--spp", o->render.spp, "Stop after this many samples per pixel in total")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--phases", o->render.phases, "Stop after this many phases")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--samples-per-phase", o->render.samplesPerPhase,
                   "Samples per pixel in each phase (default 4)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("--seed", o->render.seed,
                   "Random seed (same seed, same image, whatever the thread count)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--threads", o->render.threads, "Worker threads (default: all cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("--width", o->width, "Image width in pixels (overrides the scene)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("--height", o->height, "Image height in pixels (overrides the scene)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option(
          "--reference", o->reference,
          "Reference EXR of the same size: the log then records the true error of every phase "
@@ -179,11 +179,11 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option(
          "--checkpoint", o->checkpointS,
          "Write the outputs every S seconds while rendering (default 60; 0 = only at the end)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--reference-target", o->referenceTarget,
                   "With --reference: stop once the mean relative error against it is at most this "
                   "(time-to-error measurements)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_flag("-q,--quiet", o->quiet, "No progress line");
     return [o] { return run(*o); };
 }

@@ -76,13 +76,13 @@ Runner addStudyCommand(CLI::App& app) {
     c->add_option("--time", o->timeS,
                   "Render time per condition in seconds, view and fisheye together (default: "
                   "the study's \"time\", else 20)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("--method", o->render.method, methodHelp())
         ->check(CLI::IsMember(methodChoices()));
     c->add_option("--seed", o->render.seed, "Random seed (default: the scene's)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     c->add_option("--threads", o->render.threads, "Worker threads (default: all cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_flag("-q,--quiet", o->quiet, "No progress output");
     return [o] { return run(*o); };
 }

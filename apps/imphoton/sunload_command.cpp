@@ -300,7 +300,7 @@ Runner addSunloadCommand(CLI::App& app) {
                   "at least one (default 60)");
     c->add_option("--photons-per-round", o->map.photonsPerRound,
                   "Photons per direction and round (default 20000)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("--bin-mm", o->binMm, "Size of the LCD bins the peak is found on (default 2.5)");
     c->add_option("--seed", o->map.seed, "Random seed (default 1)");
     c->add_option("--method", o->method,
@@ -325,7 +325,7 @@ Runner addSunloadCommand(CLI::App& app) {
     c->add_option("--step-min", o->stepMin, "Minutes between moments (default 10)");
     c->add_option("--photons", o->photonsPerMoment,
                   "Photons per moment of the series (default 200000)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("--plot", o->plot,
                   "Write the series as an SVG plot (time on x, W/m2 on y, the sun's moments in "
                   "the HUD's acceptance shaded)");

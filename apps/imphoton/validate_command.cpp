@@ -116,7 +116,7 @@ Runner addValidateCommand(CLI::App& app) {
         ->check(CLI::IsMember(methodChoices()));
     c->add_option("--case", o->only, "Only cases whose name contains this text (repeatable)");
     c->add_option("--time", o->timeS, "Render time per case and method in seconds (default 5)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     c->add_option("-o,--output", o->markdown, "Also write the table as Markdown");
     c->add_option("--json", o->json, "Also write the rows as JSON");
     return [o] { return run(*o); };

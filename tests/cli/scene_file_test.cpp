@@ -119,6 +119,27 @@ TEST(SceneFile, NegativeLuminanceAndOutOfRangeValues) {
               "scene.json: lights[0].intensity: must not be negative");
 }
 
+// An image imphoton cannot hold is refused before anything is allocated, with its numbers.
+TEST(SceneFile, ImagesTooLargeForImphotonOrTheMachine) {
+    auto messageOfFit = [](int w, int h, double memory) {
+        try {
+            checkImageFits(w, h, memory);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(messageOfFit(100000, 100000, 0),
+              "camera: an image of 100000 x 100000 pixels (10000000000) would need at least 890 GB "
+              "(89 bytes per pixel): more than the 268435456 pixels (2^28) imphoton renders");
+    EXPECT_EQ(
+        messageOfFit(16000, 10000, 16e9),
+        "camera: an image of 16000 x 10000 pixels (160000000) would need at least 14.2 GB (89 "
+        "bytes per pixel), more than 80 % of this machine's 16 GB of memory");
+    EXPECT_EQ(messageOfFit(16000, 10000, 32e9), "no error");
+    EXPECT_EQ(messageOfFit(16000, 10000, 0), "no error");  // memory unknown: the 2^28 cap only
+}
+
 TEST(SceneFile, ZeroSizeImages) {
     EXPECT_EQ(messageOf(R"({"camera": {"position": [0,-3,1], "look_at": [0,0,0], "width": 0}, )" +
                         kLight + "}"),

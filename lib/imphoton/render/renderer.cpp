@@ -199,6 +199,13 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     }
     res.totalTimeS = elapsed();
     if (std::string w = errorRiseWarning(res.phases); !w.empty()) res.warnings.push_back(w);
+    if (settings.spp > 0 && settings.spp % s.samplesPerPhase != 0 && !res.phases.empty())
+        res.warnings.push_back(
+            "render.spp " + std::to_string(settings.spp) + " is not a multiple of " +
+            "render.samples_per_phase (" + std::to_string(s.samplesPerPhase) +
+            "): whole phases were rendered, " + std::to_string(res.phases.back().samplesPerPixel) +
+            " samples per pixel (set samples_per_phase to 1 for exactly " +
+            std::to_string(settings.spp) + ")");
     return res;
 }
 

@@ -1,5 +1,7 @@
 #include "imphoton/scene/description.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -18,15 +20,41 @@ std::string num(double d) {
 }
 }  // namespace
 
+namespace {
+std::string gigabytes(double bytes) {
+    std::ostringstream o;
+    o.precision(bytes < 1e10 ? 2 : 3);
+    o << bytes / 1e9 << " GB";
+    return o.str();
+}
+}  // namespace
+
+double physicalMemoryBytes() {
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0;
+}
+
+void checkImageFits(int width, int height, double memoryBytes) {
+    const int64_t pixels = static_cast<int64_t>(width) * height;
+    const double need = static_cast<double>(pixels) * kBytesPerPixel;
+    const std::string image = "camera: an image of " + std::to_string(width) + " x " +
+                              std::to_string(height) + " pixels (" + std::to_string(pixels) +
+                              ") would need at least " + gigabytes(need) + " (" + num(kBytesPerPixel) +
+                              " bytes per pixel)";
+    if (pixels > (int64_t{1} << 28))
+        throw InputError(image + ": more than the 268435456 pixels (2^28) imphoton renders");
+    if (memoryBytes > 0 && need > 0.8 * memoryBytes)
+        throw InputError(image + ", more than 80 % of this machine's " + gigabytes(memoryBytes) +
+                         " of memory");
+}
+
 void checkCameraDesc(const CameraDesc& c) {
     const double maxFov = c.type == CameraType::Perspective ? 179.0 : 360.0;
     if (!(c.fovDeg > 0 && c.fovDeg <= maxFov))
         throw InputError("camera.fov_deg: must be in (0, " + num(maxFov) + "]");
     if (c.width <= 0) throw InputError("camera.width: must be a positive integer");
     if (c.height <= 0) throw InputError("camera.height: must be a positive integer");
-    if (static_cast<int64_t>(c.width) * c.height > (int64_t{1} << 28))
-        throw InputError("camera: image of " + std::to_string(c.width) + " x " +
-                         std::to_string(c.height) + " pixels is too large");
+    checkImageFits(c.width, c.height, physicalMemoryBytes());
     if (!finite(c.position) || !finite(c.lookAt) || !finite(c.up))
         throw InputError("camera: position, look_at and up must be finite");
     const Vec3d fwd = c.lookAt - c.position;

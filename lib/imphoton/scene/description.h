@@ -58,6 +58,18 @@ struct LightDesc {
 
 /// The checks of a camera, with the scene file's key paths in the message: "camera.fov_deg:
 /// must be in (0, 179]". Throws InputError.
+/// Refuses, before anything is allocated, an image that imphoton cannot hold: more than 2^28
+/// pixels, or more than 80 % of `memoryBytes` (the machine's physical memory; 0: unknown) at
+/// kBytesPerPixel. The message gives the numbers. Throws InputError("camera: ...").
+/// A floor: the film's accumulators (41 B), a phase's image (28 B) and the EXR's channels
+/// (20 B); pt measured 56 B per pixel over its start-up at 2000 x 2000. The photon methods'
+/// maps grow with the camera samples too (cpim about 1.1 kB per pixel at 4 samples per phase)
+/// and are not in this check.
+inline constexpr double kBytesPerPixel = 89;
+void checkImageFits(int width, int height, double memoryBytes);
+/// The machine's physical memory in bytes (0 when it cannot be read).
+double physicalMemoryBytes();
+
 void checkCameraDesc(const CameraDesc& c);
 /// The checks of a light; `where` is its key path ("lights[2]"). Throws InputError.
 void checkLightDesc(const LightDesc& l, const std::string& where);

@@ -39,8 +39,8 @@ void checkImageFits(int width, int height, double memoryBytes) {
     const double need = static_cast<double>(pixels) * kBytesPerPixel;
     const std::string image = "camera: an image of " + std::to_string(width) + " x " +
                               std::to_string(height) + " pixels (" + std::to_string(pixels) +
-                              ") would need at least " + gigabytes(need) + " (" + num(kBytesPerPixel) +
-                              " bytes per pixel)";
+                              ") would need at least " + gigabytes(need) + " (" +
+                              num(kBytesPerPixel) + " bytes per pixel)";
     if (pixels > (int64_t{1} << 28))
         throw InputError(image + ": more than the 268435456 pixels (2^28) imphoton renders");
     if (memoryBytes > 0 && need > 0.8 * memoryBytes)

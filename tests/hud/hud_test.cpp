@@ -175,8 +175,10 @@ TEST(HudParameters, ImpossibleOnesAreClearErrors) {
     EXPECT_EQ(errorOf(hudScene("{}", R"(, "eye": {"sunglasses": {"axis": [0, 0, 0]}})")),
               "hud.json: hud.eye.sunglasses.axis: must not be zero");
     EXPECT_EQ(errorOf(hudScene("{}", R"(, "eye": {"sunglasses": "yes"})")),
-              "hud.json: hud.eye.sunglasses: must be true, false or {\"axis\": [x, y, z], "
-              "\"transmittance\", \"extinction_ratio\"}");
+              "hud.json: hud.eye.sunglasses: must be true, false, an axis [x, y, z] or "
+              "{\"axis\", \"transmittance\", \"extinction_ratio\"}");
+    EXPECT_EQ(errorOf(hudScene("{}", R"(, "eye": {"sunglasses": [0, 0, 0]})")),
+              "hud.json: hud.eye.sunglasses: must not be a zero axis");
     EXPECT_EQ(errorOf(R"({"hud": {}, "camera": {"position": [0, 0, 1]}})"),
               "hud.json: camera: not allowed with a 'hud' block (the driver's eye is the camera; "
               "set hud.view and hud.eye instead)");
@@ -391,6 +393,12 @@ TEST(HudStudy, ObserverSunglassesReachEveryCondition) {
     EXPECT_TRUE(worn.sunglasses);
     EXPECT_DOUBLE_EQ(worn.sunglassesExtinction, 50);
     EXPECT_FALSE(params(st.conditions[1]).sunglasses);
+    // Just an axis: ideal sunglasses along it.
+    write(R"({"sunglasses": [1, 0, 1]})");
+    const hud::HudParams tilted = params(study::loadStudy(path).conditions[0]);
+    EXPECT_TRUE(tilted.sunglasses);
+    EXPECT_NEAR(tilted.sunglassesAxis.x, std::sqrt(0.5), 1e-12);
+    EXPECT_TRUE(std::isinf(tilted.sunglassesExtinction));
     write(R"({"sunglasses": "yes"})");
     try {
         study::loadStudy(path);
@@ -398,8 +406,8 @@ TEST(HudStudy, ObserverSunglassesReachEveryCondition) {
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()),
                   path +
-                      ": observer.sunglasses: must be true, false or {\"axis\": [x, y, z], "
-                      "\"transmittance\", \"extinction_ratio\"}");
+                      ": observer.sunglasses: must be true, false, an axis [x, y, z] or "
+                      "{\"axis\", \"transmittance\", \"extinction_ratio\"}");
     }
     std::filesystem::remove_all(dir);
 }

@@ -32,6 +32,13 @@ hud::HudParams parseHudBlock(Node n,
             const json& v = e.get("sunglasses");
             if (v.is_boolean()) {
                 p.sunglasses = v.get<bool>();
+            } else if (v.is_array()) {
+                // Just the axis: an ideal analyzer.
+                p.sunglassesAxis = e.vec3("sunglasses");
+                if (!(length(p.sunglassesAxis) > 0))
+                    e.failAt(e.keyPath("sunglasses"), "must not be a zero axis");
+                p.sunglassesAxis = normalize(p.sunglassesAxis);
+                p.sunglasses = true;
             } else if (v.is_object()) {
                 // An analyzer in front of the eye (polarized sunglasses pass vertical E).
                 Node g = e.child("sunglasses");
@@ -43,7 +50,7 @@ hud::HudParams parseHudBlock(Node n,
                 g.finish();
             } else {
                 e.failAt(e.keyPath("sunglasses"),
-                         "must be true, false or {\"axis\": [x, y, z], \"transmittance\", "
+                         "must be true, false, an axis [x, y, z] or {\"axis\", \"transmittance\", "
                          "\"extinction_ratio\"}");
             }
         }

@@ -129,9 +129,9 @@ Study loadStudy(const std::string& path) {
         // an object with the axis), which a condition may set otherwise.
         if (o.has("sunglasses")) {
             const json& g = o.get("sunglasses");
-            if (!(g.is_boolean() || g.is_object()))
+            if (!(g.is_boolean() || g.is_object() || g.is_array()))
                 o.failAt("observer.sunglasses",
-                         "must be true, false or {\"axis\": [x, y, z], \"transmittance\", "
+                         "must be true, false, an axis [x, y, z] or {\"axis\", \"transmittance\", "
                          "\"extinction_ratio\"}");
             st.sunglasses = g;
         }

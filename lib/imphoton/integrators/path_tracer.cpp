@@ -70,8 +70,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         const auto next = st.scatter(scene, hit, bsdf, wo, rng);
         if (!next) break;
         if (polar && bsdf.isDelta())  // the non-delta events depolarized above
-            polar->deltaEvent(scene.material(hit.materialId), hit.ng, ray.d, next->d,
-                              dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
+            polar->deltaEvent(scene.material(hit.materialId), hit.ng, ray.d, next->d);
         ray = *next;
         if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, rng)) break;
         if (beta.isBlack()) break;

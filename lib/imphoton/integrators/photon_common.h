@@ -151,8 +151,7 @@ void walkLightPathFrom(const Scene& scene, SurfaceHit hit, Vec3 d, Rgb beta, Pcg
             return;
         const auto ray = scatterLightPath(scene, hit, bsdf, d, beta, rng, window);
         if (!ray) return;
-        if (polar.active && bsdf.isDelta())
-            polar.deltaEvent(mat, hit.ng, d, ray->d, dot(ray->d, hit.ng) * dot(d, hit.ng) > 0);
+        if (polar.active && bsdf.isDelta()) polar.deltaEvent(mat, hit.ng, d, ray->d);
         ++*rays;
         if (!scene.intersect(*ray, &hit)) return;
         d = ray->d;

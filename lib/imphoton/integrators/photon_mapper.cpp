@@ -125,9 +125,7 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
         }
         const auto next = st.scatter(scene, hit, bsdf, wo, rng);
         if (!next) break;
-        if (polar.active)
-            polar.deltaEvent(mat, hit.ng, ray.d, next->d,
-                             dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
+        if (polar.active) polar.deltaEvent(mat, hit.ng, ray.d, next->d);
         ray = *next;
     }
     return L;

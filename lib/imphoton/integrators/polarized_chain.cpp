@@ -49,6 +49,12 @@ std::optional<Vec3d> across(Vec3 axis, Vec3d w) {
     return normalize(p);
 }
 
+// Whether a delta event that turns direction dIn into dOut at a surface of normal n
+// transmits: both run against the normal, or both with it.
+bool crosses(Vec3 n, Vec3 dIn, Vec3 dOut) {
+    return dot(dOut, n) * dot(dIn, n) > 0;
+}
+
 // The s direction of an event; at normal incidence any, best the current frame's.
 Vec3d sOf(Vec3d ray, Vec3d n, Vec3d frame) {
     const Vec3d s = cross(ray, n);
@@ -56,8 +62,9 @@ Vec3d sOf(Vec3d ray, Vec3d n, Vec3d frame) {
     return dot(frame, frame) > 0 ? frame : anyPerpendicular(ray);
 }
 
-}  // namespace
-
+// The Mueller matrix of a delta event at a surface of material m with unit normal n (either
+// side), for light arriving along lightIn and reflected or transmitted, in the s/p basis with
+// s (unit, perpendicular to the plane of incidence), relative to its unpolarized factor.
 Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, bool transmission, Vec3d s) {
     switch (m.type) {
         case MaterialType::Dielectric:
@@ -81,6 +88,8 @@ Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn, bool transm
     }
 }
 
+}  // namespace
+
 void PolarizedChain::startChain(const Scene& scene, Vec3 d, bool analyzer) {
     const Vec3d w = toDouble(d) * -1.0;  // the light's direction, towards the eye
     const auto a = analyzer ? across(scene.analyzerAxis(), w) : std::nullopt;
@@ -95,8 +104,8 @@ void PolarizedChain::startChain(const Scene& scene, Vec3 d, bool analyzer) {
     }
 }
 
-void PolarizedChain::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut3,
-                                bool transmission) {
+void PolarizedChain::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut3) {
+    const bool transmission = crosses(n3, dIn3, dOut3);
     const Vec3d n = toDouble(n3), dIn = toDouble(dIn3), dOut = toDouble(dOut3);
     const Vec3d wLeave = dIn * -1.0;  // the light leaving the event towards the eye
     const Vec3d s = sOf(dIn, n, x);
@@ -135,8 +144,8 @@ void PolarizedLight::start(const Scene& scene, const Material* emitter, Vec3 d3)
     }
 }
 
-void PolarizedLight::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 /*dOut*/,
-                                bool transmission) {
+void PolarizedLight::deltaEvent(const Material& m, Vec3 n3, Vec3 dIn3, Vec3 dOut3) {
+    const bool transmission = crosses(n3, dIn3, dOut3);
     const Vec3d n = toDouble(n3), dIn = toDouble(dIn3);
     const Vec3d sp = sOf(dIn, n, x);
     s = deltaEventMueller(m, n, dIn, transmission, sp) *

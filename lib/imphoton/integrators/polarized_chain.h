@@ -17,20 +17,16 @@
 // Emitters give S = (1, d, 0, 0) in the basis of their axis projected perpendicular to the
 // ray (d the degree); lights at infinity are unpolarized.
 //
-// Light side: a light path carries S itself, relative, from its emitter to its first
-// non-delta hit, where the photon (or the forward ray) gets S0 as its factor.
+// Light side: a light path carries S itself, relative, from its emitter along its delta
+// chains; at each non-delta hit the photon (or the forward ray) gets S0 as its factor.
+// Whether an event is a transmission follows from its two directions (both running against
+// the normal, or both with it), so the events take the directions only.
 #include <array>
 
 #include "imphoton/polarization/mueller.h"
 #include "imphoton/scene/scene.h"
 
 namespace imphoton {
-
-/// The Mueller matrix of a delta event at a surface of material m with unit normal n (either
-/// side), for light arriving along lightIn and reflected or transmitted, in the s/p basis
-/// with s (unit, perpendicular to the plane of incidence), relative to its unpolarized factor.
-polarization::Mueller deltaEventMueller(const Material& m, Vec3d n, Vec3d lightIn,
-                                        bool transmission, Vec3d s);
 
 struct PolarizedChain {
     bool active = false;
@@ -52,7 +48,7 @@ struct PolarizedChain {
     }
     /// A delta event at a surface with unit normal n (either side): the camera ray arrived
     /// along dIn and leaves along dOut. Only while active.
-    void deltaEvent(const Material& m, Vec3 n, Vec3 dIn, Vec3 dOut, bool transmission);
+    void deltaEvent(const Material& m, Vec3 n, Vec3 dIn, Vec3 dOut);
     /// The factor for an emitter's light arriving along the current segment (camera ray dIn).
     /// Only while active.
     double emitted(const Material& m, Vec3 dIn) const;
@@ -79,7 +75,7 @@ struct PolarizedLight {
     void start(const Scene& scene, const Material* emitter, Vec3 d);
     /// A delta event at a surface with unit normal n (either side): the light arrived along
     /// dIn and leaves along dOut. Only while active.
-    void deltaEvent(const Material& m, Vec3 n, Vec3 dIn, Vec3 dOut, bool transmission);
+    void deltaEvent(const Material& m, Vec3 n, Vec3 dIn, Vec3 dOut);
     /// At a non-delta hit: the light's factor; it leaves unpolarized.
     double depolarize() {
         const double f = s[0];

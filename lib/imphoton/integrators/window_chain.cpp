@@ -31,7 +31,7 @@ Rgb windowTransmittance(const Scene& scene, Ray ray, uint64_t* rays, Vec3* exit,
         const auto t = bsdf.deltaTransmit(-ray.d, TransportMode::Radiance);
         if (!t) return {};
         T *= t->weight;
-        if (polar.active) polar.deltaEvent(mat, hit.ng, ray.d, t->wi, true);
+        if (polar.active) polar.deltaEvent(mat, hit.ng, ray.d, t->wi);
         ray = scene.spawnRay(hit, t->wi);
     }
 }

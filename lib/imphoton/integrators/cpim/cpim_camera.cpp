@@ -103,9 +103,7 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         }
         const auto next = st.scatter(scene, hit, bsdf, wo, m_rng);
         if (!next) break;
-        if (polar.active && delta)
-            polar.deltaEvent(mat, hit.ng, ray.d, next->d,
-                             dot(next->d, hit.ng) * dot(ray.d, hit.ng) > 0);
+        if (polar.active && delta) polar.deltaEvent(mat, hit.ng, ray.d, next->d);
         ray = *next;
         if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, m_rng)) break;
     }

@@ -164,7 +164,7 @@ int run(const HudOptions& o) {
     // The chosen polarization state's factor (the renderer's unpolarized one without any).
     const double sunglasses = hud::sunglassesAngle(p, op.viewDir * -1.0, op.windshieldNormal);
     const hud::StateFactor state = hud::stateChainFactor(p, cosI, sunglasses);
-    const double factor = hud::hudIsPolarized(p) ? state.total() : hud::chainFactor(p, cosI);
+    const double factor = hud::renderedChainFactor(p, cosI, sunglasses);
     nlohmann::json polar = {
         {"lcd", !p.pguPolarized                ? "unpolarized"
                 : p.pguPolarizationDeg == 0.0  ? "s"
@@ -217,9 +217,9 @@ int run(const HudOptions& o) {
         {"dashboard_opening", rect(op.dashOpening)},
         {"polarization", polar},
         {"optics_factor_centre", factor},
-        {"optics_factor_centre_unpolarized", hud::chainFactor(p, cosI)},
-        {"optics_factor_centre_s", hud::polarizedChainFactor(p, cosI, true)},
-        {"optics_factor_centre_p", hud::polarizedChainFactor(p, cosI, false)},
+        {"optics_factor_centre_unpolarized", hud::unpolarizedChainFactor(p, cosI)},
+        {"optics_factor_centre_s", hud::linearStateChainFactor(p, cosI, 0)},
+        {"optics_factor_centre_p", hud::linearStateChainFactor(p, cosI, 90)},
         {"symbol_luminance_centre_cd_m2", p.ledLuminance * factor},
         {"spot_luminance_centre_cd_m2", p.ledLuminance / p.contrastRatio * factor},
         {"verified", problem.empty()},

@@ -364,7 +364,9 @@ TEST(Polarization, PathTracerAndPhotonsAgreeOnAPolarizedCaustic) {
                 << method << ", lamp along " << axis;
         }
         // The lamp also lights the wall directly, the same for both states.
-        if (last > 0) EXPECT_GT(last - pt.mean, 6 * pt.stdErr) << "s is reflected more than p";
+        if (last > 0) {
+            EXPECT_GT(last - pt.mean, 6 * pt.stdErr) << "s is reflected more than p";
+        }
         last = pt.mean;
     }
 }

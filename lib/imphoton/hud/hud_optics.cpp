@@ -86,28 +86,15 @@ double surfaceReflectance(const HudParams& p, double cosI) {
                              static_cast<float>(p.windshieldIor));
 }
 
-namespace {
-
-// Mirrors x the windshield's reflection for one surface reflectance R: the slab's inner
-// surface plus its ghosts, R + (1 - R)² R (1 + R² + R⁴ + ...) = R + (1 - R)² R / (1 - R²)
-// (the light that the glass reflects back and forth between its surfaces: each further
-// ghost is offset by one more step, and for s light, R = 23 %, the ones after the first add
-// 2 % to the first two images), or the coating's reflectance.
-double chainFactorFor(const HudParams& p, double R) {
+double chainFactor(const HudParams& p, double cosI) {
+    // The slab's inner surface plus its ghosts, R + (1 - R)² R (1 + R² + R⁴ + ...) =
+    // R + (1 - R)² R / (1 - R²) (the light that the glass reflects back and forth between its
+    // surfaces: each further ghost is offset by one more step, and for s light, R = 23 %, the
+    // ones after the first add 2 % to the first two images), or the coating's reflectance.
+    const double R = surfaceReflectance(p, cosI);
     const double w = p.windshieldModel == "coated" ? p.combinerReflectance
                                                    : R + (1 - R) * (1 - R) * R / (1 - R * R);
     return p.concaveReflectance * p.foldReflectance * w;
-}
-
-}  // namespace
-
-double chainFactor(const HudParams& p, double cosI) {
-    return chainFactorFor(p, surfaceReflectance(p, cosI));
-}
-
-double polarizedChainFactor(const HudParams& p, double cosI, bool s) {
-    const FresnelSP r = fresnelDielectricSP(std::abs(cosI), p.windshieldIor);
-    return chainFactorFor(p, s ? r.s : r.p);
 }
 
 Vec3d viewDirection(const HudOptics& o, double rightDeg, double upDeg) {

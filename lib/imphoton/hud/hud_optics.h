@@ -108,8 +108,5 @@ double surfaceReflectance(const HudParams& p, double cosI);
 /// surface's plus the ghosts, (1 - R)² R / (1 - R²) (the outer surface's and those of the
 /// light reflected back and forth in the glass, where the images overlap).
 double chainFactor(const HudParams& p, double cosI);
-/// The same for light polarized s (perpendicular to the windshield's plane of incidence) or p
-/// — an LCD's polarization turned so — with that state's Fresnel reflectance in all images.
-double polarizedChainFactor(const HudParams& p, double cosI, bool s);
 
 }  // namespace imphoton::hud

@@ -70,6 +70,25 @@ StateFactor stateChainFactor(const HudParams& p, double cosI, double analyzerAng
     return f;
 }
 
+double renderedChainFactor(const HudParams& p, double cosI, double analyzerAngle) {
+    return hudIsPolarized(p) ? stateChainFactor(p, cosI, analyzerAngle).total()
+                             : chainFactor(p, cosI);
+}
+
+double unpolarizedChainFactor(const HudParams& p, double cosI) {
+    HudParams q = p;
+    q.pguPolarized = false;
+    q.sunglasses = false;
+    return renderedChainFactor(q, cosI);
+}
+
+double linearStateChainFactor(const HudParams& p, double cosI, double degFromS) {
+    HudParams q = p;
+    q.pguPolarized = true;
+    q.pguPolarizationDeg = degFromS;
+    return stateChainFactor(q, cosI).total();
+}
+
 double sunglassesAngle(const HudParams& p, Vec3d toEye, Vec3d n) {
     if (!p.sunglasses) return NAN;
     const Vec3d a = p.sunglassesAxis - toEye * dot(p.sunglassesAxis, toEye);

@@ -39,6 +39,18 @@ struct StateFactor {
 };
 StateFactor stateChainFactor(const HudParams& p, double cosI, double analyzerAngle = NAN);
 
+/// The factor the renderer realises where the windshield's images overlap: the state's (all
+/// images) where the HUD's light is polarized, else the scalar code's chainFactor.
+double renderedChainFactor(const HudParams& p, double cosI, double analyzerAngle = NAN);
+
+/// The factor the renderer realises for an unpolarized LCD, without sunglasses (the scalar
+/// code's unless a p film polarizes the light).
+double unpolarizedChainFactor(const HudParams& p, double cosI);
+
+/// The state's factor for light polarized at `degFromS` (0: s, 90: p) as the LCD leaves it,
+/// with the HUD's windshield and film and without sunglasses.
+double linearStateChainFactor(const HudParams& p, double cosI, double degFromS);
+
 /// The sunglasses' axis angle from s (towards p, radians) for light leaving the windshield
 /// along `toEye` after reflection at a surface of normal n; NaN without sunglasses, or where
 /// the axis lies along the ray.

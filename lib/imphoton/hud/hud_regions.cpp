@@ -90,7 +90,6 @@ HudRegions traceRegions(const Scene& scene, const HudBuild& hud, int sub) {
     const size_t n = static_cast<size_t>(r.width) * r.height;
     std::vector<uint8_t> allSym(n, 0), allSpot(n, 0), anySym(n, 0), anyLcd(n, 0), allWorld(n, 0);
     r.chainFactor.assign(n, 0.f);
-    const bool polarized = hudIsPolarized(hud.params);
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
             int sym = 0, spot = 0;
@@ -103,12 +102,9 @@ HudRegions traceRegions(const Scene& scene, const HudBuild& hud, int sub) {
                     const ChainResult c = followChain(scene, hud, *ray);
                     if (c.seen == Seen::World) continue;
                     (c.seen == Seen::Symbol ? sym : spot) += 1;
-                    // The renderer's unpolarized figure, or the polarization state's.
-                    factor += polarized ? stateChainFactor(hud.params, c.cosWindshield,
-                                                           sunglassesAngle(hud.params, c.toEye,
-                                                                           c.windshieldNormal))
-                                              .total()
-                                        : chainFactor(hud.params, c.cosWindshield);
+                    factor += renderedChainFactor(
+                        hud.params, c.cosWindshield,
+                        sunglassesAngle(hud.params, c.toEye, c.windshieldNormal));
                 }
             const size_t p = static_cast<size_t>(y) * r.width + x;
             const int all = sub * sub;

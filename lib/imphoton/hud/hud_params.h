@@ -21,6 +21,9 @@ struct HudParams {
     // Polarized sunglasses ["eye.sunglasses": true (a vertical axis, ideal), or
     // {"axis": [x, y, z], "transmittance", "extinction_ratio"}]: an analyzer before the eye.
     bool sunglasses = false;
+    /// What "eye.sunglasses" (and a study's "observer.sunglasses") may be, for messages.
+    static constexpr const char* kSunglassesForms =
+        "true, false, an axis [x, y, z] or {\"axis\", \"transmittance\", \"extinction_ratio\"}";
     Vec3d sunglassesAxis{0, 0, 1};
     double sunglassesTransmittance = 1, sunglassesExtinction = INFINITY;
 

@@ -18,9 +18,7 @@ std::string num(double d) {
     o << d;
     return o.str();
 }
-}  // namespace
 
-namespace {
 std::string gigabytes(double bytes) {
     std::ostringstream o;
     o.precision(bytes < 1e10 ? 2 : 3);

@@ -20,6 +20,18 @@ Camera buildCamera(const CameraDesc& c, Vec3d origin) {
                   static_cast<float>(c.fovDeg), c.width, c.height, c.projection);
 }
 
+// Why the scene needs polarized transport, the first reason in this order; empty: it does not.
+std::string polarizationReason(const SceneDescription& d) {
+    for (const Material& m : d.materials)
+        if (m.isPolarizedEmitter()) return "material '" + m.name + "' emits polarized light";
+    for (const Material& m : d.materials)
+        if (m.polarizes()) return "material '" + m.name + "' polarizes light";
+    if (dot(d.camera.analyzerAxis, d.camera.analyzerAxis) > 0)
+        return "the camera looks through a polarizer";
+    if (d.forcePolarized) return "render.polarization is on";
+    return {};
+}
+
 TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
     TransportAnalysis t;
     int delta = 0, diffuse = 0;
@@ -35,25 +47,8 @@ TransportAnalysis analyseTransport(const SceneDescription& d, bool noLights) {
                 cameraInsideDiffuseSphere = true;
         }
     }
-    for (const Material& m : d.materials)
-        if (m.isPolarizedEmitter()) {
-            t.polarized = true;
-            t.polarizedReason = "material '" + m.name + "' emits polarized light";
-            break;
-        }
-    for (const Material& m : d.materials)
-        if (!t.polarized && m.polarizes()) {
-            t.polarized = true;
-            t.polarizedReason = "material '" + m.name + "' polarizes light";
-        }
-    if (!t.polarized && dot(d.camera.analyzerAxis, d.camera.analyzerAxis) > 0) {
-        t.polarized = true;
-        t.polarizedReason = "the camera looks through a polarizer";
-    }
-    if (!t.polarized && d.forcePolarized) {
-        t.polarized = true;
-        t.polarizedReason = "render.polarization is on";
-    }
+    t.polarizedReason = polarizationReason(d);
+    t.polarized = !t.polarizedReason.empty();
     if (noLights) {
         t.causticsReason = t.indirectReason = "the scene has no light";
         return t;

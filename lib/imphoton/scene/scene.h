@@ -25,8 +25,9 @@ struct TransportAnalysis {
     bool caustics = false;  ///< a delta surface can carry light to a non-delta one (L S+ D)
     bool indirect = false;  ///< light can reach a non-delta surface after a non-delta bounce
     std::string causticsReason, indirectReason;
-    /// A polarized emitter or a camera analyzer: camera paths carry polarization along their
-    /// specular chains (integrators/polarized_chain.h); without, the scalar path runs.
+    /// A polarized emitter, a polarizer sheet or s/p coating, a camera analyzer or
+    /// render.polarization "on": camera and light paths carry polarization along their
+    /// specular chains (integrators/polarized_chain.h); without, the scalar code runs.
     bool polarized = false;
     std::string polarizedReason;
 };

@@ -50,8 +50,7 @@ hud::HudParams parseHudBlock(Node n,
                 g.finish();
             } else {
                 e.failAt(e.keyPath("sunglasses"),
-                         "must be true, false, an axis [x, y, z] or {\"axis\", \"transmittance\", "
-                         "\"extinction_ratio\"}");
+                         std::string("must be ") + hud::HudParams::kSunglassesForms);
             }
         }
         e.finish();

@@ -131,8 +131,7 @@ Study loadStudy(const std::string& path) {
             const json& g = o.get("sunglasses");
             if (!(g.is_boolean() || g.is_object() || g.is_array()))
                 o.failAt("observer.sunglasses",
-                         "must be true, false, an axis [x, y, z] or {\"axis\", \"transmittance\", "
-                         "\"extinction_ratio\"}");
+                         std::string("must be ") + hud::HudParams::kSunglassesForms);
             st.sunglasses = g;
         }
         o.finish();

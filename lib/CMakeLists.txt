@@ -13,6 +13,7 @@ add_library(imphoton_core STATIC
   imphoton/scene/description.cpp
   imphoton/scene/scene.cpp
   imphoton/integrators/direct_lighting.cpp
+  imphoton/integrators/integrator.cpp
   imphoton/integrators/method_registry.cpp
   imphoton/integrators/path_tracer.cpp
   imphoton/integrators/polarized_chain.cpp
@@ -99,6 +100,7 @@ add_library(imphoton_io STATIC
   imphoton/io/exr.cpp
   imphoton/io/png.cpp
   imphoton/io/convergence_log.cpp
+  imphoton/io/render_state.cpp
   imphoton/io/svg_plot.cpp
   imphoton/io/figure.cpp
   imphoton/io/markup.cpp

@@ -39,9 +39,10 @@ add_executable(imphoton_scene_tests
   scenes/determinism_test.cpp
   scenes/packet_test.cpp
   scenes/reference_error_test.cpp
+  scenes/resume_test.cpp
   scenes/stiff_test.cpp
   scenes/window_test.cpp)
-target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core GTest::gtest_main imphoton_test_warnings)
+target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scene)
 
@@ -79,7 +80,7 @@ set_tests_properties(cli.bad_scene_message PROPERTIES
   LABELS cli)
 
 # The analytic scenes through the command line: the EXR against the closed forms.
-add_executable(imphoton_cli_tests cli/analytic_cli_test.cpp)
+add_executable(imphoton_cli_tests cli/analytic_cli_test.cpp cli/resume_cli_test.cpp)
 target_link_libraries(imphoton_cli_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_compile_definitions(imphoton_cli_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   IMPHOTON_CLI="$<TARGET_FILE:imphoton>")

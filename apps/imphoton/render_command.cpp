@@ -3,13 +3,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_regions.h"
+#include "imphoton/integrators/method_registry.h"
 #include "imphoton/io/convergence_log.h"
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
+#include "imphoton/io/render_state.h"
+#include "imphoton/io/text_file.h"
 #include "imphoton/render/render_overrides.h"
 #include "interrupt.h"
 #include "progress.h"
@@ -28,6 +32,7 @@ struct RenderOptions {
     double referenceTarget = 0;
     bool quiet = false;
     double checkpointS = 60;
+    std::string resume;
 };
 
 std::string replaceExtension(const std::string& path, const std::string& ext) {
@@ -85,18 +90,38 @@ int run(const RenderOptions& o) {
                           scene->lights().size()};
         io::writeConvergenceLog(log, r, s, lc);
     };
+    // --resume: the run's state, read back when the file exists and kept with the outputs.
+    io::RunIdentity identity;
+    std::optional<RenderResult> resumed;
+    if (!o.resume.empty()) {
+        identity =
+            io::runIdentity(s, std::string(chooseMethod(s.method, scene->transport()).method->name),
+                            cam.width(), cam.height(), io::readTextFile(o.scene, "scene file"));
+        if (std::filesystem::exists(o.resume)) {
+            resumed = io::readRenderState(o.resume, identity);
+            if (!o.quiet)
+                std::fprintf(stderr, "imphoton: resuming %s: %d phases, %.1f s done\n",
+                             o.resume.c_str(), resumed->film.phases(), resumed->totalTimeS);
+        }
+    }
+    auto writeAll = [&](const RenderResult& r) {
+        writeOutputs(r);
+        if (!o.resume.empty()) io::writeRenderState(o.resume, r, identity);
+    };
     InterruptFlags flags;
     auto guard = std::make_unique<InterruptGuard>(&flags);
     Progress progress(!o.quiet);
-    double lastCheckpoint = 0;
-    RenderResult r =
-        render(*scene, s, &flags, [&](const RenderResult& rr, const RenderSettings& ss) {
+    double lastCheckpoint = resumed ? resumed->totalTimeS : 0;
+    RenderResult r = render(
+        *scene, s, &flags,
+        [&](const RenderResult& rr, const RenderSettings& ss) {
             progress.update(rr, ss);
             if (o.checkpointS > 0 && rr.phases.back().timeS - lastCheckpoint >= o.checkpointS) {
-                writeOutputs(rr);
+                writeAll(rr);
                 lastCheckpoint = rr.phases.back().timeS;
             }
-        });
+        },
+        resumed ? &*resumed : nullptr);
     progress.finish();
     guard.reset();
 
@@ -106,12 +131,15 @@ int run(const RenderOptions& o) {
         return 130;
     }
 
-    writeOutputs(r);
+    writeAll(r);
 
     const PhaseRecord& last = r.phases.back();
-    std::printf("rendered %s with %s: %d phases, %d spp, %.2f s, estimated error %.3g %% (%s)\n",
-                o.scene.c_str(), r.method.c_str(), last.phase, last.samplesPerPixel, r.totalTimeS,
-                100.0 * last.estimatedError, r.stopReason.c_str());
+    const std::string resumedNote =
+        r.resumedPhases > 0 ? " (" + std::to_string(r.resumedPhases) + " resumed)" : "";
+    std::printf("rendered %s with %s: %d phases%s, %d spp, %.2f s, estimated error %.3g %% (%s)\n",
+                o.scene.c_str(), r.method.c_str(), last.phase, resumedNote.c_str(),
+                last.samplesPerPixel, r.totalTimeS, 100.0 * last.estimatedError,
+                r.stopReason.c_str());
     for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
     if (r.droppedSamples > 0)
         std::printf("warning: %llu samples were NaN/Inf/negative and dropped\n",
@@ -184,6 +212,13 @@ Runner addRenderCommand(CLI::App& app) {
                   "With --reference: stop once the mean relative error against it is at most this "
                   "(time-to-error measurements)")
         ->check(nonNegative());
+    c->add_option(
+        "--resume", o->resume,
+        "Keep the run's state in STATE (with the outputs, every --checkpoint seconds and at the "
+        "end); if STATE exists, go on with the run it holds: the limits count its phases and "
+        "time, and the image equals an uninterrupted run's bit for bit. Refused when the scene "
+        "file or a setting that decides the phases (size, method, seed, samples per phase, "
+        "photon settings) differs");
     c->add_flag("-q,--quiet", o->quiet, "No progress line");
     return [o] { return run(*o); };
 }

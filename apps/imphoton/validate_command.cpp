@@ -1,5 +1,6 @@
 // imphoton validate: the analytic cases of data/validation rendered with each method and
 // compared with their closed forms; a table of computed against analytic values.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,27 +23,40 @@ struct ValidateOptions {
     std::vector<std::string> methods = methodNames(false);
     std::vector<std::string> only;
     double timeS = 5;
+    uint64_t seed = 1;
+    bool coverage = false;
+    int seeds = 5;
+    std::vector<double> times{1, 2, 5, 20};
+    std::vector<std::string> rescore;
+    int threads = 0;
     std::string markdown, json;
 };
 
-study::ValidationRow runCase(const study::ValidationCase& c, const std::string& method,
-                             double timeS) {
+struct CaseRun {
+    study::PhaseSeries series;
+    std::string method;
+    uint64_t droppedSamples = 0;
+};
+
+// One render of a case, keeping the region's mean of every phase.
+CaseRun renderCase(const study::ValidationCase& c, const std::string& method, double timeS,
+                   uint64_t seed, int threads) {
     scenefile::SceneFile sf = scenefile::loadSceneFile(c.scene, meshLoader());
     auto scene = Scene::build(sf.scene);
     RenderSettings s = sf.render;
     s.method = method;
     s.timeS = timeS;
+    s.seed = seed;
+    s.threads = threads;
     s.targetError = 0;
     s.phases = 0;
     s.spp = 0;
-    // The region's error from the scatter of its per-phase means: pixels of one phase are
-    // correlated in the photon methods (shared light paths), so per-pixel errors would not do.
     const Camera& cam = scene->camera();
     int x0 = 0, x1 = cam.width(), y0 = 0, y1 = cam.height();
     if (c.hasRegion) x0 = c.x0, x1 = c.x1, y0 = c.y0, y1 = c.y1;
     if (x0 < 0 || y0 < 0 || x1 > cam.width() || y1 > cam.height() || x0 >= x1 || y0 >= y1)
         throw InputError(c.scene + ": the case's region lies outside the image");
-    std::vector<double> perPhase;
+    CaseRun out;
     double last = 0;
     const RenderResult r =
         render(*scene, s, nullptr, [&](const RenderResult& rr, const RenderSettings&) {
@@ -52,38 +66,40 @@ study::ValidationRow runCase(const study::ValidationCase& c, const std::string& 
                     sum += rr.film.meanY(static_cast<size_t>(y) * cam.width() + x);
             const double cumulative = sum / ((x1 - x0) * (y1 - y0));
             const int p = rr.film.phases();
-            perPhase.push_back(p * cumulative - (p - 1) * last);
+            out.series.means.push_back(p * cumulative - (p - 1) * last);
+            out.series.times.push_back(rr.phases.back().timeS);
             last = cumulative;
         });
-    const double p = static_cast<double>(perPhase.size());
-    double mean = 0, ss = 0;
-    for (double v : perPhase) mean += v / p;
-    for (double v : perPhase) ss += (v - mean) * (v - mean);
-    const double se = p > 1 ? std::sqrt(ss / (p - 1) / p) : std::numeric_limits<double>::infinity();
-    study::ValidationRow row;
-    row.caseName = c.name;
-    row.method = r.method;
-    row.computed = mean;
-    row.analytic = c.analytic;
-    row.relativeError = (row.computed - c.analytic) / c.analytic;
-    row.estimatedError = se / std::fabs(c.analytic);
-    row.timeS = r.totalTimeS;
-    const double diff = std::fabs(row.computed - c.analytic);
-    row.pass = r.droppedSamples == 0 && diff <= 3 * se + 1e-4 * std::fabs(c.analytic) &&
-               diff <= 0.02 * std::fabs(c.analytic);
-    return row;
+    out.method = r.method;
+    out.droppedSamples = r.droppedSamples;
+    return out;
 }
 
-int run(const ValidateOptions& o) {
+bool selected(const ValidateOptions& o, const study::ValidationCase& c) {
+    if (o.only.empty()) return true;
+    for (const std::string& s : o.only)
+        if (c.name.find(s) != std::string::npos) return true;
+    return false;
+}
+
+int runTable(const ValidateOptions& o) {
     const auto cases = study::readValidationCases(o.cases);
     std::vector<study::ValidationRow> rows;
     for (const auto& c : cases) {
-        bool selected = o.only.empty();
-        for (const std::string& s : o.only) selected |= c.name.find(s) != std::string::npos;
-        if (!selected) continue;
+        if (!selected(o, c)) continue;
         for (const std::string& m : o.methods) {
-            rows.push_back(runCase(c, m, o.timeS));
-            const auto& r = rows.back();
+            const CaseRun run = renderCase(c, m, o.timeS, o.seed, o.threads);
+            const auto e = study::estimateFromPhases(run.series, run.series.means.size());
+            study::ValidationRow r;
+            r.caseName = c.name;
+            r.method = run.method;
+            r.computed = e.mean;
+            r.analytic = c.analytic;
+            r.relativeError = (e.mean - c.analytic) / c.analytic;
+            r.estimatedError = e.stdErr / std::fabs(c.analytic);
+            r.timeS = run.series.times.empty() ? 0 : run.series.times.back();
+            r.pass = run.droppedSamples == 0 && study::validationPasses(e, c.analytic);
+            rows.push_back(r);
             std::fprintf(stderr, "%-50s %-5s %s (%+.3f %%)\n", c.name.c_str(), m.c_str(),
                          r.pass ? "pass" : "FAIL", 100 * r.relativeError);
         }
@@ -96,6 +112,68 @@ int run(const ValidateOptions& o) {
     for (const auto& r : rows) failed += !r.pass;
     std::printf("%zu passed, %d failed\n", rows.size() - failed, failed);
     return failed ? 1 : 0;
+}
+
+int reportCoverage(const ValidateOptions& o, const std::vector<study::CoverageSeries>& series,
+                   const std::vector<double>& times) {
+    const auto runs = study::coverageRuns(series, times);
+    const auto rows = study::coverageRows(runs);
+    const std::string md = study::coverageMarkdown(rows);
+    std::fputs(md.c_str(), stdout);
+    if (!o.markdown.empty()) std::ofstream(o.markdown) << md;
+    if (!o.json.empty()) std::ofstream(o.json) << study::coverageJson(rows, runs, series);
+    int short2 = 0, beyond4 = 0;
+    for (const auto& r : rows) {
+        short2 += r.within2 < 0.9 * r.runs;
+        beyond4 += r.beyond4;
+    }
+    std::printf(
+        "%d of %zu method-time rows below 90 %% within 2 estimated errors; %d runs beyond "
+        "4\n",
+        short2, rows.size(), beyond4);
+    return short2 || beyond4 ? 1 : 0;
+}
+
+// Every case, method and seed rendered once for the longest time; the shorter budgets are
+// read off the same run (the phases a run of that budget would have rendered).
+int runCoverage(const ValidateOptions& o) {
+    std::vector<double> times = o.times;
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    std::vector<study::CoverageSeries> series;
+    if (!o.rescore.empty()) {
+        for (const std::string& f : o.rescore)
+            for (auto& c : study::readCoverageSeries(f)) series.push_back(std::move(c));
+        return reportCoverage(o, series, times);
+    }
+    const auto cases = study::readValidationCases(o.cases);
+    size_t total = 0, done = 0;
+    for (const auto& c : cases) total += selected(o, c) ? o.methods.size() * o.seeds : 0;
+    for (const auto& c : cases) {
+        if (!selected(o, c)) continue;
+        for (const std::string& m : o.methods)
+            for (uint64_t seed = o.seed; seed < o.seed + o.seeds; ++seed) {
+                const CaseRun run = renderCase(c, m, times.back(), seed, o.threads);
+                series.push_back(
+                    {c.name, run.method, seed, c.analytic, run.droppedSamples, run.series});
+                std::string line;
+                for (const auto& r : study::coverageRuns({series.back()}, times)) {
+                    char b[64];
+                    std::snprintf(b, sizeof b, " %gs %+.2f", r.timeS, r.z);
+                    line += b;
+                }
+                std::fprintf(stderr, "[%zu/%zu] %-46s %-5s seed %llu: z%s\n", ++done, total,
+                             c.name.c_str(), m.c_str(), static_cast<unsigned long long>(seed),
+                             line.c_str());
+                // Written as it goes: an interrupted measurement keeps its renders.
+                if (!o.json.empty()) {
+                    const auto runs = study::coverageRuns(series, times);
+                    std::ofstream(o.json)
+                        << study::coverageJson(study::coverageRows(runs), runs, series);
+                }
+            }
+    }
+    return reportCoverage(o, series, times);
 }
 
 }  // namespace
@@ -115,11 +193,37 @@ Runner addValidateCommand(CLI::App& app) {
                   "Methods to run, repeatable: " + methodNameList() + " (default: every method)")
         ->check(CLI::IsMember(methodChoices()));
     c->add_option("--case", o->only, "Only cases whose name contains this text (repeatable)");
-    c->add_option("--time", o->timeS, "Render time per case and method in seconds (default 5)")
-        ->check(positive());
+    CLI::Option* time =
+        c->add_option("--time", o->timeS, "Render time per case and method in seconds (default 5)")
+            ->check(positive());
     c->add_option("-o,--output", o->markdown, "Also write the table as Markdown");
     c->add_option("--json", o->json, "Also write the rows as JSON");
-    return [o] { return run(*o); };
+    c->add_option("--seed", o->seed,
+                  "Random seed of the renders (default 1); with --coverage the first of --seeds");
+    c->add_option("--threads", o->threads, "Worker threads per render (default: all cores)")
+        ->check(CLI::PositiveNumber);
+    CLI::Option* coverage = c->add_flag(
+        "--coverage", o->coverage,
+        "Measure how often the estimated error covers the true one: every case and "
+        "method\nwith seeds 1..N, each read off at every time of --times; a table per "
+        "method and\ntime of the share of runs within 1, 2 and 3 estimated errors. Exits "
+        "with 1 if a\nrow has fewer than 90 % within 2 or any run lies beyond 4.");
+    c->add_option("--seeds", o->seeds, "With --coverage: seeds per case and method (default 5)")
+        ->check(CLI::Range(1, 1000))
+        ->needs(coverage);
+    c->add_option("--times", o->times,
+                  "With --coverage: time budgets in seconds, comma-separated (default 1,2,5,20)")
+        ->delimiter(',')
+        ->check(positive())
+        ->needs(coverage);
+    c->add_option("--rescore", o->rescore,
+                  "With --coverage: score the renders kept in these --json files of earlier "
+                  "measurements (comma-separated) instead of rendering again")
+        ->delimiter(',')
+        ->check(CLI::ExistingFile)
+        ->needs(coverage);
+    time->excludes(coverage);
+    return [o] { return o->coverage ? runCoverage(*o) : runTable(*o); };
 }
 
 }  // namespace imphoton::cli

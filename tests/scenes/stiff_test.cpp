@@ -76,14 +76,6 @@ void expectClose(const RegionResult& r, double exact, double floorRel = 1e-6) {
         << "computed " << r.mean << " +- " << r.se << ", exact " << exact;
 }
 
-LightDesc sun(Vec3d dir, double lux) {
-    LightDesc l;
-    l.type = LightDesc::Type::Sun;
-    l.direction = dir;
-    l.illuminance = Rgb(static_cast<float>(lux));
-    return l;
-}
-
 ObjectDesc floorPlane(uint32_t material, double half = 50) {
     return rectangle({-half, -half, 0}, {2 * half, 0, 0}, {0, 2 * half, 0}, material, "floor");
 }

@@ -43,4 +43,13 @@ inline LightDesc uniformSky(float L) {
     return l;
 }
 
+/// A sun of `lux` normal illuminance shining along -dir (dir points to the sun).
+inline LightDesc sun(Vec3d dir, double lux) {
+    LightDesc l;
+    l.type = LightDesc::Type::Sun;
+    l.direction = dir;
+    l.illuminance = Rgb(static_cast<float>(lux));
+    return l;
+}
+
 }  // namespace imphoton::test

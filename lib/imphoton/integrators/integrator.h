@@ -89,6 +89,11 @@ class Integrator {
   public:
     virtual ~Integrator() = default;
     virtual PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) = 0;
+    /// What the integrator carries from one phase to the next (beyond memory it reuses), so
+    /// that a resumed run renders the same phases as an uninterrupted one; empty when nothing.
+    virtual std::vector<int64_t> carriedState() const { return {}; }
+    /// Restores carriedState(); throws InputError when it does not fit this integrator.
+    virtual void restoreCarriedState(const std::vector<int64_t>& state);
 };
 
 }  // namespace imphoton

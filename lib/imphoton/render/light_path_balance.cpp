@@ -4,10 +4,33 @@
 #include <cmath>
 #include <limits>
 
+#include "imphoton/core/error.h"
+
 namespace imphoton {
 
 LightPathBalance::LightPathBalance(uint64_t cameraSamples)
     : m_cameraSamples(std::max<uint64_t>(1, cameraSamples)), m_next(m_cameraSamples) {}
+
+std::vector<double> LightPathBalance::state() const {
+    // Counts below 2^53 are exact as doubles.
+    return {static_cast<double>(m_cameraSamples),
+            static_cast<double>(m_next),
+            static_cast<double>(m_phases),
+            m_a,
+            m_b,
+            m_te,
+            m_tl,
+            m_ratio,
+            m_events};
+}
+
+void LightPathBalance::restore(const std::vector<double>& s) {
+    if (s.size() != 9 || s[0] != static_cast<double>(m_cameraSamples) || !(s[1] >= 1) || s[2] < 0)
+        throw InputError("resume: the saved light-path balance does not fit this run");
+    m_next = static_cast<uint64_t>(s[1]);
+    m_phases = static_cast<int>(s[2]);
+    m_a = s[3], m_b = s[4], m_te = s[5], m_tl = s[6], m_ratio = s[7], m_events = s[8];
+}
 
 void LightPathBalance::update(const PhaseImage& img, const PhaseStats& st, const Film& film) {
     const size_t n = static_cast<size_t>(img.width) * img.height;

@@ -24,6 +24,7 @@
 // so that the same seed gives the same image whatever the machine and its load.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "imphoton/integrators/integrator.h"
 #include "imphoton/render/film.h"
@@ -63,6 +64,11 @@ class LightPathBalance {
     /// cpim's HUD at N_L = N_E, where a quarter of that reached 5 % 1.3x sooner; pm there,
     /// with 0-2 contributions per phase, had pinned N_L at 16 N_E on one noisy reading.)
     static constexpr double kTailFactor = 3;
+
+    /// Everything update() has learnt, for resuming a run; restore() throws InputError when the
+    /// numbers do not fit (another run's camera samples, a wrong count).
+    std::vector<double> state() const;
+    void restore(const std::vector<double>& state);
 
   private:
     uint64_t m_cameraSamples, m_next;

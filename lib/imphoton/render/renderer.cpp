@@ -70,6 +70,10 @@ void checkRenderSettings(const RenderSettings& s) {
     if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
 }
 
+bool timeBudgetReached(double timeS, int phase, double budgetS) {
+    return phase >= 2 && timeS + timeS / phase > budgetS;
+}
+
 double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
     if (r.phases.empty()) return -1;
     const PhaseRecord& last = r.phases.back();
@@ -91,7 +95,7 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
 }
 
 RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
-                    const PhaseCallback& onPhase) {
+                    const PhaseCallback& onPhase, const RenderResult* resume) {
     checkRenderSettings(settings);
     if (settings.referenceY &&
         settings.referenceY->size() !=
@@ -111,27 +115,66 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     const Camera& cam = scene.camera();
     RenderResult res;
     res.film = Film(cam.width(), cam.height(), cam.viewMask());
-    res.method = std::string(choice.method->name);
-    res.methodReason = choice.reason;
-    if (scene.transport().polarized) res.polarization = scene.transport().polarizedReason;
-    res.passes = choice.method->passes(scene.transport());
-
     // Without any limit a render would never end: fall back to a modest fixed budget.
     RenderSettings s = settings;
     if (s.timeS <= 0 && s.targetError <= 0 && s.spp <= 0 && s.phases <= 0) s.phases = 16;
-
-    const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
 
     // The photon methods' light paths per phase, unless the settings fix them.
     std::optional<LightPathBalance> balance;
     if (choice.method->balancesLightPaths && s.photon.lightPathsPerPhase == 0)
         balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase);
 
+    if (resume) {
+        if (resume->method != choice.method->name)
+            throw InputError("resume: the saved run used method " + resume->method + ", not " +
+                             std::string(choice.method->name));
+        if (resume->film.width() != cam.width() || resume->film.height() != cam.height())
+            throw InputError("resume: the saved run is " + std::to_string(resume->film.width()) +
+                             " x " + std::to_string(resume->film.height()) + " pixels, not " +
+                             std::to_string(cam.width()) + " x " + std::to_string(cam.height()));
+        if (static_cast<size_t>(resume->film.phases()) != resume->phases.size())
+            throw InputError("resume: the saved film and phase records disagree");
+        res = *resume;
+        res.warnings.clear();
+        res.stopReason.clear();
+        res.resumedPhases = static_cast<int>(resume->phases.size());
+        if (balance)
+            balance->restore(resume->balanceState);
+        else if (!resume->balanceState.empty())
+            throw InputError("resume: the saved run balanced its light paths, this one fixes them");
+        integrator->restoreCarriedState(resume->integratorState);
+    }
+    res.method = std::string(choice.method->name);
+    res.methodReason = choice.reason;
+    if (scene.transport().polarized) res.polarization = scene.transport().polarizedReason;
+    res.passes = choice.method->passes(scene.transport());
+
+    // A resumed run's clock goes on from the earlier run's time.
+    const auto t0 = std::chrono::steady_clock::now() -
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(resume ? resume->totalTimeS : 0.0));
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+
+    // Which limit the run has reached after a phase (empty: none).
+    auto limitReached = [&](const PhaseRecord& rec) -> std::string {
+        if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError)
+            return "target error reached";
+        if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget)
+            return "reference error reached";
+        if (s.phases > 0 && rec.phase >= s.phases) return "phase count reached";
+        if (s.spp > 0 && rec.samplesPerPixel >= s.spp) return "samples per pixel reached";
+        // Do not start a phase that would end past the budget.
+        if (s.timeS > 0 && timeBudgetReached(rec.timeS, rec.phase, s.timeS))
+            return "time budget reached";
+        return {};
+    };
+    if (resume && !res.phases.empty()) res.stopReason = limitReached(res.phases.back());
+
     PhaseImage img;
-    for (uint32_t phase = 0;; ++phase) {
+    for (uint32_t phase = static_cast<uint32_t>(res.phases.size()); res.stopReason.empty();
+         ++phase) {
         PhaseContext ctx;
         ctx.seed = s.seed;
         ctx.phase = s.phaseOffset + phase * s.phaseStride;
@@ -162,7 +205,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
                 rec.lightVariance = balance->lightVariance();
                 rec.optimalLightRatio = balance->optimalRatio();
             }
+            res.balanceState = balance->state();
         }
+        res.integratorState = integrator->carriedState();
         if (s.referenceY)
             compareWithReference(res.film, *s.referenceY, s.referenceStdErr.get(), &rec);
         res.droppedSamples += st.droppedSamples;
@@ -175,27 +220,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             res.stopReason = "interrupted";
             break;
         }
-        if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError) {
-            res.stopReason = "target error reached";
-            break;
-        }
-        if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget) {
-            res.stopReason = "reference error reached";
-            break;
-        }
-        if (s.phases > 0 && rec.phase >= s.phases) {
-            res.stopReason = "phase count reached";
-            break;
-        }
-        if (s.spp > 0 && rec.samplesPerPixel >= s.spp) {
-            res.stopReason = "samples per pixel reached";
-            break;
-        }
-        // Do not start a phase that would end past the budget.
-        if (s.timeS > 0 && rec.timeS + rec.timeS / rec.phase > s.timeS && rec.phase >= 2) {
-            res.stopReason = "time budget reached";
-            break;
-        }
+        res.stopReason = limitReached(rec);
     }
     res.totalTimeS = elapsed();
     if (std::string w = errorRiseWarning(res.phases); !w.empty()) res.warnings.push_back(w);

@@ -92,6 +92,12 @@ struct RenderResult {
     double totalTimeS = 0;
     /// What the user should know about the numbers (e.g. errorRiseWarning).
     std::vector<std::string> warnings;
+    /// After the last phase: the light-path balance's and the integrator's carried state, so
+    /// that render() can go on from this result (resume) exactly as the run would have.
+    std::vector<double> balanceState;
+    std::vector<int64_t> integratorState;
+    /// Phases of this result rendered by an earlier process (0 unless resumed).
+    int resumedPhases = 0;
 };
 
 /// A warning when the estimated error has risen well above (1.5 x) the lowest it reached
@@ -110,8 +116,18 @@ struct InterruptFlags {
 using PhaseCallback = std::function<void(const RenderResult&, const RenderSettings&)>;
 
 /// Throws InputError on inconsistent settings (e.g. an unknown method).
+/// With `resume` (the result of an earlier run of the same scene and settings, typically read
+/// back from a state file: render/render_state.h), the run goes on from there: its phases,
+/// film and time count toward the limits, and the image after P phases in all is bit for bit
+/// the one an uninterrupted run of P phases gives.
 RenderResult render(const Scene& scene, const RenderSettings& settings,
-                    InterruptFlags* interrupt = nullptr, const PhaseCallback& onPhase = {});
+                    InterruptFlags* interrupt = nullptr, const PhaseCallback& onPhase = {},
+                    const RenderResult* resume = nullptr);
+
+/// The time-budget rule: after phase `phase` (1-based) ended at `timeS` seconds, a run with
+/// budget `budgetS` starts no phase that would end past the budget (judged from the mean phase
+/// time so far), from phase 2 on.
+bool timeBudgetReached(double timeS, int phase, double budgetS);
 
 /// Seconds still needed by the limit that will end the run first (negative: unknown).
 double estimateRemaining(const RenderResult& r, const RenderSettings& s);

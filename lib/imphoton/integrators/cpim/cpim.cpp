@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "imphoton/core/error.h"
 #include "imphoton/integrators/cpim/continuation.h"
 #include "imphoton/integrators/cpim/cpim_camera.h"
 #include "imphoton/integrators/cpim/forward_pass.h"
@@ -158,6 +159,17 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     out.quarters = aborted ? std::vector<float>() : quarters.take();
     st.aborted = aborted;
     return st;
+}
+
+std::vector<int64_t> Cpim::carriedState() const {
+    return {m_imphotonsStarved ? 1 : 0, m_phasesSinceProbe};
+}
+
+void Cpim::restoreCarriedState(const std::vector<int64_t>& state) {
+    if (state.size() != 2 || state[0] < 0 || state[0] > 1 || state[1] < 0)
+        throw InputError("resume: the saved cpim state is not {starved, phases since probe}");
+    m_imphotonsStarved = state[0] == 1;
+    m_phasesSinceProbe = static_cast<int>(state[1]);
 }
 
 const Method& cpimMethod() {

@@ -56,6 +56,9 @@ namespace imphoton {
 class Cpim final : public Integrator {
   public:
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
+    /// The starved-imphoton state: {starved, phases since the last probe}.
+    std::vector<int64_t> carriedState() const override;
+    void restoreCarriedState(const std::vector<int64_t>& state) override;
 
     /// Phases between two tries of the imphoton map while it is starved.
     static constexpr int kStarvedProbe = 16;

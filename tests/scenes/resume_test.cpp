@@ -1,0 +1,181 @@
+// A run resumed from its state file renders the phases an uninterrupted run would: the same
+// film bit for bit, with the light-path balance and cpim's starved-imphoton state carried over.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "imphoton/core/error.h"
+#include "imphoton/io/render_state.h"
+#include "imphoton/render/renderer.h"
+#include "support/scenes.h"
+
+using namespace imphoton;
+using namespace imphoton::test;
+
+namespace {
+
+// A lamp over a floor with a glass ball (caustics) and a glossy wall.
+SceneDescription room() {
+    SceneDescription d;
+    d.camera.position = {0.5, -1.2, 0.5};
+    d.camera.lookAt = {0.5, 0.5, 0.5};
+    d.camera.width = 16;
+    d.camera.height = 12;
+    d.materials = {Material::diffuse(Rgb(0.7f, 0.6f, 0.5f)), Material::emitter(Rgb(50.f)),
+                   Material::glossy(Rgb(0.9f), 0.3f), Material::dielectric(1.5f)};
+    d.objects = {rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, "floor"),
+                 rectangle({0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 2, "back"),
+                 rectangle({0.3, 0.3, 0.99}, {0, 0.4, 0}, {0.4, 0, 0}, 1, "lamp"),
+                 sphere({0.5, 0.5, 0.25}, 0.2, 3, "ball")};
+    return d;
+}
+
+// A zenith sun over a 2 km ground and a wall: cpim's imphotons are starved, so its phases
+// depend on the state it carries (probing the map again every 16 phases).
+SceneDescription openGround() {
+    SceneDescription d;
+    d.materials = {Material::diffuse(Rgb(0.8f))};
+    d.objects = {rectangle({-1000, -1000, 0}, {2000, 0, 0}, {0, 2000, 0}, 0, "ground"),
+                 rectangle({-2, 0, 0}, {0, 0, 3}, {4, 0, 0}, 0, "wall")};
+    d.lights = {sun({0, 0, 1}, 1e5)};
+    d.camera.position = {0, -3, 1.5};
+    d.camera.lookAt = {0, 0, 1.5};
+    d.camera.up = {0, 0, 1};
+    d.camera.fovDeg = 20;
+    d.camera.width = d.camera.height = 8;
+    return d;
+}
+
+RenderSettings settings(const char* method, int phases) {
+    RenderSettings s;
+    s.method = method;
+    s.phases = phases;
+    s.samplesPerPhase = 4;  // >= 2: pm and cpim balance their light paths
+    s.seed = 7;
+    return s;
+}
+
+void expectSameFilm(const Film& a, const Film& b) {
+    ASSERT_EQ(a.phases(), b.phases());
+    EXPECT_EQ(a.sumRgb(), b.sumRgb());
+    EXPECT_EQ(a.meanYs(), b.meanYs());
+    EXPECT_EQ(a.m2Ys(), b.m2Ys());
+}
+
+struct Case {
+    const char* method;
+    SceneDescription (*scene)();
+    int first, total;
+};
+
+class Resume : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Resume, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
+    const Case c = GetParam();
+    const auto scene = Scene::build(c.scene());
+    const RenderResult whole = render(*scene, settings(c.method, c.total));
+    const RenderResult part = render(*scene, settings(c.method, c.first));
+
+    const std::string path = ::testing::TempDir() + "resume_" + c.method + ".state";
+    const io::RunIdentity id = io::runIdentity(settings(c.method, 0), part.method, 16, 12, "scene");
+    io::writeRenderState(path, part, id);
+    const RenderResult back = io::readRenderState(path, id);
+    EXPECT_EQ(back.balanceState, part.balanceState);
+    EXPECT_EQ(back.integratorState, part.integratorState);
+
+    const RenderResult resumed = render(*scene, settings(c.method, c.total), nullptr, {}, &back);
+    EXPECT_EQ(resumed.resumedPhases, c.first);
+    ASSERT_EQ(resumed.phases.size(), static_cast<size_t>(c.total));
+    expectSameFilm(resumed.film, whole.film);
+    for (int k = 0; k < c.total; ++k)
+        EXPECT_EQ(resumed.phases[k].stats.lightPaths, whole.phases[k].stats.lightPaths)
+            << "phase " << k + 1;
+    EXPECT_GE(resumed.totalTimeS, part.totalTimeS);
+    std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Resume,
+                         ::testing::Values(Case{"pt", room, 3, 6}, Case{"pm", room, 3, 6},
+                                           Case{"cpim", room, 3, 6},
+                                           Case{"cpim", openGround, 10, 20}),
+                         [](const auto& info) {
+                             return std::string(info.param.method) +
+                                    (info.param.scene == room ? "Room" : "OpenGround");
+                         });
+
+TEST(Resume, StarvedCpimCarriesItsProbeCount) {
+    // Resumed in the middle of the starved stretch, the probe still falls on phase 17.
+    const auto scene = Scene::build(openGround());
+    const RenderResult part = render(*scene, settings("cpim", 10));
+    ASSERT_EQ(part.integratorState.size(), 2u);
+    EXPECT_EQ(part.integratorState[0], 1);  // starved
+    const RenderResult resumed = render(*scene, settings("cpim", 20), nullptr, {}, &part);
+    EXPECT_TRUE(resumed.phases[16].stats.cameraContinues);
+    EXPECT_GT(resumed.phases[16].stats.imphotons, 0u);  // phase 17 probes the map
+    EXPECT_EQ(resumed.phases[15].stats.imphotons, 0u);  // phase 16 does not
+}
+
+TEST(Resume, AFinishedRunIsNotRenderedFurther) {
+    const auto scene = Scene::build(room());
+    const RenderResult part = render(*scene, settings("pt", 4));
+    const RenderResult again = render(*scene, settings("pt", 4), nullptr, {}, &part);
+    EXPECT_EQ(again.phases.size(), 4u);
+    EXPECT_EQ(again.stopReason, "phase count reached");
+    expectSameFilm(again.film, part.film);
+}
+
+TEST(Resume, ARunOfOtherSettingsIsRefusedNamingTheField) {
+    const auto scene = Scene::build(room());
+    const RenderResult part = render(*scene, settings("pt", 2));
+    const std::string path = ::testing::TempDir() + "resume_other.state";
+    io::writeRenderState(path, part, io::runIdentity(settings("pt", 0), "pt", 16, 12, "scene"));
+    RenderSettings other = settings("pt", 0);
+    other.seed = 8;
+    try {
+        io::readRenderState(path, io::runIdentity(other, "pt", 16, 12, "scene"));
+        FAIL() << "expected an error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  path +
+                      ": the saved run differs from this one in its seed (7 there, 8 here); "
+                      "resume only the run that wrote it");
+    }
+    try {
+        io::readRenderState(path, io::runIdentity(settings("pt", 0), "pt", 16, 12, "changed"));
+        FAIL() << "expected an error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("differs from this one in its scene digest"),
+                  std::string::npos)
+            << e.what();
+    }
+    // A method other than the saved one is refused by the renderer too.
+    EXPECT_THROW(render(*scene, settings("cpim", 4), nullptr, {}, &part), InputError);
+    std::filesystem::remove(path);
+}
+
+TEST(Resume, DamagedStateFilesAreClearErrors) {
+    const std::string path = ::testing::TempDir() + "resume_damaged.state";
+    std::ofstream(path) << "hello";
+    const io::RunIdentity id = io::runIdentity(settings("pt", 0), "pt", 16, 12, "scene");
+    try {
+        io::readRenderState(path, id);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), path + ": not an imphoton state file");
+    }
+    const auto scene = Scene::build(room());
+    io::writeRenderState(path, render(*scene, settings("pt", 2)), id);
+    const auto size = std::filesystem::file_size(path);
+    std::filesystem::resize_file(path, size - 100);
+    try {
+        io::readRenderState(path, id);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), path + ": the state file is truncated");
+    }
+    std::filesystem::remove(path);
+}
+
+}  // namespace

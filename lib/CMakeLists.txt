@@ -1,6 +1,7 @@
 # libimphoton: the renderer (no file formats, no VTK) ...
 add_library(imphoton_core STATIC
   imphoton/core/distribution.cpp
+  imphoton/core/student_t.cpp
   imphoton/geometry/shapes.cpp
   imphoton/geometry/embree_scene.cpp
   imphoton/materials/material.cpp
@@ -134,6 +135,7 @@ add_library(imphoton_study STATIC
   imphoton/study/study.cpp
   imphoton/study/study_report.cpp
   imphoton/study/run_study.cpp
+  imphoton/study/condition_result.cpp
   imphoton/study/report.cpp
   imphoton/study/validation.cpp)
 add_library(imphoton::study ALIAS imphoton_study)

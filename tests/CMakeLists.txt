@@ -8,6 +8,7 @@ target_compile_options(imphoton_test_warnings INTERFACE -Wall -Wextra)
 # Unit tests of the library: sampling, BSDFs, lights, film.
 add_executable(imphoton_unit_tests
   unit/sampling_test.cpp
+  unit/student_t_test.cpp
   unit/bsdf_test.cpp
   unit/polarization_test.cpp
   unit/light_test.cpp
@@ -195,6 +196,10 @@ add_test(NAME cli.study_night
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:imphoton>
           ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_night_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/study)
 set_tests_properties(cli.study_night PROPERTIES PASS_REGULAR_EXPRESSION "study test passed" LABELS cli TIMEOUT 120)
+add_test(NAME cli.study_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_resume_test.sh $<TARGET_FILE:imphoton>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_night_study.json ${CMAKE_CURRENT_BINARY_DIR}/cli/study_resume)
+set_tests_properties(cli.study_resume PROPERTIES PASS_REGULAR_EXPRESSION "study resume test passed" LABELS cli TIMEOUT 120)
 # imphoton sunload: the HUD's map end to end, and its bad input (exact messages).
 add_test(NAME cli.sunload_hud
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sunload_test.sh $<TARGET_FILE:imphoton>

@@ -19,6 +19,7 @@ struct StudyOptions {
     double timeS = -1;
     RenderOverrides render;
     bool quiet = false;
+    bool resume = false;
 };
 
 int run(const StudyOptions& o) {
@@ -31,6 +32,7 @@ int run(const StudyOptions& o) {
     opt.render = o.render;
     opt.meshLoader = meshLoader();
     opt.interrupt = &flags;
+    opt.resume = o.resume;
     if (!o.quiet)
         opt.onMessage = [](const std::string& m) {
             std::fprintf(stderr, "imphoton: study: %s\n", m.c_str());
@@ -50,8 +52,11 @@ int run(const StudyOptions& o) {
                      "nothing written\n");
         return 130;
     }
-    std::printf("study %s: %zu of %zu conditions\nsummary: %s\nreport:  %s\n", o.study.c_str(),
-                r.results.size(), r.study.conditions.size(), r.summaryPath.c_str(),
+    const std::string kept = r.resumedConditions
+                                 ? " (" + std::to_string(r.resumedConditions) + " kept from before)"
+                                 : "";
+    std::printf("study %s: %zu of %zu conditions%s\nsummary: %s\nreport:  %s\n", o.study.c_str(),
+                r.results.size(), r.study.conditions.size(), kept.c_str(), r.summaryPath.c_str(),
                 r.reportPath.c_str());
     return flags.stop ? 130 : 0;
 }
@@ -83,6 +88,11 @@ Runner addStudyCommand(CLI::App& app) {
         ->check(nonNegative());
     c->add_option("--threads", o->render.threads, "Worker threads (default: all cores)")
         ->check(positive());
+    c->add_flag("--resume", o->resume,
+                "Keep the conditions an earlier run of the same study and settings finished in "
+                "OUT (each leaves NN-name.result.json) and render only the rest: an interrupted "
+                "study goes on at its first unfinished condition. A condition whose study file, "
+                "scene, time, method or seed has changed since is rendered again");
     c->add_flag("-q,--quiet", o->quiet, "No progress output");
     return [o] { return run(*o); };
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "imphoton/core/student_t.h"
 #include "imphoton/render/film.h"
 
 using namespace imphoton;
@@ -22,10 +23,15 @@ TEST(Film, StandardErrorOfTheMeanOverPhases) {
         p.pixels[0] = Rgb(v);
         f.addPhase(p);
     }
-    // Sample mean 3.2, sample variance 3.7, SE = sqrt(3.7/5).
+    // Sample mean 3.2, sample variance 3.7, SE = sqrt(3.7/5), widened for 5 phases by
+    // Student's t (t_4(97.7 %) / 2 = 1.43465, by numerical integration of the density) and combined
+    // with the float floor.
     EXPECT_NEAR(f.meanY(0), 3.2, 1e-6);
-    EXPECT_NEAR(f.stdErrY(0), std::sqrt(3.7 / 5), 1e-6);
-    EXPECT_NEAR(f.stdErrY(1), 0.0, 1e-12);
+    EXPECT_NEAR(f.stdErrY(0), std::hypot(std::sqrt(3.7 / 5) * 1.43465, 3.2 * kFloatResolution),
+                1e-4);
+    EXPECT_NEAR(f.stdErrY(0) / errorBarFactor(5), std::sqrt(3.7 / 5), 1e-6);
+    // No scatter at all: the float floor.
+    EXPECT_DOUBLE_EQ(f.stdErrY(1), 5 * kFloatResolution);
     EXPECT_NEAR(f.mean(0).luminance(), 3.2f, 1e-5f);
 }
 
@@ -37,10 +43,11 @@ TEST(Film, ErrorIsUndefinedBeforeTwoPhasesAndIgnoresDarkAndMaskedPixels) {
     f.addPhase(a);
     EXPECT_TRUE(std::isinf(f.relativeError()));
     f.addPhase(b);
-    // Only pixel 0 carries light: mean 2, SE 1, relative error 0.5.
-    EXPECT_NEAR(f.relativeError(), 0.5, 1e-9);
-    EXPECT_NEAR(f.fractionAbove(0.4), 1.0, 1e-12);
-    EXPECT_NEAR(f.fractionAbove(0.6), 0.0, 1e-12);
+    // Only pixel 0 carries light: mean 2, SE 1, relative error 0.5 — times 6.98 for two
+    // phases (Student's t with one degree of freedom).
+    EXPECT_NEAR(f.relativeError(), 0.5 * errorBarFactor(2), 1e-6);
+    EXPECT_NEAR(f.fractionAbove(3.4), 1.0, 1e-12);
+    EXPECT_NEAR(f.fractionAbove(3.6), 0.0, 1e-12);
 }
 
 TEST(Film, MergingTwoFilmsGivesTheFilmOfAllTheirPhases) {
@@ -51,7 +58,7 @@ TEST(Film, MergingTwoFilmsGivesTheFilmOfAllTheirPhases) {
     a.merge(b);
     EXPECT_EQ(a.phases(), 5);
     EXPECT_NEAR(a.meanY(0), 3.2, 1e-12);
-    EXPECT_NEAR(a.stdErrY(0), std::sqrt(3.7 / 5), 1e-12);
+    EXPECT_NEAR(a.stdErrY(0), meanErrorBar(3.7, 5, 3.2), 1e-12);
     EXPECT_NEAR(a.mean(0).r, 3.2f, 1e-6f);
     // Merging an empty film changes nothing; so does a round trip through the accumulators.
     a.merge(Film(1, 1, {}));

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "imphoton/core/digest.h"
 #include "imphoton/core/error.h"
 
 namespace imphoton::io {
@@ -17,16 +18,6 @@ namespace {
 constexpr char kMagic[] = "IMPHOTON-STATE\n";
 constexpr uint32_t kFormat = 1;
 static_assert(std::is_trivially_copyable_v<PhaseRecord>, "phase records are stored as bytes");
-
-// FNV-1a, 64 bit: a stable digest of the scene file's text (std::hash is not stable).
-uint64_t fnv1a(const std::string& s) {
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : s) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
-}
 
 std::string exact(double v) {
     char b[40];
@@ -56,11 +47,8 @@ std::vector<T> get(std::istream& in, const std::string& path, uint64_t maxCount)
 
 RunIdentity runIdentity(const RenderSettings& s, const std::string& method, int width, int height,
                         const std::string& sceneText) {
-    char digest[24];
-    std::snprintf(digest, sizeof digest, "%016llx",
-                  static_cast<unsigned long long>(fnv1a(sceneText)));
     const PhotonSettings& p = s.photon;
-    return {{"scene digest", digest},
+    return {{"scene digest", textDigest(sceneText)},
             {"width", std::to_string(width)},
             {"height", std::to_string(height)},
             {"method", method},

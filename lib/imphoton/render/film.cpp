@@ -5,6 +5,7 @@
 #include <string>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/student_t.h"
 
 namespace imphoton {
 
@@ -82,8 +83,7 @@ Rgb Film::mean(size_t i) const {
 
 double Film::stdErrY(size_t i) const {
     if (m_phases < 2) return std::numeric_limits<double>::infinity();
-    const double var = m_m2Y[i] / (m_phases - 1);
-    return std::sqrt(std::max(0.0, var) / m_phases);
+    return meanErrorBar(m_m2Y[i] / (m_phases - 1), m_phases, m_meanY[i]);
 }
 
 double Film::meanImageLuminance() const {

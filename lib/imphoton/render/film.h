@@ -1,7 +1,9 @@
 #pragma once
 // Accumulates phase images. Phases are independent estimates, so per pixel the film keeps
 // the running mean of RGB and Welford's running mean and M2 of luminance over phases:
-// the standard error of the mean follows as sqrt(M2 / (P (P - 1))).
+// the standard error of the mean follows as sqrt(M2 / (P (P - 1))), and the error bar the
+// film reports is that widened for few phases by Student's t (core/student_t.h,
+// meanErrorBar), so that two of it hold the truth 95 % of the time from the second phase on.
 #include <cstdint>
 #include <vector>
 
@@ -38,7 +40,8 @@ class Film {
     bool hasView(size_t i) const { return m_view[i] != 0; }
 
     Rgb mean(size_t i) const;
-    /// Luminance mean (cd/m²) and its standard error; the error is +inf before 2 phases.
+    /// Luminance mean (cd/m²) and its error bar (meanErrorBar: the standard error times
+    /// errorBarFactor(P), at least the float floor); +inf before 2 phases.
     double meanY(size_t i) const { return m_meanY[i]; }
     double stdErrY(size_t i) const;
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/analysis/glare.h"
@@ -14,6 +15,7 @@
 #include "imphoton/io/exr.h"
 #include "imphoton/io/png.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/study/condition_result.h"
 #include "imphoton/sun/sun_view.h"
 #include "imphoton/sun/sunload_map.h"
 
@@ -33,6 +35,11 @@ std::string slug(const std::string& s) {
     }
     while (!o.empty() && o.back() == '-') o.pop_back();
     return o.empty() ? "condition" : o.substr(0, 48);
+}
+
+// "03-night-led-200": the file names of a condition's outputs.
+std::string conditionStem(size_t index, const StudyCondition& c) {
+    return std::string(index + 1 < 10 ? "0" : "") + std::to_string(index + 1) + "-" + slug(c.name);
 }
 
 // A film's per-pixel mean luminance (clamped at 0: noise can make it negative) or its
@@ -192,8 +199,7 @@ StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t in
     const analysis::GlareResult glare = analysis::analyseGlare(luminance(cr.fish.film), go);
 
     const scenefile::SceneFile& sf = cr.file;
-    const std::string stem =
-        std::string(index + 1 < 10 ? "0" : "") + std::to_string(index + 1) + "-" + slug(c.name);
+    const std::string stem = conditionStem(index, c);
     StudyResult res;
     res.name = c.name;
     res.image = stem + ".exr";
@@ -256,11 +262,33 @@ StudyRun runStudy(const std::string& studyPath, const StudyRunOptions& o) {
     for (size_t ci = 0; ci < st.conditions.size(); ++ci) {
         if (o.interrupt && o.interrupt->stop) break;
         const StudyCondition& c = st.conditions[ci];
-        ConditionRenders cr;
-        if (!renderCondition(st, c, ci, o, &cr)) break;
-        StudyResult res = measureCondition(st, c, ci, cr);
-        writeCondition(out, c, res, cr);
-        run.results.push_back(std::move(res));
+        const std::string resultPath = (out / (conditionStem(ci, c) + ".result.json")).string();
+        const std::string identity = conditionIdentity(st, c, o);
+        std::optional<StudyResult> saved;
+        if (o.resume) saved = readConditionResult(resultPath, identity);
+        if (saved) {
+            // Finished by an earlier run of the same study and settings: its numbers as they
+            // were, its picture from its EXR.
+            const io::ExrLuminance e = io::readExrLuminance((out / saved->image).string());
+            saved->view = {e.width, e.height, e.Y};
+            for (float& y : saved->view.Y) y = std::max(0.f, y);
+            run.results.push_back(std::move(*saved));
+            ++run.resumedConditions;
+            if (o.onMessage)
+                o.onMessage(std::string("[") + std::to_string(ci + 1) + "/" +
+                            std::to_string(st.conditions.size()) + "] " + c.name +
+                            ": finished by an earlier run, kept");
+        } else {
+            ConditionRenders cr;
+            if (!renderCondition(st, c, ci, o, &cr)) break;
+            StudyResult res = measureCondition(st, c, ci, cr);
+            writeCondition(out, c, res, cr);
+            // An interrupted condition keeps its images but is not finished: a resumed study
+            // renders it again.
+            if (!(o.interrupt && o.interrupt->stop))
+                writeConditionResult(resultPath, identity, res);
+            run.results.push_back(std::move(res));
+        }
         io::writeTextFileAtomically(run.summaryPath, studySummaryJson(st, run.results),
                                     "study summary");
         io::writeTextFileAtomically(run.reportPath, studyReportHtml(st, run.results),

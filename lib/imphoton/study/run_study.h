@@ -1,7 +1,8 @@
 #pragma once
 // Runs a HUD study: for each condition the driver's view (EXR, false-colour PNG, convergence
 // log), a fisheye from the eye for glare, and the HUD metrics; summary.json and report.html
-// are rewritten after every condition, so an interrupted study keeps what it did. Called by
+// are rewritten after every condition, so an interrupted study keeps what it did, and each
+// finished condition leaves its result file, from which a resumed study goes on. Called by
 // `imphoton study` and by the VTK layer (vtkImphotonStudy, and so from Python).
 #include <functional>
 #include <string>
@@ -21,6 +22,9 @@ struct StudyRunOptions {
     RenderOverrides render;
     scenefile::MeshLoader meshLoader;
     InterruptFlags* interrupt = nullptr;
+    /// Keep the conditions an earlier run of the same study and settings finished in this
+    /// folder (their NN-name.result.json, study/condition_result.h) and render only the rest.
+    bool resume = false;
     /// Progress: a line per condition ("[1/8] day, LED 10000 — sun zenith ...") and one per
     /// result (its findings); after every phase of a view render; at the end of one.
     std::function<void(const std::string&)> onMessage;
@@ -31,6 +35,7 @@ struct StudyRunOptions {
 struct StudyRun {
     Study study;
     std::vector<StudyResult> results;  ///< fewer than the conditions when interrupted
+    size_t resumedConditions = 0;      ///< of results, kept from an earlier run (resume)
     std::string summaryPath, reportPath;
 };
 

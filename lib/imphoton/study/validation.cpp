@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/student_t.h"
 #include "imphoton/render/renderer.h"
 
 namespace imphoton::study {
@@ -59,7 +60,7 @@ RegionEstimate estimateFromPhases(const PhaseSeries& s, int phases) {
     for (int i = 0; i < e.phases; ++i) e.mean += s.means[i] / p;
     double ss = 0;
     for (int i = 0; i < e.phases; ++i) ss += (s.means[i] - e.mean) * (s.means[i] - e.mean);
-    e.stdErr = e.phases > 1 ? std::sqrt(ss / (p - 1) / p) : std::numeric_limits<double>::infinity();
+    e.stdErr = meanErrorBar(e.phases > 1 ? ss / (p - 1) : 0.0, e.phases, e.mean);
     return e;
 }
 

@@ -25,10 +25,10 @@ struct PhaseSeries {
     std::vector<double> means, times;
 };
 
-/// The region's estimate from the first `phases` phases of a series: their mean and the
-/// standard error of that mean from the phase-to-phase scatter (phases are independent; pixels
-/// of one phase are not, in the photon methods, so a region's error comes from its phase
-/// means). The error is +inf below 2 phases.
+/// The region's estimate from the first `phases` phases of a series: their mean and its error
+/// bar from the phase-to-phase scatter (core/student_t.h meanErrorBar, as the film's; phases
+/// are independent, pixels of one phase are not in the photon methods, so a region's error
+/// comes from its phase means). The error is +inf below 2 phases.
 struct RegionEstimate {
     double mean = 0, stdErr = 0;
     int phases = 0;

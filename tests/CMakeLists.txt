@@ -29,6 +29,11 @@ add_executable(imphoton_sky_tests unit/solar_position_test.cpp)
 target_link_libraries(imphoton_sky_tests PRIVATE imphoton_sky imphoton_core GTest::gtest_main imphoton_test_warnings)
 gtest_discover_tests(imphoton_sky_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sky)
 
+# The validation suite's statistics (imphoton validate, --coverage).
+add_executable(imphoton_validation_tests unit/validation_test.cpp)
+target_link_libraries(imphoton_validation_tests PRIVATE imphoton_study GTest::gtest_main imphoton_test_warnings)
+gtest_discover_tests(imphoton_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # Glare and visibility analysis.
 add_executable(imphoton_analysis_tests unit/glare_test.cpp unit/visibility_test.cpp)
 target_link_libraries(imphoton_analysis_tests PRIVATE imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
@@ -186,6 +191,12 @@ set_tests_properties(cli.glare_task_zone PROPERTIES FIXTURES_REQUIRED fisheye
   PASS_REGULAR_EXPRESSION "\"task_luminance_cd_m2\": [1-9]" LABELS cli)
 
 # A short run of the validation suite (the full one: imphoton validate, docs/validation.md).
+add_test(NAME cli.validate_times_need_coverage COMMAND imphoton validate --times 1,2)
+set_tests_properties(cli.validate_times_need_coverage PROPERTIES PASS_REGULAR_EXPRESSION "--times requires --coverage" LABELS cli)
+# A short coverage measurement: two cases, two seeds, read off at 0.2 and 0.5 s.
+add_test(NAME cli.validate_coverage_short
+  COMMAND imphoton validate --coverage --seeds 2 --times 0.2,0.5 --method pt --method cpim --case "reflectance 0.5" --case "uniform sky")
+set_tests_properties(cli.validate_coverage_short PROPERTIES PASS_REGULAR_EXPRESSION "\\| pt \\| 0.5 \\| 4 \\|.*method-time rows below 90" LABELS validate)
 add_test(NAME cli.validate_short
   COMMAND imphoton validate --time 1 --method pt --method cpim --case "point source" --case "uniform sky"
           --case "plate" --case "reflectance 0.5" --json ${CMAKE_CURRENT_BINARY_DIR}/cli/validation.json)
@@ -214,6 +225,9 @@ set_tests_properties(cli.zero_width PROPERTIES PASS_REGULAR_EXPRESSION "--width:
 add_test(NAME cli.huge_image COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --width 100000 --height 100000)
 set_tests_properties(cli.huge_image PROPERTIES PASS_REGULAR_EXPRESSION
   "camera: an image of 100000 x 100000 pixels \\(10000000000\\) would need at least 890 GB" LABELS cli)
+add_test(NAME cli.light_paths_beyond_memory COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --method pm --light-paths 10000000000000 --width 16 --height 16 --phases 1
+  -o ${CMAKE_CURRENT_BINARY_DIR}/cli/lp_memory.exr --quiet)
+set_tests_properties(cli.light_paths_beyond_memory PROPERTIES PASS_REGULAR_EXPRESSION "render.light_paths_per_phase: 10000000000000 light paths would need about 320000 GB for a phase's photon maps [(]32 bytes per light path, about one photon record each[)], more than the .* GB they may use" LABELS cli)
 add_test(NAME cli.spp_one COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --spp 1 --width 16 --height 16
   -o ${CMAKE_CURRENT_BINARY_DIR}/cli/spp_one.exr)
 set_tests_properties(cli.spp_one PROPERTIES PASS_REGULAR_EXPRESSION

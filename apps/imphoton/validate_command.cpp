@@ -1,6 +1,7 @@
 // imphoton validate: the analytic cases of data/validation rendered with each method and
 // compared with their closed forms; a table of computed against analytic values.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -141,13 +142,21 @@ int runCoverage(const ValidateOptions& o) {
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
     std::vector<study::CoverageSeries> series;
+    const auto cases = study::readValidationCases(o.cases);
     if (!o.rescore.empty()) {
+        // Scored against the case list's closed forms as they are now.
         for (const std::string& f : o.rescore)
-            for (auto& c : study::readCoverageSeries(f)) series.push_back(std::move(c));
+            for (auto& c : study::readCoverageSeries(f)) {
+                for (const auto& k : cases)
+                    if (k.name == c.caseName) c.analytic = k.analytic;
+                const bool method =
+                    std::find(o.methods.begin(), o.methods.end(), c.method) != o.methods.end();
+                if (method && selected(o, {c.caseName, "", "", 0})) series.push_back(std::move(c));
+            }
         return reportCoverage(o, series, times);
     }
-    const auto cases = study::readValidationCases(o.cases);
     size_t total = 0, done = 0;
+    auto lastWrite = std::chrono::steady_clock::now();
     for (const auto& c : cases) total += selected(o, c) ? o.methods.size() * o.seeds : 0;
     for (const auto& c : cases) {
         if (!selected(o, c)) continue;
@@ -165,8 +174,11 @@ int runCoverage(const ValidateOptions& o) {
                 std::fprintf(stderr, "[%zu/%zu] %-46s %-5s seed %llu: z%s\n", ++done, total,
                              c.name.c_str(), m.c_str(), static_cast<unsigned long long>(seed),
                              line.c_str());
-                // Written as it goes: an interrupted measurement keeps its renders.
-                if (!o.json.empty()) {
+                // Written as it goes (every half minute: the phase means make it large), so
+                // that an interrupted measurement keeps its renders.
+                const auto now = std::chrono::steady_clock::now();
+                if (!o.json.empty() && now - lastWrite > std::chrono::seconds(30)) {
+                    lastWrite = now;
                     const auto runs = study::coverageRuns(series, times);
                     std::ofstream(o.json)
                         << study::coverageJson(study::coverageRows(runs), runs, series);
@@ -183,9 +195,9 @@ Runner addValidateCommand(CLI::App& app) {
     CLI::App* c = app.add_subcommand(
         "validate",
         "Render the analytic validation cases (data/validation/cases.json) with each method and\n"
-        "compare them with their closed forms. A case passes within 3 estimated standard errors "
-        "and\n"
-        "2 %. Prints a table; exits with 1 if any case fails.");
+        "compare them with their closed forms. A case passes when the closed form lies within 3\n"
+        "error bars of the result and the bar is at most 5 % of it. Prints a table; exits with 1\n"
+        "if any case fails.");
     c->add_option("--cases", o->cases,
                   "Case list (default: the repository's data/validation/cases.json)")
         ->check(CLI::ExistingFile);

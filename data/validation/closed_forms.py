@@ -55,9 +55,36 @@ a = 3 * math.tan(math.radians(15))
 x1, x2, y1, y2 = -a, -a + 8 * a / 32, -a / 8, a / 8
 cases["point source over a diffuse plane, off-axis strip"] = (
     0.5 * 100 * rect_solid_angle(x1, x2, y1, y2, 1) / (math.pi * (x2 - x1) * (y2 - y1)))
-# Parallel square source 1 m x 1 m, L = 1000 cd/m², 1 m above the centre: E = pi L 4 F(0.5, 0.5, 1).
-e = math.pi * 1000 * 4 * f_parallel(0.5, 0.5, 1)
-cases["rectangular source parallel to the receiver"] = 0.5 * e / math.pi
+# Parallel square source 1 m x 1 m, L = 1000 cd/m², 1 m above the centre: at the centre
+# E = pi L 4 F(0.5, 0.5, 1). The camera (0.5 m up, 2° field) sees the square of half-width
+# 0.5 tan 1°, over which E falls by 5.8e-5 — more than a 20 s run's error — so the case is the
+# mean over that square (the point's foot splits the source into four corner rectangles),
+# by 20 x 20 point Gauss-Legendre quadrature (40 points agree to 1e-15).
+def l_parallel(x, y):
+    f = sum(f_parallel(0.5 + sx * x, 0.5 + sy * y, 1) for sx in (-1, 1) for sy in (-1, 1))
+    return 0.5 * 1000 * f
+
+
+def gauss_legendre(n):
+    """Nodes and weights on [-1, 1] (Newton on the Legendre polynomial)."""
+    nodes = []
+    for i in range(n):
+        x = math.cos(math.pi * (i + 0.75) / (n + 0.5))
+        for _ in range(100):
+            p0, p1 = 1.0, x
+            for k in range(2, n + 1):
+                p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
+            dp = n * (x * p1 - p0) / (x * x - 1)
+            x -= p1 / dp
+        nodes.append((x, 2 / ((1 - x * x) * dp * dp)))
+    return nodes
+
+
+h = 0.5 * math.tan(math.radians(1))
+gl = gauss_legendre(20)
+cases["rectangular source parallel to the receiver"] = sum(
+    wi * wj * l_parallel(h * xi, h * xj) for xi, wi in gl for xj, wj in gl) / 4
+assert abs(l_parallel(0, 0) - 0.5 * 1000 * 4 * f_parallel(0.5, 0.5, 1)) < 1e-12
 # Perpendicular source 2 m wide x 1 m high, its bottom edge 1 m away on the receiver plane,
 # centred: E = pi L 2 F(a = 1, b = 1, c = 1).
 e = math.pi * 1000 * 2 * f_perpendicular(1, 1, 1)

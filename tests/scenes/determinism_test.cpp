@@ -1,6 +1,8 @@
 // Same seed, same image — whatever the number of threads.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "imphoton/core/error.h"
 #include "imphoton/render/renderer.h"
 #include "support/scenes.h"
@@ -243,4 +245,45 @@ TEST(Renderer, WarnsWhenTheEstimatedErrorRisesLate) {
     // Before phase 8 the estimate is too young to count.
     phases.resize(7);
     EXPECT_EQ(errorRiseWarning(phases), "");
+}
+
+TEST(Renderer, AFixedLightPathCountWhoseMapsCannotFitIsRefusedBeforeThePhase) {
+    auto scene = Scene::build(box());
+    RenderSettings s;
+    s.method = "pm";
+    s.phases = 1;
+    s.photon.lightPathsPerPhase = 1000000;
+    s.mapMemoryBytes = 1e6;
+    try {
+        render(*scene, s);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "render.light_paths_per_phase: 1000000 light paths would need about 0.032 GB "
+                     "for a phase's photon maps (32 bytes per light path, about one photon record "
+                     "each), more than the 0.001 GB they may use (80 % of this machine's memory "
+                     "less the image's); at most 31250 fit");
+    }
+}
+
+TEST(Renderer, BalancedLightPathsAreHeldToWhatTheMapsMemoryAllows) {
+    auto scene = Scene::build(box());
+    RenderSettings s;
+    s.method = "pm";
+    s.phases = 4;
+    s.samplesPerPhase = 2;  // N_E = 640, so an unbounded first phase takes 640 light paths
+    s.mapMemoryBytes = 8000;
+    const RenderResult r = render(*scene, s);
+    ASSERT_EQ(r.phases.size(), 4u);
+    EXPECT_EQ(r.phases[0].stats.lightPaths, 250u);  // 8000 B / 32 B before anything is measured
+    // Later phases: at most as many as fit at the bytes per light path the phase before measured.
+    for (size_t k = 1; k < r.phases.size(); ++k) {
+        const PhaseStats& before = r.phases[k - 1].stats;
+        const double perPath = static_cast<double>(before.mapBytes) / before.lightPaths;
+        EXPECT_LE(r.phases[k].stats.lightPaths, static_cast<uint64_t>(std::floor(8000 / perPath)))
+            << "phase " << k + 1;
+    }
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings.back().find("light paths per phase were held at"), std::string::npos)
+        << r.warnings.back();
 }

@@ -13,4 +13,14 @@ inline std::string formatNumber(double v, int digits) {
     return b;
 }
 
+/// Bytes as gigabytes: "1.6 GB", "320 GB", "320000 GB".
+inline std::string formatGigabytes(double bytes) {
+    char b[64];
+    if (bytes >= 1e12)
+        std::snprintf(b, sizeof b, "%.0f GB", bytes / 1e9);
+    else
+        std::snprintf(b, sizeof b, "%.*g GB", bytes < 1e10 ? 2 : 3, bytes / 1e9);
+    return b;
+}
+
 }  // namespace imphoton

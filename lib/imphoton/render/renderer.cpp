@@ -10,8 +10,10 @@
 #include <optional>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/format.h"
 #include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
+#include "imphoton/scene/description.h"
 
 namespace imphoton {
 
@@ -68,6 +70,27 @@ void checkRenderSettings(const RenderSettings& s) {
     if (!(s.photon.alpha > 0 && s.photon.alpha <= 1))
         throw InputError("render.alpha: must be in (0, 1]");
     if (s.photon.mergeDepth < 2) throw InputError("render.merge_depth: must be >= 2");
+}
+
+uint64_t lightPathsThatFit(uint64_t lightPaths, bool fixed, const MapMemory& m,
+                           double budgetBytes) {
+    const double need = static_cast<double>(lightPaths) * m.bytesPerLightPath;
+    if (!(need > budgetBytes)) return lightPaths;
+    const double fit = std::floor(budgetBytes / m.bytesPerLightPath);
+    if (fixed || fit < 1) {
+        char b[512];
+        std::snprintf(b, sizeof b,
+                      "render.light_paths_per_phase: %llu light paths would need about %s for "
+                      "a phase's photon maps (%.0f bytes per light path, %s), more than the %s "
+                      "they may use (80 %% of this machine's memory less the image's); at most "
+                      "%.0f fit",
+                      static_cast<unsigned long long>(lightPaths), formatGigabytes(need).c_str(),
+                      m.bytesPerLightPath,
+                      m.measured ? "as the last phase measured" : "about one photon record each",
+                      formatGigabytes(budgetBytes).c_str(), std::max(0.0, fit));
+        throw InputError(b);
+    }
+    return static_cast<uint64_t>(fit);
 }
 
 bool timeBudgetReached(double timeS, int phase, double budgetS) {
@@ -172,6 +195,15 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     };
     if (resume && !res.phases.empty()) res.stopReason = limitReached(res.phases.back());
 
+    // What the photon maps may take, and what they took per light path.
+    const double mapBudget =
+        s.mapMemoryBytes >= 0
+            ? s.mapMemoryBytes
+            : 0.8 * physicalMemoryBytes() -
+                  kBytesPerPixel * static_cast<double>(cam.width()) * cam.height();
+    MapMemory mapMemory;
+    uint64_t cappedAt = 0;
+
     PhaseImage img;
     for (uint32_t phase = static_cast<uint32_t>(res.phases.size()); res.stopReason.empty();
          ++phase) {
@@ -183,6 +215,17 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         ctx.abort = interrupt ? &interrupt->abort : nullptr;
         ctx.photon = s.photon;
         if (balance) ctx.photon.lightPathsPerPhase = balance->next();
+        if (choice.method->balancesLightPaths && mapBudget > 0) {
+            const uint64_t wanted = ctx.photon.lightPathsPerPhase
+                                        ? ctx.photon.lightPathsPerPhase
+                                        : static_cast<uint64_t>(cam.width()) * cam.height() *
+                                              s.samplesPerPhase;  // N_L = N_E
+            const uint64_t fit = lightPathsThatFit(wanted, !balance, mapMemory, mapBudget);
+            if (fit < wanted) {
+                ctx.photon.lightPathsPerPhase = fit;
+                cappedAt = fit;
+            }
+        }
         const double start = elapsed();
         PhaseStats st = integrator->runPhase(scene, ctx, img);
         if (st.aborted) {
@@ -190,6 +233,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             break;
         }
         res.film.addPhase(img);
+        if (st.lightPaths > 0) {
+            mapMemory.bytesPerLightPath = std::max(
+                1.0, static_cast<double>(st.mapBytes) / static_cast<double>(st.lightPaths));
+            mapMemory.measured = true;
+        }
         PhaseRecord rec;
         rec.phase = static_cast<int>(phase + 1);
         rec.timeS = elapsed();
@@ -224,6 +272,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     }
     res.totalTimeS = elapsed();
     if (std::string w = errorRiseWarning(res.phases); !w.empty()) res.warnings.push_back(w);
+    if (cappedAt > 0)
+        res.warnings.push_back("the light paths per phase were held at " +
+                               std::to_string(cappedAt) +
+                               " or fewer so that the photon maps fit in memory (" +
+                               formatGigabytes(mapBudget) + " available to them)");
     if (settings.spp > 0 && settings.spp % s.samplesPerPhase != 0 && !res.phases.empty())
         res.warnings.push_back(
             "render.spp " + std::to_string(settings.spp) + " is not a multiple of " +

@@ -37,6 +37,10 @@ struct RenderSettings {
     /// "on"): glass alone then polarizes as it does physically. Read when the scene is built
     /// (SceneDescription::forcePolarized).
     bool polarization = false;
+    /// The memory a phase's photon maps may take (pm, cpim), in bytes; < 0: 80 % of the
+    /// machine's physical memory less the image's. A phase whose maps would not fit is refused
+    /// before it runs (light paths fixed) or gets fewer light paths (balanced, with a warning).
+    double mapMemoryBytes = -1;
     /// Optional reference luminance (cd/m², row-major, same size as the image): each phase
     /// record then carries the true error against it.
     std::shared_ptr<const std::vector<float>> referenceY;
@@ -123,6 +127,17 @@ using PhaseCallback = std::function<void(const RenderResult&, const RenderSettin
 RenderResult render(const Scene& scene, const RenderSettings& settings,
                     InterruptFlags* interrupt = nullptr, const PhaseCallback& onPhase = {},
                     const RenderResult* resume = nullptr);
+
+/// A phase's photon maps, estimated before it runs: bytes per light path (measured by the last
+/// phase — all of its maps' bytes, cpim's imphotons too, so on the safe side — else about one
+/// 32-byte photon record each) times the light paths. Throws InputError with the numbers when a
+/// fixed number of light paths cannot fit in `budgetBytes`; returns the light paths that fit
+/// otherwise (== lightPaths when they all do).
+struct MapMemory {
+    double bytesPerLightPath = 32;
+    bool measured = false;
+};
+uint64_t lightPathsThatFit(uint64_t lightPaths, bool fixed, const MapMemory& m, double budgetBytes);
 
 /// The time-budget rule: after phase `phase` (1-based) ended at `timeS` seconds, a run with
 /// budget `budgetS` starts no phase that would end past the budget (judged from the mean phase

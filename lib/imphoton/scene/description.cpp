@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/format.h"
 
 namespace imphoton {
 
@@ -19,12 +20,6 @@ std::string num(double d) {
     return o.str();
 }
 
-std::string gigabytes(double bytes) {
-    std::ostringstream o;
-    o.precision(bytes < 1e10 ? 2 : 3);
-    o << bytes / 1e9 << " GB";
-    return o.str();
-}
 }  // namespace
 
 double physicalMemoryBytes() {
@@ -37,13 +32,13 @@ void checkImageFits(int width, int height, double memoryBytes) {
     const double need = static_cast<double>(pixels) * kBytesPerPixel;
     const std::string image = "camera: an image of " + std::to_string(width) + " x " +
                               std::to_string(height) + " pixels (" + std::to_string(pixels) +
-                              ") would need at least " + gigabytes(need) + " (" +
+                              ") would need at least " + formatGigabytes(need) + " (" +
                               num(kBytesPerPixel) + " bytes per pixel)";
     if (pixels > (int64_t{1} << 28))
         throw InputError(image + ": more than the 268435456 pixels (2^28) imphoton renders");
     if (memoryBytes > 0 && need > 0.8 * memoryBytes)
-        throw InputError(image + ", more than 80 % of this machine's " + gigabytes(memoryBytes) +
-                         " of memory");
+        throw InputError(image + ", more than 80 % of this machine's " +
+                         formatGigabytes(memoryBytes) + " of memory");
 }
 
 void checkCameraDesc(const CameraDesc& c) {

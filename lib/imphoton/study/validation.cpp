@@ -66,7 +66,7 @@ RegionEstimate estimateFromPhases(const PhaseSeries& s, int phases) {
 
 bool validationPasses(const RegionEstimate& e, double analytic) {
     const double diff = std::fabs(e.mean - analytic);
-    return diff <= 3 * e.stdErr + 1e-4 * std::fabs(analytic) && diff <= 0.02 * std::fabs(analytic);
+    return diff <= 3 * e.stdErr && e.stdErr <= kMaxErrorBar * std::fabs(analytic);
 }
 
 int phasesWithinBudget(const PhaseSeries& s, double budgetS) {

@@ -34,8 +34,11 @@ struct RegionEstimate {
     int phases = 0;
 };
 RegionEstimate estimateFromPhases(const PhaseSeries& s, int phases);
-/// A case passes when its estimate lies within 3 estimated errors (plus 1e-4 for float
-/// rounding) and 2 % of the closed form.
+/// A case passes when the closed form lies within 3 error bars of its estimate (the bars carry
+/// Student's t and the float floor) and the bar says something: at most kMaxErrorBar of it.
+/// (Until 2026-12-21 a case also had to be within 2 %, which a noisy case cannot be in a short
+/// run however honest its error bar; the coverage table now measures the bars themselves.)
+inline constexpr double kMaxErrorBar = 0.05;
 bool validationPasses(const RegionEstimate& e, double analytic);
 /// The phases of a series that a run with this time budget would have rendered (the
 /// renderer's rule, timeBudgetReached), so that one long run gives every shorter budget's result.

@@ -287,3 +287,34 @@ TEST(Renderer, BalancedLightPathsAreHeldToWhatTheMapsMemoryAllows) {
     EXPECT_NE(r.warnings.back().find("light paths per phase were held at"), std::string::npos)
         << r.warnings.back();
 }
+
+class MapGrowth : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MapGrowth, ALightPassOutgrowingTheMapsMemoryStopsWithTheNumbers) {
+    // The estimate before the phase (one 32-byte record per light path: 32 kB) fits in 40 kB,
+    // but in a closed room of reflectance 0.9 a light path leaves about ten records: the light
+    // pass stops and refuses.
+    SceneDescription d = box();
+    d.materials.push_back(Material::diffuse(Rgb(0.9f)));
+    d.objects.push_back(sphere({0.5, 0.5, 0.5}, 3, 4, "room"));
+    auto scene = Scene::build(d);
+    RenderSettings s;
+    s.method = GetParam();
+    s.phases = 1;
+    s.photon.lightPathsPerPhase = 1000;
+    s.mapMemoryBytes = 40000;
+    try {
+        render(*scene, s);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_EQ(m.rfind(std::string(GetParam()) + ": the photon records of phase 1 passed ", 0),
+                  0u)
+            << m;
+        EXPECT_NE(m.find("more than the 4e-05 GB the maps may use, after "), std::string::npos)
+            << m;
+        EXPECT_NE(m.find(" of its 1000 light paths ("), std::string::npos) << m;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, MapGrowth, ::testing::Values("pm", "cpim"));

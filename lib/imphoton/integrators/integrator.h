@@ -39,6 +39,9 @@ struct PhaseContext {
     /// Polled between rows; when set the phase is abandoned and its result discarded.
     const std::atomic<bool>* abort = nullptr;
     PhotonSettings photon;
+    /// The memory a phase's photon records may take (pm, cpim), bytes; 0: no limit. A light
+    /// pass that passes it stops and the phase throws InputError (MapGrowthGuard).
+    double mapMemoryBytes = 0;
 };
 
 /// The cost of testing one map candidate (a photon near a camera vertex, an imphoton near a

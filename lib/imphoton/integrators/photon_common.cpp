@@ -1,5 +1,9 @@
 #include "imphoton/integrators/photon_common.h"
 
+#include <cstdio>
+
+#include "imphoton/core/error.h"
+#include "imphoton/core/format.h"
 #include "imphoton/geometry/offset.h"
 #include "imphoton/lights/emission.h"
 
@@ -56,6 +60,22 @@ void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const Surfa
     const float norm = static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
     byPart[0] = sum[0] * norm;
     byPart[1] = sum[1] * norm;
+}
+
+void MapGrowthGuard::check(const char* method, uint32_t phase, uint64_t lightPaths) const {
+    if (open()) return;
+    const double bytes = static_cast<double>(m_bytes.load());
+    const uint64_t paths = m_paths.load();
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "%s: the photon records of phase %u passed %s, more than the %s the maps may "
+                  "use, after %llu of its %llu light paths (%.0f bytes per light path); give "
+                  "fewer light paths (render.light_paths_per_phase) or a smaller image",
+                  method, phase + 1, formatGigabytes(bytes).c_str(),
+                  formatGigabytes(m_limit).c_str(), static_cast<unsigned long long>(paths),
+                  static_cast<unsigned long long>(lightPaths),
+                  paths ? bytes / static_cast<double>(paths) : 0.0);
+    throw InputError(b);
 }
 
 std::optional<Ray> scatterLightPath(const Scene& scene, const SurfaceHit& hit,

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces shared by the photon methods (pm and cpim): emitting light paths, the progressive
 // radius schedule, and the density estimate at a camera vertex.
+#include <atomic>
 #include <optional>
 
 #include "imphoton/core/rng.h"
@@ -91,6 +92,28 @@ struct GatherCounts {
 void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                         Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
                         GatherCounts* counts);
+
+/// Stops a phase's light pass once its photon records outgrow the memory the maps may use
+/// (PhaseContext::mapMemoryBytes), so that the phase is refused with the numbers instead of
+/// exhausting the machine: the renderer's estimate before a phase assumes what the last phase
+/// measured, or one record per light path in the first, and a scene may store many more.
+class MapGrowthGuard {
+  public:
+    explicit MapGrowthGuard(double limitBytes) : m_limit(limitBytes) {}
+    /// Whether more light paths may be traced (always, without a limit).
+    bool open() const { return !(m_limit > 0) || static_cast<double>(m_bytes.load()) <= m_limit; }
+    /// Counts the bytes a finished chunk of light paths left.
+    void add(uint64_t bytes, uint64_t paths) {
+        m_bytes += bytes;
+        m_paths += paths;
+    }
+    /// Throws InputError with the numbers when the limit was passed.
+    void check(const char* method, uint32_t phase, uint64_t lightPaths) const;
+
+  private:
+    double m_limit;
+    std::atomic<uint64_t> m_bytes{0}, m_paths{0};
+};
 
 /// Russian roulette for light paths (pbrt-v4 SPPM): survive with the ratio of the new to the
 /// old throughput, capped at 1; returns false when the path ends.

@@ -153,14 +153,18 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
     std::vector<PhotonMap> chunks(nChunks);
     std::vector<uint64_t> chunkRays(nChunks, 0);
+    MapGrowthGuard guard(ctx.mapMemoryBytes);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
         enableFlushToZero();
-        for (uint64_t c = r.begin(); c != r.end(); ++c)
+        for (uint64_t c = r.begin(); c != r.end() && guard.open(); ++c) {
             for (uint64_t i = c * kChunk; i < std::min(nL, (c + 1) * kChunk); ++i) {
                 Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kLightStreamOffset + i);
                 tracePhotons(scene, rng, ctx.maxDepth, chunks[c], &chunkRays[c]);
             }
+            guard.add(chunks[c].bytes(), std::min(nL, (c + 1) * kChunk) - c * kChunk);
+        }
     });
+    guard.check("pm", ctx.phase, nL);
     m_map.clear();
     uint32_t split = 0;
     const auto pathsInHalf = forEachChunkByHalf(

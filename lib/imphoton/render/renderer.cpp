@@ -214,6 +214,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         ctx.maxDepth = s.maxDepth;
         ctx.abort = interrupt ? &interrupt->abort : nullptr;
         ctx.photon = s.photon;
+        ctx.mapMemoryBytes = std::max(0.0, mapBudget);
         if (balance) ctx.photon.lightPathsPerPhase = balance->next();
         if (choice.method->balancesLightPaths && mapBudget > 0) {
             const uint64_t wanted = ctx.photon.lightPathsPerPhase

@@ -60,12 +60,18 @@ std::vector<ForwardChunk> traceForward(const Scene& scene, const PhaseContext& c
     const uint64_t nChunks = (nL + chunkSize - 1) / chunkSize;
     std::vector<ForwardChunk> chunks(nChunks);
     const CausticAim aim = CausticAim::of(scene);
+    MapGrowthGuard guard(ctx.mapMemoryBytes);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
         enableFlushToZero();
-        for (uint64_t c = r.begin(); c != r.end(); ++c)
-            for (uint64_t i = c * chunkSize; i < std::min(nL, (c + 1) * chunkSize); ++i)
+        for (uint64_t c = r.begin(); c != r.end() && guard.open(); ++c) {
+            const uint64_t end = std::min(nL, (c + 1) * chunkSize);
+            for (uint64_t i = c * chunkSize; i < end; ++i)
                 traceLightPath(scene, ctx, i, aim, caustics, keepStates, chunks[c]);
+            guard.add(chunks[c].caustics.bytes() + chunks[c].states.size() * sizeof(ForwardState),
+                      end - c * chunkSize);
+        }
     });
+    guard.check("cpim", ctx.phase, nL);
     return chunks;
 }
 

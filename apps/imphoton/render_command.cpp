@@ -156,8 +156,8 @@ Runner addRenderCommand(CLI::App& app) {
     CLI::App* c = app.add_subcommand(
         "render",
         "Render a scene file to a luminance image.\n"
-        "Writes OUT.exr (float channels R, G, B and Y in cd/m², Y.stderr = standard error of Y), "
-        "a\n"
+        "Writes OUT.exr (float channels R, G, B and Y in cd/m², Y.stderr = the error bar of Y:\n"
+        "its standard error over the phases, widened by Student's t while they are few), a\n"
         "tone-mapped OUT.png beside it, and a JSON convergence log. Stops at the first of --time,\n"
         "--target-error, --spp and --phases (defaults from the scene's \"render\" block; with no\n"
         "limit at all, 16 phases). Ctrl-C (or SIGTERM) finishes the running phase and writes;\n"
@@ -177,10 +177,9 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option("--time", o->render.timeS,
                   "Wall-time budget in seconds (no new phase starts past it)")
         ->check(nonNegative());
-    c->add_option(
-         "--target-error", o->render.targetError,
-         "Stop when the image's relative standard error (RMS over lit pixels) falls to this, "
-         "e.g. 0.01 for 1 %")
+    c->add_option("--target-error", o->render.targetError,
+                  "Stop when the image's relative error bar (RMS over lit pixels) falls to this, "
+                  "e.g. 0.01 for 1 %")
         ->check(nonNegative());
     c->add_option("--spp", o->render.spp, "Stop after this many samples per pixel in total")
         ->check(nonNegative());

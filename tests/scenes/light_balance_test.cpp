@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imphoton/core/student_t.h"
 #include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
 #include "imphoton/scenefile/scene_file.h"
@@ -81,8 +82,9 @@ TEST_P(VarianceSplit, ComponentsAddUpToTheMeasuredVariance) {
                              balance.lightVariance() / static_cast<double>(nL);
         }
         predicted /= phases - phases / 2;
-        // Measured: the film's relative standard error, squared, times the phase count.
-        const double measured = std::pow(f.relativeError(), 2) * phases;
+        // Measured: the film's relative standard error, squared, times the phase count (its
+        // error bar less Student's widening for 48 phases, 1.022).
+        const double measured = std::pow(f.relativeError() / errorBarFactor(phases), 2) * phases;
         EXPECT_NEAR(predicted, measured, 0.1 * measured) << "N_L = " << nL;
     }
 }

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "imphoton/core/student_t.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/scene/scene.h"
 #include "support/scenes.h"
@@ -19,7 +20,7 @@ namespace {
 
 struct RegionResult {
     double mean = 0, se = 0;
-    double firstError = 0, lastError = 0;  ///< the film's estimated error after 4 and at the end
+    double firstError = 0, lastError = 0;  ///< the film's standard error after 4 and at the end
     RenderResult render;
 };
 
@@ -51,14 +52,16 @@ RegionResult renderRegion(const SceneDescription& d, const char* method, int pha
         const int p = r.film.phases();
         perPhase.push_back(p * cumulative - (p - 1) * last);
         last = cumulative;
-        if (p == 4) out.firstError = r.film.relativeError();
+        // The standard errors behind the error bars (less Student's widening, which alone
+        // would make the bar fall from phase 4 to the end).
+        if (p == 4) out.firstError = r.film.relativeError() / errorBarFactor(4);
     });
     const double n = static_cast<double>(perPhase.size());
     for (double v : perPhase) out.mean += v / n;
     double ss = 0;
     for (double v : perPhase) ss += (v - out.mean) * (v - out.mean);
     out.se = std::sqrt(ss / (n - 1) / n);
-    out.lastError = out.render.film.relativeError();
+    out.lastError = out.render.film.relativeError() / errorBarFactor(out.render.film.phases());
     return out;
 }
 

@@ -126,7 +126,8 @@ for i in range(N):
         tsum += (1 - fresnel(ci, 1 / 1.5)) ** 2
 f = 1.5 * 0.02 / (4 * 0.5)
 e = 1e5 * 4e-6 * (tsum / N / N) / (math.pi * (f * math.tan(math.radians(0.2665))) ** 2)
-cases["ball lens focusing the sun (caustic)"] = 0.5 * e / math.pi
+# The paraxial value; cases.json holds the traced one (ball_lens_trace.py), 0.61 % higher.
+cases["ball lens focusing the sun (caustic), paraxial"] = 0.5 * e / math.pi
 # Polarization. Glass n = 1.52 at 64.5°: Fresnel's s and p power reflectances; a lamp of 100
 # cd/m² polarized s gives R_s L, an unpolarized one through a p analyzer R_p L / 2; two ideal
 # polarizer sheets at 60° pass L / 2 cos² 60° (Malus).

@@ -39,7 +39,8 @@ struct RenderSettings {
     bool polarization = false;
     /// The memory a phase's photon maps may take (pm, cpim), in bytes; < 0: 80 % of the
     /// machine's physical memory less the image's. A phase whose maps would not fit is refused
-    /// before it runs (light paths fixed) or gets fewer light paths (balanced, with a warning).
+    /// before it runs (light paths fixed) or gets fewer light paths (balanced, with a warning);
+    /// a light pass that outgrows it anyway stops and refuses (MapGrowthGuard).
     double mapMemoryBytes = -1;
     /// Optional reference luminance (cd/m², row-major, same size as the image): each phase
     /// record then carries the true error against it.
@@ -121,7 +122,7 @@ using PhaseCallback = std::function<void(const RenderResult&, const RenderSettin
 
 /// Throws InputError on inconsistent settings (e.g. an unknown method).
 /// With `resume` (the result of an earlier run of the same scene and settings, typically read
-/// back from a state file: render/render_state.h), the run goes on from there: its phases,
+/// back from a state file: io/render_state.h), the run goes on from there: its phases,
 /// film and time count toward the limits, and the image after P phases in all is bit for bit
 /// the one an uninterrupted run of P phases gives.
 RenderResult render(const Scene& scene, const RenderSettings& settings,

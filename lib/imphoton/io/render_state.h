@@ -6,8 +6,8 @@
 //
 // The format is binary and private to one imphoton build (phase records are stored as their
 // bytes): "IMPHOTON-STATE\n", a format number and the record size, the identity and scalars as
-// JSON, then the arrays as little-endian doubles. Written to a temporary file and renamed, so
-// a run killed while writing keeps the previous state.
+// JSON, then the arrays in the machine's byte order. Written to a temporary file and renamed,
+// so a run killed while writing keeps the previous state.
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +20,8 @@ namespace imphoton::io {
 using RunIdentity = std::vector<std::pair<std::string, std::string>>;
 
 /// The identity of a run of `settings` on an image of width x height whose scene file reads
-/// `sceneText` (hashed: a changed scene is never resumed by mistake). `method` is the method the
-/// run uses (after "auto").
+/// `sceneText` (hashed, so that an edited scene file is not resumed by mistake; meshes and maps
+/// it loads are not hashed). `method` is the method the run uses (after "auto").
 RunIdentity runIdentity(const RenderSettings& settings, const std::string& method, int width,
                         int height, const std::string& sceneText);
 

@@ -12,18 +12,7 @@ using namespace imphoton::test;
 
 namespace {
 SceneDescription box() {
-    SceneDescription d;
-    d.camera.position = {0.5, -1.2, 0.5};
-    d.camera.lookAt = {0.5, 0.5, 0.5};
-    d.camera.width = 20;
-    d.camera.height = 16;
-    d.materials = {Material::diffuse(Rgb(0.7f, 0.6f, 0.5f)), Material::emitter(Rgb(50.f)),
-                   Material::glossy(Rgb(0.9f), 0.3f), Material::dielectric(1.5f)};
-    d.objects = {rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, "floor"),
-                 rectangle({0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 2, "back"),
-                 rectangle({0.3, 0.3, 0.99}, {0, 0.4, 0}, {0.4, 0, 0}, 1, "lamp"),
-                 sphere({0.5, 0.5, 0.25}, 0.2, 3, "ball")};
-    return d;
+    return lampRoom(20, 16);
 }
 RenderResult run(const Scene& s, int threads, uint64_t seed, const char* method = "pt") {
     RenderSettings st;

@@ -16,36 +16,14 @@ using namespace imphoton::test;
 
 namespace {
 
-// A lamp over a floor with a glass ball (caustics) and a glossy wall.
 SceneDescription room() {
-    SceneDescription d;
-    d.camera.position = {0.5, -1.2, 0.5};
-    d.camera.lookAt = {0.5, 0.5, 0.5};
-    d.camera.width = 16;
-    d.camera.height = 12;
-    d.materials = {Material::diffuse(Rgb(0.7f, 0.6f, 0.5f)), Material::emitter(Rgb(50.f)),
-                   Material::glossy(Rgb(0.9f), 0.3f), Material::dielectric(1.5f)};
-    d.objects = {rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, "floor"),
-                 rectangle({0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 2, "back"),
-                 rectangle({0.3, 0.3, 0.99}, {0, 0.4, 0}, {0.4, 0, 0}, 1, "lamp"),
-                 sphere({0.5, 0.5, 0.25}, 0.2, 3, "ball")};
-    return d;
+    return lampRoom(16, 12);
 }
 
-// A zenith sun over a 2 km ground and a wall: cpim's imphotons are starved, so its phases
-// depend on the state it carries (probing the map again every 16 phases).
+// cpim's imphotons are starved here, so its phases depend on the state it carries (probing
+// the map again every 16 phases).
 SceneDescription openGround() {
-    SceneDescription d;
-    d.materials = {Material::diffuse(Rgb(0.8f))};
-    d.objects = {rectangle({-1000, -1000, 0}, {2000, 0, 0}, {0, 2000, 0}, 0, "ground"),
-                 rectangle({-2, 0, 0}, {0, 0, 3}, {4, 0, 0}, 0, "wall")};
-    d.lights = {sun({0, 0, 1}, 1e5)};
-    d.camera.position = {0, -3, 1.5};
-    d.camera.lookAt = {0, 0, 1.5};
-    d.camera.up = {0, 0, 1};
-    d.camera.fovDeg = 20;
-    d.camera.width = d.camera.height = 8;
-    return d;
+    return sunlitWallOverGround();
 }
 
 RenderSettings settings(const char* method, int phases) {

@@ -385,16 +385,7 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     // ground and wall. Sun paths leave a 1.4 km disc, so the imphotons on the ground in front
     // of the wall get no hit: cpim must notice, let its camera paths go on (cpim.h, "Starved
     // imphotons") and agree with the path tracer.
-    SceneDescription d;
-    d.materials = {Material::diffuse(Rgb(0.8f))};
-    d.objects = {rectangle({-1000, -1000, 0}, {2000, 0, 0}, {0, 2000, 0}, 0, "ground"),
-                 rectangle({-2, 0, 0}, {0, 0, 3}, {4, 0, 0}, 0, "wall")};
-    d.lights = {sun({0, 0, 1}, 1e5)};
-    d.camera.position = {0, -3, 1.5};
-    d.camera.lookAt = {0, 0, 1.5};
-    d.camera.up = {0, 0, 1};
-    d.camera.fovDeg = 20;
-    d.camera.width = d.camera.height = 8;
+    const SceneDescription d = sunlitWallOverGround();
     // 64 phases: cpim without the fallback is 3.8 % low here, 7 standard errors.
     const RegionResult pt = renderRegion(d, "pt", 64, 16);
     const RegionResult cpim = renderRegion(d, "cpim", 64, 16);

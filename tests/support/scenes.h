@@ -52,4 +52,38 @@ inline LightDesc sun(Vec3d dir, double lux) {
     return l;
 }
 
+/// A lamp over a floor with a glass ball (caustics) and a glossy back wall, seen from the
+/// front: an open box with every kind of path, for determinism and resume tests.
+inline SceneDescription lampRoom(int width, int height) {
+    SceneDescription d;
+    d.camera.position = {0.5, -1.2, 0.5};
+    d.camera.lookAt = {0.5, 0.5, 0.5};
+    d.camera.width = width;
+    d.camera.height = height;
+    d.materials = {Material::diffuse(Rgb(0.7f, 0.6f, 0.5f)), Material::emitter(Rgb(50.f)),
+                   Material::glossy(Rgb(0.9f), 0.3f), Material::dielectric(1.5f)};
+    d.objects = {rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0, "floor"),
+                 rectangle({0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 2, "back"),
+                 rectangle({0.3, 0.3, 0.99}, {0, 0.4, 0}, {0.4, 0, 0}, 1, "lamp"),
+                 sphere({0.5, 0.5, 0.25}, 0.2, 3, "ball")};
+    return d;
+}
+
+/// A zenith sun (100 klx) over a 2 km ground (rho 0.8) and a 4 m wall (rho 0.8) seen from
+/// 3 m, 8 x 8 pixels: sun paths leave a 1.4 km disc, so cpim's imphotons in front of the wall
+/// are starved of light.
+inline SceneDescription sunlitWallOverGround() {
+    SceneDescription d;
+    d.materials = {Material::diffuse(Rgb(0.8f))};
+    d.objects = {rectangle({-1000, -1000, 0}, {2000, 0, 0}, {0, 2000, 0}, 0, "ground"),
+                 rectangle({-2, 0, 0}, {0, 0, 3}, {4, 0, 0}, 0, "wall")};
+    d.lights = {sun({0, 0, 1}, 1e5)};
+    d.camera.position = {0, -3, 1.5};
+    d.camera.lookAt = {0, 0, 1.5};
+    d.camera.up = {0, 0, 1};
+    d.camera.fovDeg = 20;
+    d.camera.width = d.camera.height = 8;
+    return d;
+}
+
 }  // namespace imphoton::test

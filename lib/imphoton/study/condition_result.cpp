@@ -37,10 +37,10 @@ hud::RegionLuminance regionValue(const json& j) {
 
 std::string conditionIdentity(const Study& st, const StudyCondition& c, const StudyRunOptions& o) {
     const RenderOverrides& r = o.render;
-    return "study " + textDigest(io::readTextFile(st.path, "study file")) + ", scene " +
-           textDigest(c.sceneText) + ", time " + std::to_string(o.timeS) + ", method '" + r.method +
-           "', seed " + std::to_string(r.seed) + ", samples per phase " +
-           std::to_string(r.samplesPerPhase) + ", light paths " + std::to_string(r.lightPaths);
+    return "study " + st.digest + ", scene " + textDigest(c.sceneText) + ", time " +
+           std::to_string(o.timeS) + ", method '" + r.method + "', seed " + std::to_string(r.seed) +
+           ", samples per phase " + std::to_string(r.samplesPerPhase) + ", light paths " +
+           std::to_string(r.lightPaths);
 }
 
 void writeConditionResult(const std::string& path, const std::string& identity,

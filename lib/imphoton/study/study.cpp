@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "imphoton/core/digest.h"
 #include "imphoton/io/text_file.h"
 #include "imphoton/scenefile/json_node.h"
 
@@ -107,7 +108,9 @@ std::string applyOverride(const std::string& jsonText, const std::string& path,
 Study loadStudy(const std::string& path) {
     Study st;
     st.path = path;
-    const json j = parseJsonText(io::readTextFile(path, "study file"), path);
+    const std::string text = io::readTextFile(path, "study file");
+    st.digest = textDigest(text);
+    const json j = parseJsonText(text, path);
     Node root(j, "", &st.path);
     const fs::path dir = fs::path(path).parent_path();
     const fs::path base(root.string("base"));

@@ -30,7 +30,8 @@ struct StudyCondition {
 
 struct Study {
     std::string path, basePath, baseDir;
-    double timeS = 20;  ///< per condition, both renders together
+    std::string digest;  ///< of the study file's text (core/digest.h), for resuming a study
+    double timeS = 20;   ///< per condition, both renders together
     hud::Observer observer;
     /// The observer's polarized sunglasses ("observer": {"sunglasses": true}), given to every
     /// condition's HUD as "hud.eye.sunglasses"; null: none.

@@ -47,6 +47,7 @@ add_executable(imphoton_scene_tests
   scenes/reference_error_test.cpp
   scenes/resume_test.cpp
   scenes/stiff_test.cpp
+  scenes/bias_test.cpp
   scenes/window_test.cpp)
 target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

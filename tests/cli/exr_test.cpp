@@ -17,7 +17,7 @@ using namespace imphoton;
 TEST(Exr, FilmRoundTripKeepsLuminanceErrorAndHeader) {
     Film f(3, 2, {});
     for (float v : {1.f, 3.f}) {
-        PhaseImage p{3, 2, std::vector<Rgb>(6, Rgb(v, 2 * v, 1.6e9f)), {}};
+        PhaseImage p{3, 2, std::vector<Rgb>(6, Rgb(v, 2 * v, 1.6e9f)), {}, {}};
         f.addPhase(p);
     }
     io::ExrAttributes a;
@@ -79,7 +79,7 @@ TEST(Exr, NoLuminanceChannelIsAClearError) {
 
 TEST(Exr, ReadingFromMemoryGivesWhatTheFileGives) {
     Film f(4, 3, {});
-    PhaseImage p{4, 3, std::vector<Rgb>(12, Rgb(1.f, 2.f, 3.f)), {}};
+    PhaseImage p{4, 3, std::vector<Rgb>(12, Rgb(1.f, 2.f, 3.f)), {}, {}};
     f.addPhase(p);
     const std::string path =
         (std::filesystem::temp_directory_path() / "imphoton_exr_memory_test.exr").string();
@@ -105,7 +105,7 @@ TEST(Exr, AHeaderClaimingAHugeImageIsRefusedBeforeOpenExrAllocates) {
     // A valid 4 x 3 file whose dataWindow is patched to 2^20 x 2^20 pixels: refused by the
     // header check (OpenEXR itself would first allocate tables for a million scanlines).
     Film f(4, 3, {});
-    f.addPhase(PhaseImage{4, 3, std::vector<Rgb>(12, Rgb(1.f)), {}});
+    f.addPhase(PhaseImage{4, 3, std::vector<Rgb>(12, Rgb(1.f)), {}, {}});
     const std::string path =
         (std::filesystem::temp_directory_path() / "imphoton_exr_huge_test.exr").string();
     io::writeFilmExr(path, f, {});

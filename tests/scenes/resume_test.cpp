@@ -40,6 +40,9 @@ void expectSameFilm(const Film& a, const Film& b) {
     EXPECT_EQ(a.sumRgb(), b.sumRgb());
     EXPECT_EQ(a.meanYs(), b.meanYs());
     EXPECT_EQ(a.m2Ys(), b.m2Ys());
+    EXPECT_EQ(a.meanBiases(), b.meanBiases());
+    EXPECT_EQ(a.blockMeanBiases(), b.blockMeanBiases());
+    EXPECT_EQ(a.blockM2Biases(), b.blockM2Biases());
 }
 
 struct Case {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "imphoton/core/student_t.h"
 #include "imphoton/render/film.h"
@@ -10,7 +11,7 @@ using namespace imphoton;
 
 namespace {
 PhaseImage constant(int w, int h, float v) {
-    PhaseImage p{w, h, std::vector<Rgb>(static_cast<size_t>(w) * h, Rgb(v)), {}};
+    PhaseImage p{w, h, std::vector<Rgb>(static_cast<size_t>(w) * h, Rgb(v)), {}, {}};
     return p;
 }
 }  // namespace
@@ -77,5 +78,100 @@ TEST(Film, RefusesToMergeFilmsOfDifferentSizes) {
         EXPECT_STREQ(e.what(), "film merge: images differ in size or view (2 x 1 and 1 x 2)");
     }
     EXPECT_THROW(Film::fromAccumulators(2, 1, {1, 1}, 1, {0, 0, 0}, {0, 0}, {0, 0}),
+                 std::exception);
+}
+
+namespace {
+// Phases of a 16 x 16 image of luminance 1 whose bias estimates are `bias` plus Gaussian noise
+// of `sd`, drawn per pixel, or once per 4 x 4 block (noise shared by neighbours, as pixels
+// that gather the same photons share it).
+Film biasedFilm(int phases, double bias, double sd, bool perBlock, uint32_t seed) {
+    constexpr int kN = 16;
+    Film f(kN, kN, {});
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, sd);
+    for (int p = 0; p < phases; ++p) {
+        PhaseImage img = constant(kN, kN, 1.f);
+        img.bias.assign(kN * kN, 0.f);
+        double shared[kN / 4][kN / 4];
+        for (auto& row : shared)
+            for (double& v : row) v = noise(rng);
+        for (int y = 0; y < kN; ++y)
+            for (int x = 0; x < kN; ++x)
+                img.bias[y * kN + x] =
+                    static_cast<float>(bias + (perBlock ? shared[y / 4][x / 4] : noise(rng)));
+        f.addPhase(img);
+    }
+    return f;
+}
+}  // namespace
+
+TEST(Film, BiasFigureIsTheBlocksRmsBiasWithTheirNoiseTakenOut) {
+    // 64 phases, a 5 % bias under noise of 20 % a pixel and phase: a block's mean bias has a
+    // standard error of 20 % / sqrt(16 x 64) = 0.6 %, and over the 16 blocks the figure's own
+    // scatter is about 3 % of it. Without the noise taken out it would read 5.04 %.
+    const Film f = biasedFilm(64, 0.05, 0.2, false, 1);
+    ASSERT_TRUE(f.hasBias());
+    EXPECT_NEAR(f.relativeBias(), 0.05, 0.006);
+    EXPECT_NEAR(f.totalRelativeError(), std::hypot(f.relativeError(), f.relativeBias()), 1e-15);
+    // Noise shared by a block's pixels is 4x the standard error of the block mean (16 pixels
+    // no longer average it down): the phases' spread of the block sums still takes it out
+    // (a per-pixel variance sum would leave sqrt(0.05² + 0.2² / 64 x 15 / 16) = 5.9 %).
+    EXPECT_NEAR(biasedFilm(64, 0.05, 0.2, true, 2).relativeBias(), 0.05, 0.012);
+    // No bias: the figure is what the noise leaves, far below the 2.5 % a block's standard
+    // error is, and exactly 0 without any scatter.
+    EXPECT_LT(biasedFilm(64, 0.0, 0.2, true, 3).relativeBias(), 0.012);
+    EXPECT_EQ(biasedFilm(8, 0.0, 0.0, false, 4).relativeBias(), 0.0);
+    EXPECT_TRUE(std::isinf(biasedFilm(1, 0.05, 0.0, false, 5).relativeBias()));
+    // Negative bias counts as much as positive.
+    EXPECT_NEAR(biasedFilm(8, -0.05, 0.0, false, 6).relativeBias(), 0.05, 1e-6);
+}
+
+TEST(Film, PhasesWithoutABiasEstimateCountAsUnbiased) {
+    Film f(2, 2, {});
+    f.addPhase(constant(2, 2, 1.f));
+    EXPECT_FALSE(f.hasBias());
+    EXPECT_EQ(f.meanBiasY(0), 0.0);
+    PhaseImage b = constant(2, 2, 1.f);
+    b.bias.assign(4, 0.3f);
+    f.addPhase(b);
+    f.addPhase(constant(2, 2, 1.f));
+    ASSERT_TRUE(f.hasBias());
+    EXPECT_NEAR(f.meanBiasY(3), 0.1, 1e-7);  // bias {0, 0.3, 0}
+    // The block holds the 4 pixels: its sums {0, 1.2, 0}, mean 0.4, standard error
+    // sqrt(0.48 / 3) = 0.4, so the figure is 0 (0.4² - 0.4²) over the block's luminance 4.
+    EXPECT_NEAR(f.relativeBias(), 0.0, 1e-7);
+}
+
+TEST(Film, MergingAndRebuildingKeepTheBiasAccumulators) {
+    const Film whole = biasedFilm(12, 0.05, 0.2, false, 7);
+    // The same phases in two films (the generator's sequence split after phase 5).
+    Film a(16, 16, {}), b(16, 16, {});
+    {
+        std::mt19937 rng(7);
+        std::normal_distribution<double> noise(0.0, 0.2);
+        for (int p = 0; p < 12; ++p) {
+            PhaseImage img = constant(16, 16, 1.f);
+            img.bias.assign(256, 0.f);
+            for (int i = 0; i < 16; ++i) noise(rng);  // the shared draws biasedFilm makes
+            for (float& v : img.bias) v = static_cast<float>(0.05 + noise(rng));
+            (p < 5 ? a : b).addPhase(img);
+        }
+    }
+    a.merge(b);
+    EXPECT_NEAR(a.relativeBias(), whole.relativeBias(), 1e-9);
+    EXPECT_NEAR(a.meanBiasY(17), whole.meanBiasY(17), 1e-9);
+    const Film c =
+        Film::fromAccumulators(16, 16, a.viewMask(), a.phases(), a.sumRgb(), a.meanYs(), a.m2Ys(),
+                               a.meanBiases(), a.blockMeanBiases(), a.blockM2Biases());
+    EXPECT_EQ(c.relativeBias(), a.relativeBias());
+    // A film without bias merged into one with it: its phases were unbiased.
+    Film plain(16, 16, {});
+    for (int p = 0; p < 12; ++p) plain.addPhase(constant(16, 16, 1.f));
+    Film mixed = whole;
+    mixed.merge(plain);
+    EXPECT_NEAR(mixed.meanBiasY(17), whole.meanBiasY(17) / 2, 1e-9);
+    EXPECT_THROW(Film::fromAccumulators(16, 16, a.viewMask(), a.phases(), a.sumRgb(), a.meanYs(),
+                                        a.m2Ys(), a.meanBiases(), {}, {}),
                  std::exception);
 }

@@ -16,7 +16,7 @@ constexpr double kMu = 50;  // cd/m², every pixel
 
 Film filmOfMean() {
     Film f(kW, kH, {});
-    PhaseImage p{kW, kH, std::vector<Rgb>(static_cast<size_t>(kW) * kH, Rgb(kMu)), {}};
+    PhaseImage p{kW, kH, std::vector<Rgb>(static_cast<size_t>(kW) * kH, Rgb(kMu)), {}, {}};
     f.addPhase(p);
     return f;
 }
@@ -27,7 +27,7 @@ Film filmOfMean() {
 PhaseImage quarters(double sa, double sb, double sg, uint32_t seed) {
     std::mt19937 gen(seed);
     std::normal_distribution<double> n01;
-    PhaseImage img{kW, kH, std::vector<Rgb>(static_cast<size_t>(kW) * kH, Rgb(kMu)), {}};
+    PhaseImage img{kW, kH, std::vector<Rgb>(static_cast<size_t>(kW) * kH, Rgb(kMu)), {}, {}};
     img.quarters.resize(4 * img.pixels.size());
     for (size_t i = 0; i < img.pixels.size(); ++i) {
         const double a[2] = {sa * n01(gen), sa * n01(gen)}, b[2] = {sb * n01(gen), sb * n01(gen)};
@@ -131,7 +131,7 @@ TEST(LightPathBalance, ALightSideOfFewContributionsMovesOnlyAsFarAsItsUncertaint
 TEST(LightPathBalance, PhasesWithoutQuartersLeaveItAlone) {
     const Film film = filmOfMean();
     LightPathBalance b(4096);
-    PhaseImage plain{kW, kH, std::vector<Rgb>(static_cast<size_t>(kW) * kH, Rgb(kMu)), {}};
+    PhaseImage plain{kW, kH, std::vector<Rgb>(static_cast<size_t>(kW) * kH, Rgb(kMu)), {}, {}};
     b.update(plain, costs(4096, 1, 1), film);
     EXPECT_EQ(b.next(), 4096u);
     EXPECT_EQ(b.cameraVariance(), 0.0);

@@ -85,6 +85,10 @@ struct PhaseImage {
     /// the image from the camera samples of parity c and the light paths of parity l alone
     /// (render/light_path_balance.h); their mean is the pixel's luminance. Else empty.
     std::vector<float> quarters;
+    /// pm and cpim: per pixel the estimated bias of its luminance (cd/m², signed: positive
+    /// when too high) from the density estimates' radii (halfRadiusBias in
+    /// integrators/photon_common.h), weighted as the pixel's light. Empty for unbiased methods.
+    std::vector<float> bias;
 };
 
 /// A rendering method's phase (its name, passes and statistics: method.h).

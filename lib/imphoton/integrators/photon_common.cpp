@@ -44,22 +44,27 @@ std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, Vec3 ce
 
 void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                         Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
-                        GatherCounts* counts) {
+                        GatherCounts* counts, Rgb* bias) {
     byPart[0] = byPart[1] = Rgb();
+    if (bias) *bias = Rgb();
     if (!(lightPaths > 0) || map.size() == 0) return;
     const Vec3 n = normalToward(hit, wo);
-    Rgb sum[2];
-    counts->candidates += map.forEachWithin(hit.p, r, [&](uint32_t i, const Photon& ph) {
+    const float innerR2 = 0.25f * r * r;
+    Rgb sum[2], inner;
+    counts->candidates += map.forEachWithin(hit.p, r, [&](uint32_t i, const Photon& ph, float d2) {
         const Vec3 np = decodeOct(ph.nOct);
         if (dot(np, n) < 0.9f) return;  // the other side of a thin wall, or another face
         const Vec3 wi = carryDirection(decodeOct(ph.wiOct), np, n);
         if (dot(wi, n) <= 0.f) return;
-        sum[i >= split] += bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
+        const Rgb v = bsdf.f(wo, wi, TransportMode::Radiance) * ph.flux;
+        sum[i >= split] += v;
+        if (d2 < innerR2) inner += v;
         ++counts->accepted;
     });
     const float norm = static_cast<float>(1.0 / (double{kPi} * double{r} * double{r} * lightPaths));
     byPart[0] = sum[0] * norm;
     byPart[1] = sum[1] * norm;
+    if (bias) *bias = halfRadiusBias(byPart[0] + byPart[1], inner * (4.f * norm));
 }
 
 void MapGrowthGuard::check(const char* method, uint32_t phase, uint64_t lightPaths) const {

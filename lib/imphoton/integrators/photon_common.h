@@ -84,14 +84,26 @@ struct GatherCounts {
     uint64_t candidates = 0, accepted = 0;
 };
 
+/// The bias of a density estimate made with a kernel of radius r, from the same estimate
+/// made with radius r / 2 on the same query (the kernel's inner half, weighted 4x):
+/// b = 4/3 (E(r) - E(r/2)). Where the light varies smoothly the bias grows as r² (the
+/// curvature across the kernel), so E(r/2)'s is a quarter of E(r)'s and b is exact; where the
+/// kernel crosses an edge or a corner (the surface or its light ends inside it) the bias grows
+/// as r, and b is 2/3 of it averaged over the band along the edge. Signed: a positive b
+/// means the estimate is too high. Unbiased methods have none.
+inline Rgb halfRadiusBias(const Rgb& full, const Rgb& half) {
+    return (full - half) * 2.f;
+}
+
 /// Jensen's radiance estimate at camera vertex `hit` (toward wo) from `map` within radius r:
 /// sum of f(wo, w_p) Phi_p / (pi r² N_L) over photons that pass the surface tests (same side
 /// of the surface as wo, normals within ~25°). Not multiplied by the camera throughput. In
 /// two parts, for the variance split: byPart[0] from the photons with index below `split`,
-/// byPart[1] from the others (their sum is the estimate). Adds to *counts.
+/// byPart[1] from the others (their sum is the estimate). Adds to *counts. With `bias`, also
+/// the estimate's bias (halfRadiusBias) from the same photons.
 void gatherPhotonsSplit(const PhotonMap& map, const SurfaceHit& hit, const SurfaceBsdf& bsdf,
                         Vec3 wo, float r, double lightPaths, uint32_t split, Rgb byPart[2],
-                        GatherCounts* counts);
+                        GatherCounts* counts, Rgb* bias = nullptr);
 
 /// Stops a phase's light pass once its photon records outgrow the memory the maps may use
 /// (PhaseContext::mapMemoryBytes), so that the phase is refused with the numbers instead of

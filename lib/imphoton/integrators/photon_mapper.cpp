@@ -76,9 +76,10 @@ void addBsdfSampledEmission(const Scene& scene, const SurfaceHit& hit, const Sur
 }
 
 // One camera sample: E S* to the first non-delta vertex, direct light there by MIS; the
-// photons of light-path half l go to Lp[l], the rest is returned.
+// photons of light-path half l go to Lp[l], the photon estimate's bias to *bias, the rest is
+// returned.
 Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
-                   PmRow& row, Rgb Lp[2]) {
+                   PmRow& row, Rgb Lp[2], Rgb* bias) {
     const Scene& scene = pc.scene;
     Ray ray = cameraRay;
     CameraPathState st;
@@ -117,9 +118,10 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
                 std::min(pc.rMax, pc.radiusFactor * pc.pixelAngle * pathLength * pc.scale);
             if (pc.lightPaths > 0) {
                 gatherPhotonsSplit(pc.map, hit, bsdf, wo, r, static_cast<double>(pc.lightPaths),
-                                   pc.split, Lp, &row.gathers);
+                                   pc.split, Lp, &row.gathers, bias);
                 Lp[0] *= beta;
                 Lp[1] *= beta;
+                *bias *= beta;
             }
             break;
         }
@@ -195,13 +197,19 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
     const PmCamera pc{
         scene, m_map, split, nL, pixelAngle, scale, rMax, ctx.photon.radiusFactor, ctx.maxDepth};
+    // The photon estimate's bias, per pixel, where there are photons (PhaseImage::bias).
+    out.bias.assign(nL > 0 ? static_cast<size_t>(w) * h : 0, 0.f);
+    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     const bool done = runCameraPass(scene, ctx, out, rows,
                                     [&](const Ray& cameraRay, const SurfaceHit* firstHit,
                                         Pcg32& rng, PmRow& row, size_t pixel, int sample) {
-                                        Rgb Lp[2];
-                                        const Rgb L =
-                                            pmCameraSample(pc, cameraRay, firstHit, rng, row, Lp);
-                                        return quarters.addSample(pixel, sample, L, Lp);
+                                        Rgb Lp[2], bias;
+                                        const Rgb L = pmCameraSample(pc, cameraRay, firstHit, rng,
+                                                                     row, Lp, &bias);
+                                        const Rgb v = quarters.addSample(pixel, sample, L, Lp);
+                                        if (nL > 0 && isValidSample(v) && bias.isFinite())
+                                            out.bias[pixel] += bias.luminance() * invSpp;
+                                        return v;
                                     });
     for (const PmRow& r : rows) {
         st.rays += r.rays;

@@ -44,7 +44,9 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
     j["dropped_samples"] = r.droppedSamples;
     j["truncated_paths"] = r.truncatedPaths;
     j["warnings"] = r.warnings;
-    j["error_kind"] = "relative RMS standard error over light-carrying pixels (noise only)";
+    j["error_kind"] =
+        "relative RMS error over light-carrying pixels: noise (error bars) and, for the photon "
+        "methods, density-estimation bias; estimated_error^2 = noise_error^2 + bias_error^2";
     const Method* method = findMethod(r.method);
     json phases = json::array();
     for (const PhaseRecord& p : r.phases) {
@@ -52,6 +54,8 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
                    {"time_s", p.timeS},
                    {"phase_time_s", p.phaseTimeS},
                    {"estimated_error", finiteOrNull(p.estimatedError)},
+                   {"noise_error", finiteOrNull(p.noiseError)},
+                   {"bias_error", finiteOrNull(p.biasError)},
                    {"reference_error", finiteOrNull(p.referenceError)},
                    {"reference_relmse", finiteOrNull(p.referenceRelMse)},
                    {"reference_relmse_excess", finiteOrNull(p.referenceRelMseExcess)},

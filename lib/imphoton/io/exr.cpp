@@ -37,6 +37,10 @@ ExrAttributes renderAttributes(const RenderResult& r, const RenderSettings& s, c
     attrs.numbers["imphoton:time_s"] = r.totalTimeS;
     const double err = r.phases.empty() ? -1.0 : r.phases.back().estimatedError;
     attrs.numbers["imphoton:estimated_error"] = std::isfinite(err) ? err : -1.0;
+    if (!r.phases.empty() && std::isfinite(err)) {
+        attrs.numbers["imphoton:noise_error"] = r.phases.back().noiseError;
+        attrs.numbers["imphoton:bias_error"] = r.phases.back().biasError;
+    }
     attrs.numbers["imphoton:dropped_samples"] = static_cast<double>(r.droppedSamples);
     return attrs;
 }
@@ -44,8 +48,9 @@ ExrAttributes renderAttributes(const RenderResult& r, const RenderSettings& s, c
 void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes& attrs) {
     const int w = film.width(), h = film.height();
     const size_t n = static_cast<size_t>(w) * h;
-    std::vector<float> R(n), G(n), B(n), Y(n), E(n);
+    std::vector<float> R(n), G(n), B(n), Y(n), E(n), Bias(film.hasBias() ? n : 0);
     for (size_t i = 0; i < n; ++i) {
+        if (film.hasBias()) Bias[i] = static_cast<float>(film.meanBiasY(i));
         const Rgb c = film.mean(i);
         R[i] = c.r, G[i] = c.g, B[i] = c.b;
         Y[i] = static_cast<float>(film.meanY(i));
@@ -56,6 +61,7 @@ void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes
     header.compression() = Imf::ZIP_COMPRESSION;
     for (const char* c : {"R", "G", "B", "Y", "Y.stderr"})
         header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+    if (film.hasBias()) header.channels().insert("Y.bias", Imf::Channel(Imf::FLOAT));
     for (const auto& [k, v] : attrs.strings) header.insert(k, Imf::StringAttribute(v));
     for (const auto& [k, v] : attrs.numbers) header.insert(k, Imf::DoubleAttribute(v));
     Imf::FrameBuffer fb;
@@ -64,6 +70,7 @@ void writeFilmExr(const std::string& path, const Film& film, const ExrAttributes
                                    sizeof(float) * static_cast<size_t>(w)));
     };
     slice("R", R), slice("G", G), slice("B", B), slice("Y", Y), slice("Y.stderr", E);
+    if (film.hasBias()) slice("Y.bias", Bias);
     // Write to a temporary and rename: an interrupted write never leaves a broken file.
     const std::string tmp = path + ".partial";
     {

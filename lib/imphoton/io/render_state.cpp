@@ -16,7 +16,7 @@ namespace imphoton::io {
 namespace {
 
 constexpr char kMagic[] = "IMPHOTON-STATE\n";
-constexpr uint32_t kFormat = 1;
+constexpr uint32_t kFormat = 2;  // 2: the film's bias accumulators
 static_assert(std::is_trivially_copyable_v<PhaseRecord>, "phase records are stored as bytes");
 
 std::string exact(double v) {
@@ -97,6 +97,9 @@ void writeRenderState(const std::string& path, const RenderResult& r, const RunI
         put(o, r.film.sumRgb());
         put(o, r.film.meanYs());
         put(o, r.film.m2Ys());
+        put(o, r.film.meanBiases());
+        put(o, r.film.blockMeanBiases());
+        put(o, r.film.blockM2Biases());
         if (!o.flush()) throw InputError(path + ": cannot write the state file (disk full?)");
     }
     std::filesystem::rename(tmp, path);
@@ -134,10 +137,14 @@ RenderResult readBody(std::istream& in, const std::string& path, const nlohmann:
     std::vector<double> sumRgb = get<double>(in, path, kMax);
     std::vector<double> meanY = get<double>(in, path, kMax);
     std::vector<double> m2Y = get<double>(in, path, kMax);
+    std::vector<double> meanB = get<double>(in, path, kMax);
+    std::vector<double> blockMeanB = get<double>(in, path, kMax);
+    std::vector<double> blockM2B = get<double>(in, path, kMax);
     if (static_cast<size_t>(phases) != r.phases.size())
         throw InputError(path + ": the state file is damaged (film and phase records disagree)");
     r.film = Film::fromAccumulators(width, height, std::move(view), phases, std::move(sumRgb),
-                                    std::move(meanY), std::move(m2Y));
+                                    std::move(meanY), std::move(m2Y), std::move(meanB),
+                                    std::move(blockMeanB), std::move(blockM2B));
     return r;
 }
 

@@ -11,6 +11,7 @@
 // two 16-bit fractions) = 52 bytes, plus the grids' bucket starts (4 to 8 bytes a sphere).
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "imphoton/core/rgb.h"
@@ -52,8 +53,8 @@ class ImphotonMap {
     const Imphoton& record(uint32_t i) const { return m_records[i]; }
     float radius(uint32_t i) const { return m_radii[i]; }
 
-    /// Calls f(index) for every sphere that contains q; returns the number of candidates
-    /// tested (a cost measure).
+    /// Calls f(index) — or f(index, squared distance to the centre) — for every sphere that
+    /// contains q; returns the number of candidates tested (a cost measure).
     template <class F>
     uint32_t forEachContaining(Vec3 q, F&& f) const {
         uint32_t candidates = 0;
@@ -62,7 +63,12 @@ class ImphotonMap {
                 ++candidates;
                 const uint32_t i = l.begin + j;
                 const float r = m_radii[i];
-                if (lengthSquared(m_centers[i] - q) < r * r) f(i);
+                const float d2 = lengthSquared(m_centers[i] - q);
+                if (!(d2 < r * r)) return;
+                if constexpr (std::is_invocable_v<F&, uint32_t, float>)
+                    f(i, d2);
+                else
+                    f(i);
             });
         }
         return candidates;

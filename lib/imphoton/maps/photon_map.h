@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "imphoton/core/rgb.h"
@@ -68,8 +69,8 @@ class PhotonMap {
         return b;
     }
 
-    /// Calls f(index, photon) for every photon within r of q; returns the number of
-    /// candidates tested (a cost measure).
+    /// Calls f(index, photon) — or f(index, photon, squared distance) — for every photon
+    /// within r of q; returns the number of candidates tested (a cost measure).
     template <class F>
     uint32_t forEachWithin(Vec3 q, float r, F&& f) const {
         const float r2 = r * r;
@@ -77,7 +78,12 @@ class PhotonMap {
         const HashGrid& grid = m_levels.empty() ? m_grid : m_levels[levelFor(r)];
         grid.forEachInBox(q, r, [&](uint32_t i) {
             ++candidates;
-            if (lengthSquared(m_positions[i] - q) < r2) f(i, m_photons[i]);
+            const float d2 = lengthSquared(m_positions[i] - q);
+            if (!(d2 < r2)) return;
+            if constexpr (std::is_invocable_v<F&, uint32_t, const Photon&, float>)
+                f(i, m_photons[i], d2);
+            else
+                f(i, m_photons[i]);
         });
         return candidates;
     }

@@ -108,9 +108,14 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
         const int needed = (s.spp + s.samplesPerPhase - 1) / s.samplesPerPhase;
         best = std::min(best, perPhase * std::max(0, needed - last.phase));
     }
-    if (s.targetError > 0 && std::isfinite(last.estimatedError) && last.estimatedError > 0) {
-        // Unbiased estimators: error ~ P^(-1/2), so P_needed = P (e / target)^2.
-        const double pNeeded = last.phase * std::pow(last.estimatedError / s.targetError, 2.0);
+    if (s.targetError > 0 && std::isfinite(last.estimatedError) && last.estimatedError > 0 &&
+        last.biasError < s.targetError) {
+        // Noise ~ P^(-1/2): P_needed = P (noise / (what the bias leaves of the target))^2. The
+        // bias shrinks slowly with the radii; taken as it is now (no estimate while it alone
+        // exceeds the target).
+        const double room =
+            std::sqrt(s.targetError * s.targetError - last.biasError * last.biasError);
+        const double pNeeded = last.phase * std::pow(last.noiseError / room, 2.0);
         best = std::min(
             best, perPhase * std::max(0.0, std::max<double>(s.minPhases, pNeeded) - last.phase));
     }
@@ -243,7 +248,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         rec.phase = static_cast<int>(phase + 1);
         rec.timeS = elapsed();
         rec.phaseTimeS = rec.timeS - start;
-        rec.estimatedError = res.film.relativeError();
+        rec.noiseError = res.film.relativeError();
+        rec.biasError = res.film.relativeBias();
+        rec.estimatedError = std::hypot(rec.noiseError, rec.biasError);
         rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
         rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
         rec.stats = st;

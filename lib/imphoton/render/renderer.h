@@ -17,7 +17,7 @@ namespace imphoton {
 struct RenderSettings {
     std::string method = "auto";  ///< "auto" or a method's name (integrators/method_registry.h)
     double timeS = 0;             ///< wall-time budget; 0 = none
-    double targetError = 0;       ///< stop when Film::relativeError() <= this; 0 = none
+    double targetError = 0;       ///< stop when Film::totalRelativeError() <= this; 0 = none
     int spp = 0;                  ///< total samples per pixel; 0 = none
     int phases = 0;               ///< phase count; 0 = none
     int samplesPerPhase = 4;      ///< samples per pixel in one phase
@@ -61,7 +61,11 @@ struct PhaseRecord {
     int phase = 0;     ///< 1-based
     double timeS = 0;  ///< wall time since the render started
     double phaseTimeS = 0;
+    /// The image's estimated relative error (Film::totalRelativeError): its noise part
+    /// (Film::relativeError) and, for pm and cpim, its density-estimation bias part
+    /// (Film::relativeBias); estimatedError² = noiseError² + biasError².
     double estimatedError = 0;
+    double noiseError = 0, biasError = 0;
     double fractionAboveTarget = 0;
     int samplesPerPixel = 0;  ///< cumulative
     /// Against RenderSettings::referenceY (NaN without one), over pixels whose reference is

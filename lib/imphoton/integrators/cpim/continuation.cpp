@@ -12,7 +12,12 @@ namespace imphoton {
 
 namespace {
 
-using Splat = std::pair<SplatTag, Rgb>;
+// One hit of an imphoton: its light, and whether it fell within half the radius.
+struct Splat {
+    SplatTag tag;
+    Rgb v;
+    bool inner;
+};
 
 // Continues one forward state, appending its imphoton hits (from its second hit on: y_f
 // itself is direct light or a caustic photon).
@@ -26,7 +31,7 @@ void continueState(const Scene& scene, int maxDepth, const ForwardState& fs, int
             if (depth == 0 || bsdf.isDelta()) return LightWalk::Scatter;
             const Vec3 win = -d;
             const Vec3 ny = normalToward(hit, win);
-            *candidates += imphotons.forEachContaining(hit.p, [&](uint32_t i) {
+            *candidates += imphotons.forEachContaining(hit.p, [&](uint32_t i, float d2) {
                 const Imphoton& rec = imphotons.record(i);
                 const Vec3 ni = decodeOct(rec.ngOct);
                 if (dot(ni, ny) < 0.9f) return;
@@ -37,7 +42,8 @@ void continueState(const Scene& scene, int maxDepth, const ForwardState& fs, int
                                      Frame::fromNormal(decodeOct(rec.nsOct))};
                 const Rgb f = bi.f(decodeOct(rec.woOct), w, TransportMode::Radiance);
                 if (f.isBlack()) return;
-                out->push_back({SplatTag::of(i, half), rec.weight * f * beta});
+                const float r = imphotons.radius(i);
+                out->push_back({SplatTag::of(i, half), rec.weight * f * beta, d2 < 0.25f * r * r});
             });
             return LightWalk::Scatter;
         });
@@ -49,7 +55,7 @@ Continuation continueForwardRays(const Scene& scene, int maxDepth,
                                  const std::vector<const ForwardState*>& states, size_t stateSplit,
                                  const ImphotonMap& imphotons, bool probe) {
     Continuation c;
-    c.phi.assign(imphotons.size(), {0, 0, 0, 0, 0, 0});
+    c.phi.assign(imphotons.size(), {});
     constexpr size_t kBlock = 512, kWave = 16;
     const size_t nBlocks = (states.size() + kBlock - 1) / kBlock;
     for (size_t wave = 0; wave < nBlocks; wave += kWave) {
@@ -71,11 +77,16 @@ Continuation continueForwardRays(const Scene& scene, int maxDepth,
             c.usedRays += static_cast<double>(waveRays[k]);
             c.candidates += waveCandidates[k];
             c.usedHits += splats[k].size();
-            for (const auto& [tag, v] : splats[k]) {
-                double* ph = &c.phi[tag.imphoton()][3 * tag.half()];
+            for (const auto& [tag, v, inner] : splats[k]) {
+                auto& phi = c.phi[tag.imphoton()];
+                double* ph = &phi[3 * tag.half()];
                 ph[0] += double{v.r};
                 ph[1] += double{v.g};
                 ph[2] += double{v.b};
+                if (!inner) continue;
+                phi[Continuation::kInner] += 4.0 * double{v.r};
+                phi[Continuation::kInner + 1] += 4.0 * double{v.g};
+                phi[Continuation::kInner + 2] += 4.0 * double{v.b};
             }
         }
     }
@@ -92,13 +103,24 @@ void splatImphotons(const Continuation& c, double invNL, float invSpp, const Imp
                             static_cast<float>(c.phi[i][3 * l + 2] * invNL));
         const Rgb sum = halves[0] + halves[1];
         if (!sum.isFinite()) continue;
+        const Rgb inner(static_cast<float>(c.phi[i][Continuation::kInner] * invNL),
+                        static_cast<float>(c.phi[i][Continuation::kInner + 1] * invNL),
+                        static_cast<float>(c.phi[i][Continuation::kInner + 2] * invNL));
+        const Rgb bias = halfRadiusBias(sum, inner);
+        const bool withBias = !out->bias.empty() && bias.isFinite();
         const SampleTag tag = SampleTag::fromBits(imphotons.record(i).pixel);
         if (tag.isGroup()) {
             filter->addLight(tag.parity(), tag.index(), halves);
+            if (withBias) {
+                const FilterGroup& g = filter->list(tag.parity())[tag.index()];
+                if (g.count > 0)
+                    out->bias[g.pixel] += (bias * g.modulation).luminance() * (invSpp / g.count);
+            }
             continue;
         }
         const size_t pixel = tag.index();
         out->pixels[pixel] += sum * invSpp;
+        if (withBias) out->bias[pixel] += bias.luminance() * invSpp;
         for (int l = 0; l < 2; ++l)
             quarters->addLightTerm(pixel, tag.parity(), l, double{halves[l].luminance() * invSpp});
     }

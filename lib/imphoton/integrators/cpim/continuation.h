@@ -14,8 +14,11 @@
 namespace imphoton {
 
 struct Continuation {
-    /// Per imphoton: the flux RGB gathered from light-path half 0, then from half 1.
-    std::vector<std::array<double, 6>> phi;
+    /// Per imphoton: the flux RGB gathered from light-path half 0, then from half 1, then
+    /// (both halves) what the hits within half its radius give a sphere of that radius — 4x
+    /// their flux — for the density estimate's bias (halfRadiusBias).
+    static constexpr size_t kInner = 6;
+    std::vector<std::array<double, 9>> phi;
     uint64_t rays = 0;        ///< every continuation ray
     uint64_t hits = 0;        ///< every imphoton hit (a probe phase counts them only)
     double usedRays = 0;      ///< the rays whose hits were used (none in a probe phase)
@@ -33,6 +36,9 @@ Continuation continueForwardRays(const Scene& scene, int maxDepth,
 
 /// The imphotons' light, per camera sample (1 / spp of an imphoton's weight goes to its pixel)
 /// and per light path (1 / nL): to the pixel and the quarter split, or to the filter group.
+/// Their bias goes to out->bias (when it is sized) at the imphoton's pixel: a filter group's
+/// weighted by the group's mean modulation, the filter spreading its light but not changing
+/// what it adds up to nearby.
 void splatImphotons(const Continuation& c, double invNL, float invSpp, const ImphotonMap& imphotons,
                     FilterGroups* filter, PhaseImage* out, QuarterSplit* quarters);
 

@@ -115,6 +115,9 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const CpimCameraSettings cs =
         cameraSettings(scene, ctx, plan, m_caustics, fh.causticSplit, radii, nearLights);
     std::vector<CpimRow> rows;
+    // The density estimates' bias per pixel (PhaseImage::bias), where there are light paths:
+    // the caustic gathers' in step 3, the imphotons' in step 5, the filter's in step 6.
+    out.bias.assign(nL > 0 ? static_cast<size_t>(cam.width()) * cam.height() : 0, 0.f);
     const bool aborted = !traceCameraPaths(scene, ctx, cs, quarters, out, rows);
     st.backwardS = secondsSince(t0);
     quarters.finishCameraPass();
@@ -133,7 +136,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         c = continueForwardRays(scene, ctx.maxDepth, states, fh.stateSplit, m_imphotons,
                                 plan.probe);
     else
-        c.phi.assign(m_imphotons.size(), {0, 0, 0, 0, 0, 0});
+        c.phi.assign(m_imphotons.size(), {});
     st.rays += c.rays;
     st.lightEvents += c.usedHits;
     const double invNL = nL ? 1.0 / static_cast<double>(nL) : 0.0;

@@ -71,12 +71,13 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
             if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
             ++diffuse;
             if (m_set.caustics.size()) {
-                Rgb parts[2];
+                Rgb parts[2], b;
                 gatherPhotonsSplit(m_set.caustics, hit, bsdf, wo,
                                    m_set.radii.at(m_set.causticFactor, pathLength),
-                                   m_set.lightPaths, m_set.causticSplit, parts, &m_row.gathers);
+                                   m_set.lightPaths, m_set.causticSplit, parts, &m_row.gathers, &b);
                 m_lightOut[0] += beta * parts[0];
                 m_lightOut[1] += beta * parts[1];
+                bias += beta * b;
             }
             const float rImphoton = m_set.radii.at(m_set.imphotonFactor, pathLength);
             // The merge vertex; in a probe phase (continuing, yet storing) the imphoton is
@@ -142,23 +143,27 @@ void CpimCameraPath::storeImphoton(const SurfaceHit& hit, Vec3 wo, Rgb beta, flo
 
 bool traceCameraPaths(const Scene& scene, const PhaseContext& ctx, const CpimCameraSettings& cs,
                       QuarterSplit& quarters, PhaseImage& out, std::vector<CpimRow>& rows) {
-    return runCameraPass(scene, ctx, out, rows,
-                         [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
-                             CpimRow& row, size_t pixel, int sample) {
-                             row.setMarks();
-                             const SampleTag tag =
-                                 SampleTag::pixel(static_cast<uint32_t>(pixel), sample & 1);
-                             CpimCameraPath path(cs, rng, row, tag);
-                             path.trace(cameraRay, firstHit);
-                             if (path.filtered()) {
-                                 // Dropped (NaN, Inf or negative) before it reaches its group.
-                                 const Rgb before = path.camera + path.light[0] + path.light[1];
-                                 if (!isValidSample(path.afterBounce()) || !isValidSample(before))
-                                     return Rgb(std::numeric_limits<float>::quiet_NaN());
-                                 path.commitFilter();
-                             }
-                             return quarters.addSample(pixel, sample, path.camera, path.light);
-                         });
+    const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
+    return runCameraPass(
+        scene, ctx, out, rows,
+        [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng, CpimRow& row,
+            size_t pixel, int sample) {
+            row.setMarks();
+            const SampleTag tag = SampleTag::pixel(static_cast<uint32_t>(pixel), sample & 1);
+            CpimCameraPath path(cs, rng, row, tag);
+            path.trace(cameraRay, firstHit);
+            if (path.filtered()) {
+                // Dropped (NaN, Inf or negative) before it reaches its group.
+                const Rgb before = path.camera + path.light[0] + path.light[1];
+                if (!isValidSample(path.afterBounce()) || !isValidSample(before))
+                    return Rgb(std::numeric_limits<float>::quiet_NaN());
+                path.commitFilter();
+            }
+            const Rgb v = quarters.addSample(pixel, sample, path.camera, path.light);
+            if (!out.bias.empty() && isValidSample(v) && path.bias.isFinite())
+                out.bias[pixel] += path.bias.luminance() * invSpp;
+            return v;
+        });
 }
 
 }  // namespace imphoton

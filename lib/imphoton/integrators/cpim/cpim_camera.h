@@ -95,6 +95,7 @@ class CpimCameraPath {
     void trace(const Ray& cameraRay, const SurfaceHit* firstHit);
 
     Rgb camera, light[2];
+    Rgb bias;  ///< the caustic estimates' bias (halfRadiusBias), times the camera throughput
     bool filtered() const { return m_group != kNoGroup; }
     Rgb afterBounce() const { return m_afterCamera + m_afterLight[0] + m_afterLight[1]; }
     void commitFilter();
@@ -118,8 +119,9 @@ class CpimCameraPath {
 };
 
 /// Step 3 over the image: every camera sample traced, its value (or NaN, to be dropped, when
-/// its filtered part is invalid) into `quarters`, the rows' imphotons and filter groups
-/// left in `rows` for step 4. False when the phase was aborted.
+/// its filtered part is invalid) into `quarters`, its caustic estimates' bias into out.bias
+/// when that is sized, the rows' imphotons and filter groups left in `rows` for step 4. False
+/// when the phase was aborted.
 bool traceCameraPaths(const Scene& scene, const PhaseContext& ctx, const CpimCameraSettings& cs,
                       QuarterSplit& quarters, PhaseImage& out, std::vector<CpimRow>& rows);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "imphoton/integrators/photon_common.h"
 #include "imphoton/maps/oct.h"
 
 namespace imphoton {
@@ -136,6 +137,7 @@ FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, f
     // with the samples of its own parity only (see the header). Each row writes its own
     // pixels only, so rows run in parallel.
     const int reach = std::max(1, static_cast<int>(std::ceil(footprints)));
+    const bool withBias = !out.bias.empty();
     std::vector<uint32_t> candidates(static_cast<size_t>(h), 0);
     tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), [&](const tbb::blocked_range<int>& rows) {
         for (int y = rows.begin(); y != rows.end(); ++y) {
@@ -150,12 +152,19 @@ FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, f
                     for (uint32_t gi = st[pix]; gi < st[pix + 1]; ++gi) {
                         const FilterGroup& g = list[gi];
                         const Kernel kg = kernelOf(g.p, g.n, decodeOct(g.woOct), g.radius);
-                        Sums a;
+                        // The kernel's inner half, for the blur's bias (halfRadiusBias).
+                        Kernel inner = kg;
+                        inner.r2 *= 0.25f;
+                        Sums a, ah;
                         for (int yy = y0; yy <= y1; ++yy) {
                             const size_t row = static_cast<size_t>(yy) * w;
                             const uint32_t j0 = st[row + x0], j1 = st[row + x1 + 1];
                             for (uint32_t j = j0; j < j1; ++j)
-                                if (neighbours(list[j].p, list[j].n, kg)) a.add(list[j]);
+                                if (neighbours(list[j].p, list[j].n, kg)) {
+                                    a.add(list[j]);
+                                    if (withBias && neighbours(list[j].p, list[j].n, inner))
+                                        ah.add(list[j]);
+                                }
                             tested += j1 - j0;
                         }
                         // The group's share per unit of the neighbourhood's light. A group is
@@ -165,6 +174,12 @@ FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, f
                         const Rgb total = cam + l0 + l1;
                         if (!total.isFinite()) continue;
                         out.pixels[pix] += total;
+                        if (withBias) {
+                            const Rgb kh = demodulate(g.modulation, ah.valid) * invSpp;
+                            const Rgb b =
+                                halfRadiusBias(total, (ah.camera + ah.light[0] + ah.light[1]) * kh);
+                            if (b.isFinite()) out.bias[pix] += b.luminance();
+                        }
                         quarters.addCameraTerm(pix, c, double{cam.luminance()});
                         quarters.addLightTerm(pix, c, 0, double{l0.luminance()});
                         quarters.addLightTerm(pix, c, 1, double{l1.luminance()});

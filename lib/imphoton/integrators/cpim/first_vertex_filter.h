@@ -109,8 +109,9 @@ struct FilterCounts {
 };
 
 /// Filters the groups and adds their samples to the phase image (out.pixels, mean per pixel:
-/// each sample weighs invSpp) and to the quarters. No radius is larger than `footprints`
-/// pixel footprints. Deterministic whatever the thread count.
+/// each sample weighs invSpp) and to the quarters; when out.bias is sized, the blur's bias
+/// too (halfRadiusBias: the same filter over the kernel's inner half). No radius is larger than
+/// `footprints` pixel footprints. Deterministic whatever the thread count.
 FilterCounts filterFirstVertices(const FilterGroups& groups, float footprints, float invSpp,
                                  PhaseImage& out, QuarterSplit& quarters);
 

@@ -1,5 +1,6 @@
 // imphoton render SCENE.json: render a scene to an EXR (R, G, B, Y in cd/m², Y.stderr),
 // a PNG preview beside it and a JSON convergence log.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -136,10 +137,15 @@ int run(const RenderOptions& o) {
     const PhaseRecord& last = r.phases.back();
     const std::string resumedNote =
         r.resumedPhases > 0 ? " (" + std::to_string(r.resumedPhases) + " resumed)" : "";
-    std::printf("rendered %s with %s: %d phases%s, %d spp, %.2f s, estimated error %.3g %% (%s)\n",
-                o.scene.c_str(), r.method.c_str(), last.phase, resumedNote.c_str(),
-                last.samplesPerPixel, r.totalTimeS, 100.0 * last.estimatedError,
-                r.stopReason.c_str());
+    // The photon methods' error has a noise and a bias part (Film::relativeBias).
+    char parts[96] = "";
+    if (r.film.hasBias() && std::isfinite(last.estimatedError))
+        std::snprintf(parts, sizeof parts, " (noise %.3g %%, bias %.3g %%)",
+                      100.0 * last.noiseError, 100.0 * last.biasError);
+    std::printf(
+        "rendered %s with %s: %d phases%s, %d spp, %.2f s, estimated error %.3g %%%s (%s)\n",
+        o.scene.c_str(), r.method.c_str(), last.phase, resumedNote.c_str(), last.samplesPerPixel,
+        r.totalTimeS, 100.0 * last.estimatedError, parts, r.stopReason.c_str());
     for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
     if (r.droppedSamples > 0)
         std::printf("warning: %llu samples were NaN/Inf/negative and dropped\n",
@@ -157,11 +163,14 @@ Runner addRenderCommand(CLI::App& app) {
         "render",
         "Render a scene file to a luminance image.\n"
         "Writes OUT.exr (float channels R, G, B and Y in cd/m², Y.stderr = the error bar of Y:\n"
-        "its standard error over the phases, widened by Student's t while they are few), a\n"
-        "tone-mapped OUT.png beside it, and a JSON convergence log. Stops at the first of --time,\n"
-        "--target-error, --spp and --phases (defaults from the scene's \"render\" block; with no\n"
-        "limit at all, 16 phases). Ctrl-C (or SIGTERM) finishes the running phase and writes;\n"
-        "twice stops now. Outputs are also written every --checkpoint seconds.");
+        "its standard error over the phases, widened by Student's t while they are few; pm and\n"
+        "cpim add Y.bias, the estimated density-estimation bias of Y, signed), a tone-mapped\n"
+        "OUT.png beside it, and a JSON convergence log (per phase estimated_error, and its\n"
+        "noise_error and bias_error parts: estimated_error² = noise_error² + bias_error²).\n"
+        "Stops at the first of --time, --target-error, --spp and --phases (defaults from the\n"
+        "scene's \"render\" block; with no limit at all, 16 phases). Ctrl-C (or SIGTERM)\n"
+        "finishes the running phase and writes; twice stops now. Outputs are also written every\n"
+        "--checkpoint seconds.");
     c->add_option("scene", o->scene, "Scene file (JSON)")->required()->check(CLI::ExistingFile);
     c->add_option("-o,--output", o->output,
                   "Output EXR (default: SCENE-STEM.exr in the current folder)");
@@ -177,9 +186,10 @@ Runner addRenderCommand(CLI::App& app) {
     c->add_option("--time", o->render.timeS,
                   "Wall-time budget in seconds (no new phase starts past it)")
         ->check(nonNegative());
-    c->add_option("--target-error", o->render.targetError,
-                  "Stop when the image's relative error bar (RMS over lit pixels) falls to this, "
-                  "e.g. 0.01 for 1 %")
+    c->add_option(
+         "--target-error", o->render.targetError,
+         "Stop when the image's estimated relative error (RMS over lit pixels of the error "
+         "bars, with pm's and cpim's bias in quadrature) falls to this, e.g. 0.01 for 1 %")
         ->check(nonNegative());
     c->add_option("--spp", o->render.spp, "Stop after this many samples per pixel in total")
         ->check(nonNegative());

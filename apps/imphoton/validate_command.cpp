@@ -58,18 +58,25 @@ CaseRun renderCase(const study::ValidationCase& c, const std::string& method, do
     if (x0 < 0 || y0 < 0 || x1 > cam.width() || y1 > cam.height() || x0 >= x1 || y0 >= y1)
         throw InputError(c.scene + ": the case's region lies outside the image");
     CaseRun out;
-    double last = 0;
+    double last = 0, lastBias = 0;
     const RenderResult r =
         render(*scene, s, nullptr, [&](const RenderResult& rr, const RenderSettings&) {
-            double sum = 0;
+            double sum = 0, bias = 0;
             for (int y = y0; y < y1; ++y)
-                for (int x = x0; x < x1; ++x)
+                for (int x = x0; x < x1; ++x) {
                     sum += rr.film.meanY(static_cast<size_t>(y) * cam.width() + x);
-            const double cumulative = sum / ((x1 - x0) * (y1 - y0));
+                    bias += rr.film.meanBiasY(static_cast<size_t>(y) * cam.width() + x);
+                }
+            const double area = (x1 - x0) * (y1 - y0);
+            const double cumulative = sum / area, cumulativeBias = bias / area;
             const int p = rr.film.phases();
+            // The phase's own values from the running means.
             out.series.means.push_back(p * cumulative - (p - 1) * last);
             out.series.times.push_back(rr.phases.back().timeS);
+            if (rr.film.hasBias())
+                out.series.biases.push_back(p * cumulativeBias - (p - 1) * lastBias);
             last = cumulative;
+            lastBias = cumulativeBias;
         });
     out.method = r.method;
     out.droppedSamples = r.droppedSamples;
@@ -97,7 +104,7 @@ int runTable(const ValidateOptions& o) {
             r.computed = e.mean;
             r.analytic = c.analytic;
             r.relativeError = (e.mean - c.analytic) / c.analytic;
-            r.estimatedError = e.stdErr / std::fabs(c.analytic);
+            r.estimatedError = e.error() / std::fabs(c.analytic);
             r.timeS = run.series.times.empty() ? 0 : run.series.times.back();
             r.pass = run.droppedSamples == 0 && study::validationPasses(e, c.analytic);
             rows.push_back(r);
@@ -196,8 +203,9 @@ Runner addValidateCommand(CLI::App& app) {
         "validate",
         "Render the analytic validation cases (data/validation/cases.json) with each method and\n"
         "compare them with their closed forms. A case passes when the closed form lies within 3\n"
-        "error bars of the result and the bar is at most 5 % of it. Prints a table; exits with 1\n"
-        "if any case fails.");
+        "estimated errors of the result (its error bar and, for pm and cpim, its estimated\n"
+        "density-estimation bias, in quadrature) and that error is at most 5 % of it. Prints a\n"
+        "table; exits with 1 if any case fails.");
     c->add_option("--cases", o->cases,
                   "Case list (default: the repository's data/validation/cases.json)")
         ->check(CLI::ExistingFile);

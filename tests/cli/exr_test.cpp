@@ -11,6 +11,7 @@
 
 #include "imphoton/core/error.h"
 #include "imphoton/io/exr.h"
+#include "imphoton/scene/scene.h"
 
 using namespace imphoton;
 
@@ -98,6 +99,47 @@ TEST(Exr, ReadingFromMemoryGivesWhatTheFileGives) {
         EXPECT_EQ(std::string(e.what()).rfind("half.exr: not a readable OpenEXR file", 0), 0u)
             << e.what();
     }
+    std::filesystem::remove(path);
+}
+
+TEST(Exr, APhotonMethodsFilmWritesItsBiasAndTheLogsParts) {
+    // Two phases with bias estimates {0.1, -0.3} in pixel 5: Y.bias holds their mean; a film
+    // without them writes no such channel.
+    Film f(4, 3, {});
+    for (float b : {0.1f, -0.3f}) {
+        PhaseImage p{4, 3, std::vector<Rgb>(12, Rgb(1.f)), {}, std::vector<float>(12, 0.f)};
+        p.bias[5] = b;
+        f.addPhase(p);
+    }
+    RenderResult r;
+    PhaseRecord rec;
+    rec.phase = 2;
+    rec.noiseError = 0.03;
+    rec.biasError = 0.04;
+    rec.estimatedError = 0.05;
+    r.phases = {rec};
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "imphoton_exr_bias_test.exr").string();
+    const auto scene = Scene::build([] {
+        SceneDescription d;
+        d.camera.width = 4;
+        d.camera.height = 3;
+        d.lights.resize(1);  // a point light: a scene needs something in it
+        d.lights[0].intensity = Rgb(1.f);
+        return d;
+    }());
+    io::writeFilmExr(path, f, io::renderAttributes(r, RenderSettings{}, scene->camera(), "s"));
+    const io::ExrLuminance e = io::readExrLuminance(path);
+    ASSERT_EQ(e.Ybias.size(), 12u);
+    EXPECT_FLOAT_EQ(e.Ybias[5], -0.1f);
+    EXPECT_EQ(e.Ybias[4], 0.f);
+    EXPECT_EQ(e.attrs.numbers.at("imphoton:estimated_error"), 0.05);
+    EXPECT_EQ(e.attrs.numbers.at("imphoton:noise_error"), 0.03);
+    EXPECT_EQ(e.attrs.numbers.at("imphoton:bias_error"), 0.04);
+    Film plain(4, 3, {});
+    plain.addPhase(PhaseImage{4, 3, std::vector<Rgb>(12, Rgb(1.f)), {}, {}});
+    io::writeFilmExr(path, plain, {});
+    EXPECT_TRUE(io::readExrLuminance(path).Ybias.empty());
     std::filesystem::remove(path);
 }
 

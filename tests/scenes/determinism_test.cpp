@@ -221,12 +221,20 @@ TEST(Renderer, WarnsWhenTheEstimatedErrorRisesLate) {
     for (int p = 1; p <= 40; ++p) {
         PhaseRecord r;
         r.phase = p;
-        r.estimatedError = p < 2 ? std::numeric_limits<double>::infinity() : 0.2 / std::sqrt(p);
+        r.noiseError = p < 2 ? std::numeric_limits<double>::infinity() : 0.2 / std::sqrt(p);
+        r.estimatedError = r.noiseError;
         phases.push_back(r);
     }
     EXPECT_EQ(errorRiseWarning(phases), "");
-    // Bright rare paths at phase 30: the error jumps to twice its lowest (at phase 29).
-    for (int p = 30; p <= 40; ++p) phases[p - 1].estimatedError = 2 * 0.2 / std::sqrt(29);
+    // A bias part resolved late (a photon method's) raises the estimated error, but it is no
+    // heavy tail: still no warning.
+    for (int p = 30; p <= 40; ++p) {
+        phases[p - 1].biasError = 0.1;
+        phases[p - 1].estimatedError = std::hypot(phases[p - 1].noiseError, 0.1);
+    }
+    EXPECT_EQ(errorRiseWarning(phases), "");
+    // Bright rare paths at phase 30: the noise jumps to twice its lowest (at phase 29).
+    for (int p = 30; p <= 40; ++p) phases[p - 1].noiseError = 2 * 0.2 / std::sqrt(29);
     EXPECT_EQ(errorRiseWarning(phases),
               "the estimated error rose from 3.71 % (phase 29) to 7.43 % (phase 40): rare, very "
               "bright paths arrived late, so the estimate is heavy-tailed and a shorter run would "

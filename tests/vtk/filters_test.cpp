@@ -273,6 +273,39 @@ TEST(VtkRenderer, ASceneFileMayBringAllTheGeometry) {
     EXPECT_EQ(none->GetOutput()->GetNumberOfPoints(), 0);
 }
 
+TEST(VtkRenderer, PhotonMethodsAddTheirBiasEstimate) {
+    // The Cornell box has indirect light: pm's photon estimate, and so its bias estimate, in
+    // LuminanceBias; the path tracer has none. The filter's error is the log's, noise and bias.
+    for (const char* m : {"pm", "pt"}) {
+        vtkNew<vtkImphotonRenderer> r;
+        r->SetSceneFileName(IMPHOTON_TEST_DATA_DIR "/../../../data/scenes/cornell.json");
+        r->SetWidth(32);
+        r->SetHeight(32);
+        r->SetMethod(m);
+        r->SetPhases(4);
+        r->Update();
+        vtkImageData* img = r->GetOutput();
+        vtkDataArray* bias = img->GetPointData()->GetArray("LuminanceBias");
+        auto* log =
+            vtkStringArray::SafeDownCast(img->GetFieldData()->GetAbstractArray("ConvergenceLog"));
+        ASSERT_NE(log, nullptr);
+        const auto last = nlohmann::json::parse(log->GetValue(0))["phases"].back();
+        const double noise = last["noise_error"], biasError = last["bias_error"];
+        EXPECT_DOUBLE_EQ(r->GetLastRelativeError(), last["estimated_error"].get<double>()) << m;
+        EXPECT_DOUBLE_EQ(r->GetLastRelativeError(), std::hypot(noise, biasError)) << m;
+        if (std::string(m) == "pt") {
+            EXPECT_EQ(bias, nullptr);
+            EXPECT_EQ(biasError, 0.0);
+            continue;
+        }
+        ASSERT_NE(bias, nullptr);
+        ASSERT_EQ(bias->GetNumberOfTuples(), 32 * 32);
+        double range[2];
+        bias->GetRange(range);
+        EXPECT_LT(range[0], range[1]);  // estimated per pixel, not a constant
+    }
+}
+
 TEST(VtkRenderer, BadInputSetsAnErrorAndAnEmptyOutput) {
     struct Case {
         std::string name;

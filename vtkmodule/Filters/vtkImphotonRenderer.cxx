@@ -65,23 +65,37 @@ bool shareOfPhases(RenderSettings& s, int rank, int ranks) {
     return true;
 }
 
-// Films travel as [phases, sum RGB (3n), mean Y (n), M2 Y (n)].
+// Films travel as [phases, has bias, sum RGB (3n), mean Y (n), M2 Y (n), mean bias (n),
+// block mean bias (b), block M2 bias (b)], the bias parts zero without bias estimates, so that
+// every rank's array has the same size.
 void packFilm(const Film& f, vtkDoubleArray* a) {
-    const size_t n = static_cast<size_t>(f.width()) * f.height();
-    a->SetNumberOfValues(static_cast<vtkIdType>(1 + 5 * n));
+    const size_t n = static_cast<size_t>(f.width()) * f.height(), b = f.blocks();
+    a->SetNumberOfValues(static_cast<vtkIdType>(2 + 6 * n + 2 * b));
     double* p = a->GetPointer(0);
+    std::fill(p, p + 2 + 6 * n + 2 * b, 0.0);
     p[0] = f.phases();
-    std::copy(f.sumRgb().begin(), f.sumRgb().end(), p + 1);
-    std::copy(f.meanYs().begin(), f.meanYs().end(), p + 1 + 3 * n);
-    std::copy(f.m2Ys().begin(), f.m2Ys().end(), p + 1 + 4 * n);
+    p[1] = f.hasBias() ? 1 : 0;
+    std::copy(f.sumRgb().begin(), f.sumRgb().end(), p + 2);
+    std::copy(f.meanYs().begin(), f.meanYs().end(), p + 2 + 3 * n);
+    std::copy(f.m2Ys().begin(), f.m2Ys().end(), p + 2 + 4 * n);
+    if (!f.hasBias()) return;
+    std::copy(f.meanBiases().begin(), f.meanBiases().end(), p + 2 + 5 * n);
+    std::copy(f.blockMeanBiases().begin(), f.blockMeanBiases().end(), p + 2 + 6 * n);
+    std::copy(f.blockM2Biases().begin(), f.blockM2Biases().end(), p + 2 + 6 * n + b);
 }
 
 Film unpackFilm(const double* p, int w, int h, const std::vector<uint8_t>& view) {
     const size_t n = static_cast<size_t>(w) * h;
+    const size_t b = Film(w, h, view).blocks();
+    const bool bias = p[1] != 0;
+    auto part = [&](size_t from, size_t count) {
+        return bias ? std::vector<double>(p + from, p + from + count) : std::vector<double>();
+    };
     return Film::fromAccumulators(w, h, view, static_cast<int>(p[0]),
-                                  std::vector<double>(p + 1, p + 1 + 3 * n),
-                                  std::vector<double>(p + 1 + 3 * n, p + 1 + 4 * n),
-                                  std::vector<double>(p + 1 + 4 * n, p + 1 + 5 * n));
+                                  std::vector<double>(p + 2, p + 2 + 3 * n),
+                                  std::vector<double>(p + 2 + 3 * n, p + 2 + 4 * n),
+                                  std::vector<double>(p + 2 + 4 * n, p + 2 + 5 * n),
+                                  part(2 + 5 * n, n), part(2 + 6 * n, b), part(2 + 6 * n + b, b));
 }
 
 template <class A>
@@ -340,7 +354,7 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
         if (ranks == 1) phasesPerProcess[0] = r.film.phases();
         for (const std::string& w : r.warnings) vtkWarningMacro(<< w);
         const Film& film = r.film;
-        this->LastRelativeError = film.relativeError();
+        this->LastRelativeError = film.totalRelativeError();
         this->LastPhases = film.phases();
         this->LastTime = r.totalTimeS;
 
@@ -348,7 +362,7 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
         output->SetSpacing(1, 1, 1);
         output->SetOrigin(0, 0, 0);
         const vtkIdType n = static_cast<vtkIdType>(w) * h;
-        vtkNew<vtkFloatArray> lum, rgb, se;
+        vtkNew<vtkFloatArray> lum, rgb, se, bias;
         lum->SetName("Luminance");
         rgb->SetName("RGB");
         rgb->SetNumberOfComponents(3);
@@ -356,6 +370,8 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
         lum->SetNumberOfValues(n);
         rgb->SetNumberOfTuples(n);
         se->SetNumberOfValues(n);
+        bias->SetName("LuminanceBias");
+        if (film.hasBias()) bias->SetNumberOfValues(n);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 // Film rows run from the top, VTK's from the bottom.
@@ -365,10 +381,12 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
                 const Rgb c = film.mean(i);
                 rgb->SetTypedTuple(j, &c.r);
                 se->SetValue(j, static_cast<float>(film.stdErrY(i)));
+                if (film.hasBias()) bias->SetValue(j, static_cast<float>(film.meanBiasY(i)));
             }
         output->GetPointData()->SetScalars(lum);
         output->GetPointData()->AddArray(rgb);
         output->GetPointData()->AddArray(se);
+        if (film.hasBias()) output->GetPointData()->AddArray(bias);
 
         vtkFieldData* fd = output->GetFieldData();
         io::LogContext ctx;

@@ -20,8 +20,9 @@
  * file's.
  *
  * Output: vtkImageData (Width x Height x 1, row 0 at the bottom as in VTK) with point arrays
- * "Luminance" (cd/m²), "RGB" (cd/m² per channel) and "LuminanceStdErr" (the standard error
- * of the mean over phases), and field data "ConvergenceLog" (the CLI's JSON log), "Method",
+ * "Luminance" (cd/m²), "RGB" (cd/m² per channel), "LuminanceStdErr" (the error bar of the
+ * mean over phases) and, for pm and cpim, "LuminanceBias" (the estimated density-estimation
+ * bias, signed), and field data "ConvergenceLog" (the CLI's JSON log), "Method",
  * "StopReason", "RelativeError", "PhaseTime" and "PhaseError" (this process's phases),
  * "Processes" and "PhasesPerProcess", and for the metric filters "Projection",
  * "FieldOfView" and "PixelSolidAngle".
@@ -144,7 +145,8 @@ class IMPHOTONFILTERS_EXPORT vtkImphotonRenderer : public vtkImageAlgorithm {
     ///@}
 
     ///@{
-    /// Of the last render: estimated relative error, phases (summed over ranks), wall time.
+    /// Of the last render: estimated relative error (noise and, for pm and cpim, bias:
+    /// Film::totalRelativeError), phases (summed over ranks), wall time.
     vtkGetMacro(LastRelativeError, double);
     vtkGetMacro(LastPhases, int);
     vtkGetMacro(LastTime, double);

@@ -85,12 +85,14 @@ struct GatherCounts {
 };
 
 /// The bias of a density estimate made with a kernel of radius r, from the same estimate
-/// made with radius r / 2 on the same query (the kernel's inner half, weighted 4x):
-/// b = 4/3 (E(r) - E(r/2)). Where the light varies smoothly the bias grows as r² (the
-/// curvature across the kernel), so E(r/2)'s is a quarter of E(r)'s and b is exact; where the
-/// kernel crosses an edge or a corner (the surface or its light ends inside it) the bias grows
-/// as r, and b is 2/3 of it averaged over the band along the edge. Signed: a positive b
-/// means the estimate is too high. Unbiased methods have none.
+/// made with radius r / 2 on the same query (the kernel's inner half, weighted 4x). A bias
+/// growing as r^k leaves E(r) - E(r/2) = (1 - 2^-k) of it. Where the kernel crosses an edge or
+/// a corner (the surface or its light ends inside it) k = 1 — the disc misses the part beyond
+/// the edge — and b = 2 (E(r) - E(r/2)) is that bias averaged over the band along the edge;
+/// where the light varies smoothly k = 2 (its curvature across the kernel) and b is 1.5x the
+/// bias: an error bar on the safe side. Edges and corners are where photon maps' bias is
+/// largest, so the factor is theirs (measured on a box corner: tests/scenes/bias_test.cpp).
+/// Signed: a positive b means the estimate is too high. Unbiased methods have none.
 inline Rgb halfRadiusBias(const Rgb& full, const Rgb& half) {
     return (full - half) * 2.f;
 }

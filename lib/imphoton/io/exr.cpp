@@ -150,7 +150,8 @@ RawExr readRaw(Imf::IStream& stream, const std::string& path, int64_t maxPixels)
              ++it) {
             // Only what imphoton reads: a header may list any number of channels.
             const std::string name = it.name();
-            if (name != "R" && name != "G" && name != "B" && name != "Y" && name != "Y.stderr")
+            if (name != "R" && name != "G" && name != "B" && name != "Y" && name != "Y.stderr" &&
+                name != "Y.bias")
                 continue;
             auto& v = out.channels[name];
             v.assign(n, 0.f);
@@ -256,6 +257,7 @@ ExrLuminance luminanceOf(RawExr raw, const std::string& path) {
         throw InputError(path + ": has no Y channel (nor R, G, B to compute it from)");
     }
     if (raw.channels.count("Y.stderr")) out.Ystderr = raw.channels["Y.stderr"];
+    if (raw.channels.count("Y.bias")) out.Ybias = raw.channels["Y.bias"];
     if (rgb) {
         out.rgb.resize(n);
         for (size_t i = 0; i < n; ++i)

@@ -35,6 +35,7 @@ ImageRgb readExrRgb(const std::string& path);
 struct ExrLuminance {
     int width = 0, height = 0;
     std::vector<float> Y, Ystderr;  ///< Ystderr empty if the file has no such channel
+    std::vector<float> Ybias;       ///< the photon methods' Y.bias; empty if not in the file
     std::vector<Rgb> rgb;           ///< empty if the file has no R, G, B
     ExrAttributes attrs;
 };

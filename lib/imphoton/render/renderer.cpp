@@ -299,19 +299,18 @@ std::string errorRiseWarning(const std::vector<PhaseRecord>& phases) {
     constexpr int kFirst = 8;
     const PhaseRecord* lowest = nullptr;
     for (const PhaseRecord& p : phases)
-        if (p.phase >= kFirst && std::isfinite(p.estimatedError) &&
-            (!lowest || p.estimatedError < lowest->estimatedError))
+        if (p.phase >= kFirst && std::isfinite(p.noiseError) &&
+            (!lowest || p.noiseError < lowest->noiseError))
             lowest = &p;
     if (!lowest || phases.empty()) return {};
     const PhaseRecord& last = phases.back();
-    if (!(last.estimatedError > 1.5 * lowest->estimatedError)) return {};
+    if (!(last.noiseError > 1.5 * lowest->noiseError)) return {};
     char b[320];
     std::snprintf(b, sizeof b,
                   "the estimated error rose from %.3g %% (phase %d) to %.3g %% (phase %d): rare, "
                   "very bright paths arrived late, so the estimate is heavy-tailed and a shorter "
                   "run would have under-reported its error",
-                  100 * lowest->estimatedError, lowest->phase, 100 * last.estimatedError,
-                  last.phase);
+                  100 * lowest->noiseError, lowest->phase, 100 * last.noiseError, last.phase);
     return b;
 }
 

@@ -109,10 +109,11 @@ struct RenderResult {
     int resumedPhases = 0;
 };
 
-/// A warning when the estimated error has risen well above (1.5 x) the lowest it reached
-/// from phase 8 on: rare, very bright paths arrived late (a heavy-tailed estimate, such as
-/// sunlight through specular optics in a path tracer), so a shorter run would have
-/// under-reported its error. Empty when the error behaved.
+/// A warning when the noise part of the estimated error has risen well above (1.5 x) the
+/// lowest it reached from phase 8 on: rare, very bright paths arrived late (a heavy-tailed
+/// estimate, such as sunlight through specular optics in a path tracer), so a shorter run
+/// would have under-reported its error. (A bias part that the phases resolve late is no such
+/// sign.) Empty when the error behaved.
 std::string errorRiseWarning(const std::vector<PhaseRecord>& phases);
 
 /// Interrupt flags, typically set from a SIGINT handler: `stop` ends the render after the

@@ -61,12 +61,22 @@ RegionEstimate estimateFromPhases(const PhaseSeries& s, int phases) {
     double ss = 0;
     for (int i = 0; i < e.phases; ++i) ss += (s.means[i] - e.mean) * (s.means[i] - e.mean);
     e.stdErr = meanErrorBar(e.phases > 1 ? ss / (p - 1) : 0.0, e.phases, e.mean);
+    if (static_cast<int>(s.biases.size()) >= e.phases && e.phases > 1) {
+        double b = 0, sb = 0;
+        for (int i = 0; i < e.phases; ++i) b += s.biases[i] / p;
+        for (int i = 0; i < e.phases; ++i) sb += (s.biases[i] - b) * (s.biases[i] - b);
+        e.bias = std::sqrt(std::max(0.0, b * b - sb / ((p - 1) * p)));
+    }
     return e;
+}
+
+double RegionEstimate::error() const {
+    return std::hypot(stdErr, bias);
 }
 
 bool validationPasses(const RegionEstimate& e, double analytic) {
     const double diff = std::fabs(e.mean - analytic);
-    return diff <= 3 * e.stdErr && e.stdErr <= kMaxErrorBar * std::fabs(analytic);
+    return diff <= 3 * e.error() && e.error() <= kMaxErrorBar * std::fabs(analytic);
 }
 
 int phasesWithinBudget(const PhaseSeries& s, double budgetS) {
@@ -140,8 +150,9 @@ std::vector<CoverageRun> coverageRuns(const std::vector<CoverageSeries>& series,
             r.timeS = t;
             r.phases = e.phases;
             r.relativeError = (e.mean - c.analytic) / c.analytic;
-            r.estimatedError = e.stdErr / std::fabs(c.analytic);
-            r.z = (e.mean - c.analytic) / e.stdErr;
+            r.estimatedError = e.error() / std::fabs(c.analytic);
+            r.biasError = e.bias / std::fabs(c.analytic);
+            r.z = (e.mean - c.analytic) / e.error();
             r.pass = c.droppedSamples == 0 && validationPasses(e, c.analytic);
             runs.push_back(r);
         }
@@ -173,12 +184,17 @@ std::vector<CoverageSeries> readCoverageSeries(const std::string& path) {
             c.droppedSamples = e.at("dropped_samples").get<uint64_t>();
             c.series.means = e.at("phase_means").get<std::vector<double>>();
             c.series.times = e.at("phase_times").get<std::vector<double>>();
-            if (c.series.means.size() != c.series.times.size()) throw std::length_error("");
+            if (e.contains("phase_biases"))
+                c.series.biases = e.at("phase_biases").get<std::vector<double>>();
+            if (c.series.means.size() != c.series.times.size() ||
+                (!c.series.biases.empty() && c.series.biases.size() != c.series.means.size()))
+                throw std::length_error("");
             out.push_back(std::move(c));
         } catch (const std::exception&) {
             throw InputError(path + ": series[" + std::to_string(i) +
                              "]: needs case, method, seed, analytic, dropped_samples and "
-                             "phase_means and phase_times of one length");
+                             "phase_means and phase_times (and phase_biases, if any) of one "
+                             "length");
         }
     }
     return out;
@@ -209,10 +225,11 @@ std::string coverageJson(const std::vector<CoverageRow>& rows, const std::vector
                              {"phases", r.phases},
                              {"relative_error", r.relativeError},
                              {"estimated_error", r.estimatedError},
+                             {"bias_error", r.biasError},
                              {"z", std::isfinite(r.z) ? nlohmann::json(r.z) : nlohmann::json()},
                              {"pass", r.pass}});
     j["series"] = nlohmann::json::array();
-    for (const CoverageSeries& c : series)
+    for (const CoverageSeries& c : series) {
         j["series"].push_back({{"case", c.caseName},
                                {"method", c.method},
                                {"seed", c.seed},
@@ -220,6 +237,8 @@ std::string coverageJson(const std::vector<CoverageRow>& rows, const std::vector
                                {"dropped_samples", c.droppedSamples},
                                {"phase_means", c.series.means},
                                {"phase_times", c.series.times}});
+        if (!c.series.biases.empty()) j["series"].back()["phase_biases"] = c.series.biases;
+    }
     return j.dump(1) + "\n";
 }
 

@@ -19,23 +19,29 @@ struct ValidationRow {
     bool pass = false;
 };
 
-/// A case rendered once: the region's mean luminance of each phase (not cumulative) and the
-/// wall time at the end of each phase.
+/// A case rendered once: the region's mean luminance of each phase (not cumulative), the
+/// wall time at the end of each phase and, for the photon methods, the region's mean bias
+/// estimate of each phase (PhaseImage::bias; empty for unbiased methods).
 struct PhaseSeries {
-    std::vector<double> means, times;
+    std::vector<double> means, times, biases;
 };
 
 /// The region's estimate from the first `phases` phases of a series: their mean and its error
 /// bar from the phase-to-phase scatter (core/student_t.h meanErrorBar, as the film's; phases
 /// are independent, pixels of one phase are not in the photon methods, so a region's error
-/// comes from its phase means). The error is +inf below 2 phases.
+/// comes from its phase means). The error is +inf below 2 phases. With bias estimates, `bias`
+/// is the size of the region's mean bias with its own noise taken out, sqrt(max(0, b² -
+/// se_b²)), and the estimate's error is the bar and the bias together.
 struct RegionEstimate {
     double mean = 0, stdErr = 0;
     int phases = 0;
+    double bias = 0;
+    double error() const;  ///< sqrt(stdErr² + bias²)
 };
 RegionEstimate estimateFromPhases(const PhaseSeries& s, int phases);
-/// A case passes when the closed form lies within 3 error bars of its estimate (the bars carry
-/// Student's t and the float floor) and the bar says something: at most kMaxErrorBar of it.
+/// A case passes when the closed form lies within 3 errors of its estimate (RegionEstimate::
+/// error: the bars carry Student's t and the float floor, and the photon methods' bias) and
+/// the error says something: at most kMaxErrorBar of it.
 /// (Until 2026-12-21 a case also had to be within 2 %, which a noisy case cannot be in a short
 /// run however honest its error bar; the coverage table now measures the bars themselves.)
 inline constexpr double kMaxErrorBar = 0.05;
@@ -52,6 +58,7 @@ struct CoverageRun {
     double timeS = 0;
     int phases = 0;
     double relativeError = 0, estimatedError = 0, z = 0;
+    double biasError = 0;  ///< the bias part of estimatedError (relative)
     bool pass = false;
 };
 

@@ -69,12 +69,12 @@ CaseRun renderCase(const study::ValidationCase& c, const std::string& method, do
                 }
             const double area = (x1 - x0) * (y1 - y0);
             const double cumulative = sum / area, cumulativeBias = bias / area;
+            // The phase's own value from the running means after it and before it.
             const int p = rr.film.phases();
-            // The phase's own values from the running means.
-            out.series.means.push_back(p * cumulative - (p - 1) * last);
+            auto own = [p](double after, double before) { return p * after - (p - 1) * before; };
+            out.series.means.push_back(own(cumulative, last));
             out.series.times.push_back(rr.phases.back().timeS);
-            if (rr.film.hasBias())
-                out.series.biases.push_back(p * cumulativeBias - (p - 1) * lastBias);
+            if (rr.film.hasBias()) out.series.biases.push_back(own(cumulativeBias, lastBias));
             last = cumulative;
             lastBias = cumulativeBias;
         });

@@ -86,7 +86,7 @@ void packFilm(const Film& f, vtkDoubleArray* a) {
 
 Film unpackFilm(const double* p, int w, int h, const std::vector<uint8_t>& view) {
     const size_t n = static_cast<size_t>(w) * h;
-    const size_t b = Film(w, h, view).blocks();
+    const size_t b = Film::blocksOf(w, h);
     const bool bias = p[1] != 0;
     auto part = [&](size_t from, size_t count) {
         return bias ? std::vector<double>(p + from, p + from + count) : std::vector<double>();

@@ -1,5 +1,6 @@
 #include "imphoton/render/film.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -8,6 +9,15 @@
 #include "imphoton/core/student_t.h"
 
 namespace imphoton {
+
+namespace {
+// Welford's update of a running mean and M2 with the p-th value x.
+void addToRunning(double& mean, double& m2, double x, double p) {
+    const double delta = x - mean;
+    mean += delta / p;
+    m2 += delta * (x - mean);
+}
+}  // namespace
 
 Film::Film(int width, int height, std::vector<uint8_t> view)
     : m_width(width), m_height(height), m_view(std::move(view)) {
@@ -26,18 +36,11 @@ void Film::addPhase(const PhaseImage& img) {
         m_sumRgb[3 * i] += double{c.r};
         m_sumRgb[3 * i + 1] += double{c.g};
         m_sumRgb[3 * i + 2] += double{c.b};
-        const double y = c.luminance();
-        const double delta = y - m_meanY[i];
-        m_meanY[i] += delta / p;
-        m_m2Y[i] += delta * (y - m_meanY[i]);
+        addToRunning(m_meanY[i], m_m2Y[i], c.luminance(), p);
     }
     // Bias: the phases before the first estimate, and phases without one, count as zero.
     const size_t n = m_meanY.size();
-    if (img.bias.size() == n && m_meanB.empty()) {
-        m_meanB.assign(n, 0.0);
-        m_blockMeanB.assign(blocks(), 0.0);
-        m_blockM2B.assign(blocks(), 0.0);
-    }
+    if (img.bias.size() == n && m_meanB.empty()) startBias();
     if (m_meanB.empty()) return;
     const bool has = img.bias.size() == n;
     std::vector<double> blockSum(blocks(), 0.0);
@@ -46,16 +49,19 @@ void Film::addPhase(const PhaseImage& img) {
         m_meanB[i] += (b - m_meanB[i]) / p;
         if (m_view[i]) blockSum[blockOf(i)] += b;
     }
-    for (size_t k = 0; k < blockSum.size(); ++k) {
-        const double delta = blockSum[k] - m_blockMeanB[k];
-        m_blockMeanB[k] += delta / p;
-        m_blockM2B[k] += delta * (blockSum[k] - m_blockMeanB[k]);
-    }
+    for (size_t k = 0; k < blockSum.size(); ++k)
+        addToRunning(m_blockMeanB[k], m_blockM2B[k], blockSum[k], p);
 }
 
-size_t Film::blocks() const {
-    const size_t bw = (static_cast<size_t>(m_width) + kBiasBlock - 1) / kBiasBlock;
-    const size_t bh = (static_cast<size_t>(m_height) + kBiasBlock - 1) / kBiasBlock;
+void Film::startBias() {
+    m_meanB.assign(m_meanY.size(), 0.0);
+    m_blockMeanB.assign(blocks(), 0.0);
+    m_blockM2B.assign(blocks(), 0.0);
+}
+
+size_t Film::blocksOf(int width, int height) {
+    const size_t bw = (static_cast<size_t>(std::max(0, width)) + kBiasBlock - 1) / kBiasBlock;
+    const size_t bh = (static_cast<size_t>(std::max(0, height)) + kBiasBlock - 1) / kBiasBlock;
     return bw * bh;
 }
 
@@ -89,11 +95,7 @@ void Film::merge(const Film& o) {
     combine(m_meanY, m_m2Y, o.m_meanY, o.m_m2Y);
     if (!m_meanB.empty() || !o.m_meanB.empty()) {
         // A film without bias estimates had zero bias in every phase.
-        if (m_meanB.empty()) {
-            m_meanB.assign(m_meanY.size(), 0.0);
-            m_blockMeanB.assign(blocks(), 0.0);
-            m_blockM2B.assign(blocks(), 0.0);
-        }
+        if (m_meanB.empty()) startBias();
         for (size_t i = 0; i < m_meanB.size(); ++i)
             m_meanB[i] += ((o.m_meanB.empty() ? 0.0 : o.m_meanB[i]) - m_meanB[i]) * nb / n;
         combine(m_blockMeanB, m_blockM2B, o.m_blockMeanB, o.m_blockM2B);
@@ -107,16 +109,17 @@ Film Film::fromAccumulators(int width, int height, std::vector<uint8_t> view, in
                             std::vector<double> m2Y, std::vector<double> meanBias,
                             std::vector<double> blockMeanBias, std::vector<double> blockM2Bias) {
     const size_t n = static_cast<size_t>(width) * height;
-    Film f;
-    f.m_width = width;
-    f.m_height = height;
-    const bool biasFits = (meanBias.empty() && blockMeanBias.empty() && blockM2Bias.empty()) ||
-                          (meanBias.size() == n && blockMeanBias.size() == f.blocks() &&
-                           blockM2Bias.size() == f.blocks());
+    const size_t blocks = blocksOf(width, height);
+    const bool biasFits =
+        (meanBias.empty() && blockMeanBias.empty() && blockM2Bias.empty()) ||
+        (meanBias.size() == n && blockMeanBias.size() == blocks && blockM2Bias.size() == blocks);
     if (width <= 0 || height <= 0 || phases < 0 || view.size() != n || sumRgb.size() != 3 * n ||
         meanY.size() != n || m2Y.size() != n || !biasFits)
         throw InputError("film: accumulators do not match a " + std::to_string(width) + " x " +
                          std::to_string(height) + " image");
+    Film f;
+    f.m_width = width;
+    f.m_height = height;
     f.m_phases = phases;
     f.m_view = std::move(view);
     f.m_sumRgb = std::move(sumRgb);

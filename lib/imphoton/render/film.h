@@ -47,7 +47,9 @@ class Film {
 
     /// Pixels per side of the blocks the image's bias figure is taken over (relativeBias).
     static constexpr int kBiasBlock = 4;
-    size_t blocks() const;
+    /// Blocks of an image of that size, and of this film.
+    static size_t blocksOf(int width, int height);
+    size_t blocks() const { return blocksOf(m_width, m_height); }
 
     int width() const { return m_width; }
     int height() const { return m_height; }
@@ -92,6 +94,7 @@ class Film {
     // Empty until a phase brings a bias estimate: per pixel, then per block.
     std::vector<double> m_meanB, m_blockMeanB, m_blockM2B;
     size_t blockOf(size_t pixel) const;
+    void startBias();  // the bias accumulators at zero, as if every phase so far had no bias
 };
 
 }  // namespace imphoton

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "imphoton/core/error.h"
 #include "imphoton/core/student_t.h"
@@ -52,19 +53,26 @@ std::vector<ValidationCase> readValidationCases(const std::string& path) {
     return out;
 }
 
+namespace {
+// The mean of the first n values and the sum of their squared deviations from it.
+std::pair<double, double> meanAndSquares(const std::vector<double>& v, int n) {
+    double mean = 0, ss = 0;
+    for (int i = 0; i < n; ++i) mean += v[i] / n;
+    for (int i = 0; i < n; ++i) ss += (v[i] - mean) * (v[i] - mean);
+    return {mean, ss};
+}
+}  // namespace
+
 RegionEstimate estimateFromPhases(const PhaseSeries& s, int phases) {
     RegionEstimate e;
     e.phases = std::min<int>(phases, static_cast<int>(s.means.size()));
     if (e.phases <= 0) return e;
     const double p = e.phases;
-    for (int i = 0; i < e.phases; ++i) e.mean += s.means[i] / p;
-    double ss = 0;
-    for (int i = 0; i < e.phases; ++i) ss += (s.means[i] - e.mean) * (s.means[i] - e.mean);
+    const auto [mean, ss] = meanAndSquares(s.means, e.phases);
+    e.mean = mean;
     e.stdErr = meanErrorBar(e.phases > 1 ? ss / (p - 1) : 0.0, e.phases, e.mean);
     if (static_cast<int>(s.biases.size()) >= e.phases && e.phases > 1) {
-        double b = 0, sb = 0;
-        for (int i = 0; i < e.phases; ++i) b += s.biases[i] / p;
-        for (int i = 0; i < e.phases; ++i) sb += (s.biases[i] - b) * (s.biases[i] - b);
+        const auto [b, sb] = meanAndSquares(s.biases, e.phases);
         e.bias = std::sqrt(std::max(0.0, b * b - sb / ((p - 1) * p)));
     }
     return e;

@@ -34,6 +34,7 @@ add_library(imphoton_core STATIC
   imphoton/maps/imphoton_map.cpp
   imphoton/render/film.cpp
   imphoton/render/light_path_balance.cpp
+  imphoton/render/phase_wire.cpp
   imphoton/render/renderer.cpp)
 add_library(imphoton::core ALIAS imphoton_core)
 target_include_directories(imphoton_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

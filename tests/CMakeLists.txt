@@ -9,6 +9,7 @@ target_compile_options(imphoton_test_warnings INTERFACE -Wall -Wextra)
 add_executable(imphoton_unit_tests
   unit/sampling_test.cpp
   unit/student_t_test.cpp
+  unit/phase_wire_test.cpp
   unit/bsdf_test.cpp
   unit/polarization_test.cpp
   unit/light_test.cpp
@@ -227,6 +228,13 @@ if (IMPHOTON_CLI_HAS_MPI AND IMPHOTON_CLI_MPIRUN)
   set_tests_properties(cli.validate_mpi_failing_rank PROPERTIES LABELS "cli;mpi" TIMEOUT 60
     ENVIRONMENT "${IMPHOTON_MPI_ENV}"
     PASS_REGULAR_EXPRESSION "imphoton: error \\(rank 1 of 2\\): .*sky_plane.json: the case's region lies outside the image")
+  # A render's phases shared by 2 and 3 ranks: the image of one process, bit for bit.
+  add_executable(imphoton_mpi_tests cli/mpi_render_test.cpp)
+  target_link_libraries(imphoton_mpi_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+  target_compile_definitions(imphoton_mpi_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    IMPHOTON_CLI="$<TARGET_FILE:imphoton>" IMPHOTON_MPIRUN="${IMPHOTON_CLI_MPIRUN}")
+  add_dependencies(imphoton_mpi_tests imphoton)
+  gtest_discover_tests(imphoton_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi)
 endif ()
 
 # A short run of the validation suite (the full one: imphoton validate, docs/validation.md).

@@ -1,5 +1,7 @@
 #include "mpi_session.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -49,27 +51,49 @@ const MpiSession& MpiSession::current() {
     return *g_session;
 }
 
+#ifdef IMPHOTON_HAVE_MPI
+namespace {
+// MPI counts are ints: long messages (a phase image of a large picture) go in pieces.
+constexpr size_t kPiece = size_t{1} << 30;
+}  // namespace
+#endif
+
 std::vector<std::string> MpiSession::gather(const std::string& mine) const {
     if (!distributed()) return {mine};
-#ifdef IMPHOTON_HAVE_MPI
-    int len = static_cast<int>(mine.size());
-    std::vector<int> lens(static_cast<size_t>(m_size)), offsets(static_cast<size_t>(m_size));
-    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<char> all;
-    if (m_rank == 0) {
-        int total = 0;
-        for (int r = 0; r < m_size; ++r) offsets[r] = total, total += lens[r];
-        all.resize(static_cast<size_t>(total));
-    }
-    MPI_Gatherv(mine.data(), len, MPI_CHAR, all.data(), lens.data(), offsets.data(), MPI_CHAR, 0,
-                MPI_COMM_WORLD);
     std::vector<std::string> out;
-    if (m_rank == 0)
-        for (int r = 0; r < m_size; ++r)
-            out.emplace_back(all.data() + offsets[r], static_cast<size_t>(lens[r]));
+#ifdef IMPHOTON_HAVE_MPI
+    constexpr int kTag = 17;
+    if (m_rank != 0) {
+        uint64_t len = mine.size();
+        MPI_Send(&len, 1, MPI_UINT64_T, 0, kTag, MPI_COMM_WORLD);
+        for (size_t at = 0; at < mine.size(); at += kPiece)
+            MPI_Send(mine.data() + at, static_cast<int>(std::min(kPiece, mine.size() - at)),
+                     MPI_CHAR, 0, kTag, MPI_COMM_WORLD);
+        return out;
+    }
+    out.push_back(mine);
+    for (int r = 1; r < m_size; ++r) {
+        uint64_t len = 0;
+        MPI_Recv(&len, 1, MPI_UINT64_T, r, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        std::string bytes(static_cast<size_t>(len), '\0');
+        for (size_t at = 0; at < bytes.size(); at += kPiece)
+            MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)),
+                     MPI_CHAR, r, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        out.push_back(std::move(bytes));
+    }
+#endif
     return out;
-#else
-    return {mine};
+}
+
+void MpiSession::broadcast(std::string& bytes) const {
+    if (!distributed()) return;
+#ifdef IMPHOTON_HAVE_MPI
+    uint64_t len = bytes.size();
+    MPI_Bcast(&len, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    bytes.resize(static_cast<size_t>(len));
+    for (size_t at = 0; at < bytes.size(); at += kPiece)
+        MPI_Bcast(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)),
+                  MPI_CHAR, 0, MPI_COMM_WORLD);
 #endif
 }
 

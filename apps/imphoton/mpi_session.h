@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "imphoton/render/phase_team.h"
+
 namespace imphoton::cli {
 
-class MpiSession {
+/// Also the team of a render whose phases the ranks share (render/phase_team.h).
+class MpiSession final : public PhaseTeam {
   public:
     /// Initialises MPI when launched by an MPI launcher (and the build has MPI).
     MpiSession(int* argc, char*** argv);
@@ -18,11 +21,14 @@ class MpiSession {
     /// The session of this process (one, made by main).
     static const MpiSession& current();
 
-    int rank() const { return m_rank; }
-    int size() const { return m_size; }
+    int rank() const override { return m_rank; }
+    int size() const override { return m_size; }
     bool distributed() const { return m_size > 1; }
+    bool leader() const { return m_rank == 0; }
     /// Every rank's string, in rank order, at rank 0 (the others get an empty list).
-    std::vector<std::string> gather(const std::string& mine) const;
+    std::vector<std::string> gather(const std::string& mine) const override;
+    /// Rank 0's string to every rank.
+    void broadcast(std::string& bytes) const override;
     /// Ends every rank with `code` (a rank failed: its message is already printed).
     [[noreturn]] void abortAll(int code) const;
 

@@ -18,6 +18,7 @@
 #include "imphoton/io/text_file.h"
 #include "imphoton/render/render_overrides.h"
 #include "interrupt.h"
+#include "mpi_session.h"
 #include "progress.h"
 
 namespace imphoton::cli {
@@ -44,12 +45,18 @@ std::string replaceExtension(const std::string& path, const std::string& ext) {
 }
 
 int run(const RenderOptions& o) {
+    // Under MPI the ranks share the phases (render/phase_team.h): every rank builds the scene,
+    // rank 0 alone reads the reference and the state, reports and writes.
+    const MpiSession& mpi = MpiSession::current();
+    const bool leader = mpi.leader();
+    const bool quiet = o.quiet || !leader;
     scenefile::SceneFile sf = scenefile::loadSceneFile(o.scene, meshLoader());
     if (o.width > 0) sf.scene.camera.width = o.width;
     if (o.height > 0) sf.scene.camera.height = o.height;
     RenderSettings s = sf.render;
     applyOverrides(o.render, &s);
-    if (!o.reference.empty()) {
+    if (mpi.distributed()) s.team = std::shared_ptr<const PhaseTeam>(&mpi, [](const PhaseTeam*) {});
+    if (!o.reference.empty() && leader) {
         const io::ExrLuminance ref = io::readExrLuminance(o.reference);
         if (ref.width != sf.scene.camera.width || ref.height != sf.scene.camera.height)
             throw InputError(o.reference + ": reference is " + std::to_string(ref.width) + " x " +
@@ -65,14 +72,19 @@ int run(const RenderOptions& o) {
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
     if (sf.hud) hud::verifyHud(*scene, *sf.hud, o.scene);
-    for (const auto& w : sf.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
-    if (!o.quiet)
+    if (leader) {
+        for (const auto& w : sf.warnings)
+            std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+        for (const auto& w : report.warnings)
+            std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+    }
+    if (!quiet)
         for (const auto& l : sf.luminaires)
             std::fprintf(stderr, "imphoton: luminaire %s\n", l.c_str());
-    if (!sf.environmentSummary.empty() && !o.quiet)
+    if (!sf.environmentSummary.empty() && !quiet)
         std::fprintf(stderr, "imphoton: environment: %s\n", sf.environmentSummary.c_str());
-    for (const auto& w : report.warnings)
-        std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+    if (!quiet && mpi.distributed())
+        std::fprintf(stderr, "imphoton: %d ranks render the phases, rank 0 writes\n", mpi.size());
 
     std::string out =
         o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".exr" : o.output;
@@ -86,7 +98,7 @@ int run(const RenderOptions& o) {
     }
     const std::string png = replaceExtension(out, ".png");
     const std::string log = o.log.empty() ? replaceExtension(out, ".log.json") : o.log;
-    if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
+    if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty() && leader)
         std::filesystem::create_directories(dir);
 
     const Camera& cam = scene->camera();
@@ -114,9 +126,9 @@ int run(const RenderOptions& o) {
         identity =
             io::runIdentity(s, std::string(chooseMethod(s.method, scene->transport()).method->name),
                             cam.width(), cam.height(), io::readTextFile(o.scene, "scene file"));
-        if (std::filesystem::exists(o.resume)) {
+        if (std::filesystem::exists(o.resume) && leader) {
             resumed = io::readRenderState(o.resume, identity);
-            if (!o.quiet)
+            if (!quiet)
                 std::fprintf(stderr, "imphoton: resuming %s: %d phases, %.1f s done\n",
                              o.resume.c_str(), resumed->film.phases(), resumed->totalTimeS);
         }
@@ -127,7 +139,7 @@ int run(const RenderOptions& o) {
     };
     InterruptFlags flags;
     auto guard = std::make_unique<InterruptGuard>(&flags);
-    Progress progress(!o.quiet);
+    Progress progress(!quiet);
     double lastCheckpoint = resumed ? resumed->totalTimeS : 0;
     RenderResult r = render(
         *scene, s, &flags,
@@ -141,6 +153,7 @@ int run(const RenderOptions& o) {
         resumed ? &*resumed : nullptr);
     progress.finish();
     guard.reset();
+    if (!leader) return 0;
 
     if (r.phases.empty()) {
         std::fprintf(stderr,

@@ -86,12 +86,13 @@ INSTANTIATE_TEST_SUITE_P(Methods, Resume,
                                     (info.param.scene == room ? "Room" : "OpenGround");
                          });
 
-TEST(Resume, StarvedCpimCarriesItsProbeCount) {
+TEST(Resume, StarvedCpimCarriesItsState) {
     // Resumed in the middle of the starved stretch, the probe still falls on phase 17.
     const auto scene = Scene::build(openGround());
     const RenderResult part = render(*scene, settings("cpim", 10));
-    ASSERT_EQ(part.integratorState.size(), 2u);
+    ASSERT_EQ(part.integratorState.size(), 1u);
     EXPECT_EQ(part.integratorState[0], 1);  // starved
+    EXPECT_EQ(part.blockPlan.carried, part.integratorState);
     const RenderResult resumed = render(*scene, settings("cpim", 20), nullptr, {}, &part);
     EXPECT_TRUE(resumed.phases[16].stats.cameraContinues);
     EXPECT_GT(resumed.phases[16].stats.imphotons, 0u);  // phase 17 probes the map

@@ -4,8 +4,8 @@
 
 namespace imphoton {
 
-void Integrator::restoreCarriedState(const std::vector<int64_t>& state) {
-    if (!state.empty())
+void Integrator::checkCarried(const std::vector<int64_t>& carried) const {
+    if (carried.size() != initialCarried().size())
         throw InputError("resume: the saved integrator state does not belong to this method");
 }
 

@@ -42,6 +42,11 @@ struct PhaseContext {
     /// The memory a phase's photon records may take (pm, cpim), bytes; 0: no limit. A light
     /// pass that passes it stops and the phase throws InputError (MapGrowthGuard).
     double mapMemoryBytes = 0;
+    /// The phase's place in the run (0-based), whatever its random stream (`phase`).
+    uint32_t index = 0;
+    /// What the integrator carries from earlier phases (Integrator::carriedAfter), as the
+    /// render loop decided it for this phase; empty: the integrator's initialCarried().
+    std::vector<int64_t> carried;
 };
 
 /// The cost of testing one map candidate (a photon near a camera vertex, an imphoton near a
@@ -74,6 +79,10 @@ struct PhaseStats {
     uint64_t lightEvents = 0;
     /// cpim: the imphotons were starved, the camera paths went on past the merge vertex
     bool cameraContinues = false;
+    /// cpim: the phase stored imphotons (and traced the forward rays into them), and the
+    /// hits they got
+    bool imphotonsStored = false;
+    uint64_t imphotonHits = 0;
     bool aborted = false;
 };
 
@@ -96,11 +105,22 @@ class Integrator {
   public:
     virtual ~Integrator() = default;
     virtual PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) = 0;
-    /// What the integrator carries from one phase to the next (beyond memory it reuses), so
-    /// that a resumed run renders the same phases as an uninterrupted one; empty when nothing.
-    virtual std::vector<int64_t> carriedState() const { return {}; }
-    /// Restores carriedState(); throws InputError when it does not fit this integrator.
-    virtual void restoreCarriedState(const std::vector<int64_t>& state);
+
+    // What a phase learns for later phases (cpim: whether its imphotons are starved) is not
+    // kept in the integrator: the render loop folds it from the finished phases, in phase
+    // order, and hands it to later phases in PhaseContext::carried. So a phase depends on
+    // the phases before it only through that state, whichever process renders it (a resumed
+    // run, ranks under MPI).
+    /// The state before the first phase; empty: the integrator carries nothing.
+    virtual std::vector<int64_t> initialCarried() const { return {}; }
+    /// The state after a finished phase, from the state before it and the phase's statistics.
+    virtual std::vector<int64_t> carriedAfter(std::vector<int64_t> carried,
+                                              const PhaseStats& phase) const {
+        (void)phase;
+        return carried;
+    }
+    /// Throws InputError when a saved state (a resumed run's) does not fit this integrator.
+    virtual void checkCarried(const std::vector<int64_t>& carried) const;
 };
 
 }  // namespace imphoton

@@ -34,6 +34,8 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
         {"method", s.method}, {"time_s", s.timeS},    {"target_error", s.targetError},
         {"spp", s.spp},       {"phases", s.phases},   {"samples_per_phase", s.samplesPerPhase},
         {"seed", s.seed},     {"threads", s.threads}, {"max_depth", s.maxDepth}};
+    // Processes that shared the phases (mpirun); each ran `threads` threads.
+    j["ranks"] = s.team ? s.team->size() : 1;
     json passes = json::array();
     for (const PassInfo& p : r.passes)
         passes.push_back({{"name", p.name}, {"ran", p.ran}, {"reason", p.reason}});

@@ -16,7 +16,7 @@ namespace imphoton::io {
 namespace {
 
 constexpr char kMagic[] = "IMPHOTON-STATE\n";
-constexpr uint32_t kFormat = 2;  // 2: the film's bias accumulators
+constexpr uint32_t kFormat = 3;  // 2: the film's bias accumulators; 3: the block plan
 static_assert(std::is_trivially_copyable_v<PhaseRecord>, "phase records are stored as bytes");
 
 std::string exact(double v) {
@@ -81,6 +81,8 @@ void writeRenderState(const std::string& path, const RenderResult& r, const RunI
     j["truncated_paths"] = r.truncatedPaths;
     j["time_s"] = exact(r.totalTimeS);
     j["integrator_state"] = r.integratorState;
+    j["block_light_paths"] = r.blockPlan.lightPaths;
+    j["block_carried"] = r.blockPlan.carried;
     const std::string meta = j.dump();
 
     const std::string tmp = path + ".tmp";
@@ -128,6 +130,8 @@ RenderResult readBody(std::istream& in, const std::string& path, const nlohmann:
     r.truncatedPaths = j.at("truncated_paths").get<uint64_t>();
     r.totalTimeS = std::stod(j.at("time_s").get<std::string>());
     r.integratorState = j.at("integrator_state").get<std::vector<int64_t>>();
+    r.blockPlan.lightPaths = j.at("block_light_paths").get<uint64_t>();
+    r.blockPlan.carried = j.at("block_carried").get<std::vector<int64_t>>();
     const int width = j.at("width").get<int>(), height = j.at("height").get<int>();
     const int phases = j.at("phases").get<int>();
     constexpr uint64_t kMax = uint64_t{1} << 40;

@@ -36,7 +36,8 @@ class LightPathBalance {
     /// cameraSamples: N_E of every phase; the first phase uses N_L = N_E.
     explicit LightPathBalance(uint64_t cameraSamples);
 
-    /// Light paths for the next phase.
+    /// Light paths for the next phase. The render loop reads it at the start of a plan block
+    /// (render/renderer.h planBlockEnd) and gives every phase of the block as many.
     uint64_t next() const { return m_next; }
 
     /// Takes in a finished phase (its image must carry quarters) and the film that now
@@ -51,7 +52,8 @@ class LightPathBalance {
     double optimalRatio() const { return m_ratio; }
 
     /// Bounds of N_L / N_E: at most 16 light paths per camera sample, at least 1 per 64;
-    /// one phase changes N_L by at most a factor of 2 (the estimates are noisy early on).
+    /// one update changes N_L by at most a factor of 2 from the phase's (the estimates are noisy
+    /// early on), so one plan block changes it at most that much.
     static constexpr double kMinRatio = 1.0 / 64, kMaxRatio = 16, kMaxStep = 2;
     /// Estimates are running means over about this many of the latest phases.
     static constexpr int kMemory = 8;

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "imphoton/core/error.h"
 #include "imphoton/core/format.h"
 #include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
+#include "imphoton/render/phase_wire.h"
 #include "imphoton/scene/description.h"
 
 namespace imphoton {
@@ -122,6 +124,14 @@ double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
     return std::isfinite(best) ? best : -1;
 }
 
+uint32_t planBlockEnd(uint32_t phase) {
+    constexpr uint32_t kLongest = 64;
+    if (phase >= kLongest) return (phase / kLongest + 1) * kLongest;
+    uint32_t end = 1;
+    while (end <= phase) end *= 2;
+    return end;
+}
+
 RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
                     const PhaseCallback& onPhase, const RenderResult* resume) {
     checkRenderSettings(settings);
@@ -134,6 +144,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         throw InputError("reference image: its standard errors do not match its luminances");
     const MethodChoice choice = chooseMethod(settings.method, scene.transport());
     auto integrator = choice.method->make();
+    const PhaseTeam* team = settings.team.get();
+    const int ranks = team ? team->size() : 1;
+    const bool leader = !team || team->rank() == 0;
+    if (team && resume && !leader)
+        throw std::logic_error("render: only the leader of a team resumes a run");
 
     std::optional<tbb::global_control> threads;
     if (settings.threads > 0)
@@ -142,7 +157,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
 
     const Camera& cam = scene.camera();
     RenderResult res;
-    res.film = Film(cam.width(), cam.height(), cam.viewMask());
+    if (leader) res.film = Film(cam.width(), cam.height(), cam.viewMask());
     // Without any limit a render would never end: fall back to a modest fixed budget.
     RenderSettings s = settings;
     if (s.timeS <= 0 && s.targetError <= 0 && s.spp <= 0 && s.phases <= 0) s.phases = 16;
@@ -151,6 +166,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     std::optional<LightPathBalance> balance;
     if (choice.method->balancesLightPaths && s.photon.lightPathsPerPhase == 0)
         balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase);
+    // What later phases depend on (the balance, the carried state) is renewed per plan block.
+    const bool planned = balance || !integrator->initialCarried().empty();
+    res.integratorState = integrator->initialCarried();
 
     if (resume) {
         if (resume->method != choice.method->name)
@@ -170,7 +188,8 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             balance->restore(resume->balanceState);
         else if (!resume->balanceState.empty())
             throw InputError("resume: the saved run balanced its light paths, this one fixes them");
-        integrator->restoreCarriedState(resume->integratorState);
+        integrator->checkCarried(resume->integratorState);
+        if (!res.phases.empty()) integrator->checkCarried(resume->blockPlan.carried);
     }
     res.method = std::string(choice.method->name);
     res.methodReason = choice.reason;
@@ -185,20 +204,23 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
 
-    // Which limit the run has reached after a phase (empty: none).
-    auto limitReached = [&](const PhaseRecord& rec) -> std::string {
+    // Which limit the run has reached after a phase (empty: none), that phase being the last
+    // of `rounds` rounds so far (a round: the phases the ranks render at once; one phase on
+    // one process).
+    auto limitReached = [&](const PhaseRecord& rec, int rounds) -> std::string {
         if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError)
             return "target error reached";
         if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget)
             return "reference error reached";
         if (s.phases > 0 && rec.phase >= s.phases) return "phase count reached";
         if (s.spp > 0 && rec.samplesPerPixel >= s.spp) return "samples per pixel reached";
-        // Do not start a phase that would end past the budget.
-        if (s.timeS > 0 && timeBudgetReached(rec.timeS, rec.phase, s.timeS))
+        // Do not start a round that would end past the budget.
+        if (s.timeS > 0 && rounds > 0 && timeBudgetReached(rec.timeS, rounds, s.timeS))
             return "time budget reached";
         return {};
     };
-    if (resume && !res.phases.empty()) res.stopReason = limitReached(res.phases.back());
+    int rounds = static_cast<int>(res.phases.size());  // a resumed run's: one phase each
+    if (resume && !res.phases.empty()) res.stopReason = limitReached(res.phases.back(), rounds);
 
     // What the photon maps may take, and what they took per light path.
     const double mapBudget =
@@ -208,77 +230,135 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
                   kBytesPerPixel * static_cast<double>(cam.width()) * cam.height();
     MapMemory mapMemory;
     uint64_t cappedAt = 0;
+    // The light paths of a block's phases (0: the settings').
+    auto blockLightPaths = [&] {
+        uint64_t nL = balance ? balance->next() : s.photon.lightPathsPerPhase;
+        if (choice.method->balancesLightPaths && mapBudget > 0) {
+            const uint64_t wanted =
+                nL ? nL : static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase;
+            const uint64_t fit = lightPathsThatFit(wanted, !balance, mapMemory, mapBudget);
+            if (fit < wanted) nL = fit, cappedAt = fit;
+        }
+        return nL;
+    };
+    // The phases a single process would render before the phase or sample limit.
+    uint32_t phaseLimit = std::numeric_limits<uint32_t>::max();
+    if (s.phases > 0) phaseLimit = static_cast<uint32_t>(s.phases);
+    if (s.spp > 0)
+        phaseLimit = std::min<uint32_t>(
+            phaseLimit, static_cast<uint32_t>((s.spp + s.samplesPerPhase - 1) / s.samplesPerPhase));
 
     PhaseImage img;
-    for (uint32_t phase = static_cast<uint32_t>(res.phases.size()); res.stopReason.empty();
-         ++phase) {
-        PhaseContext ctx;
-        ctx.seed = s.seed;
-        ctx.phase = s.phaseOffset + phase * s.phaseStride;
-        ctx.samplesPerPixel = s.samplesPerPhase;
-        ctx.maxDepth = s.maxDepth;
-        ctx.abort = interrupt ? &interrupt->abort : nullptr;
-        ctx.photon = s.photon;
-        ctx.mapMemoryBytes = std::max(0.0, mapBudget);
-        if (balance) ctx.photon.lightPathsPerPhase = balance->next();
-        if (choice.method->balancesLightPaths && mapBudget > 0) {
-            const uint64_t wanted = ctx.photon.lightPathsPerPhase
-                                        ? ctx.photon.lightPathsPerPhase
-                                        : static_cast<uint64_t>(cam.width()) * cam.height() *
-                                              s.samplesPerPhase;  // N_L = N_E
-            const uint64_t fit = lightPathsThatFit(wanted, !balance, mapMemory, mapBudget);
-            if (fit < wanted) {
-                ctx.photon.lightPathsPerPhase = fit;
-                cappedAt = fit;
+    const int myRank = team ? team->rank() : 0;
+    while (true) {
+        // ---- the leader plans the round ----
+        RoundPlan plan;
+        if (leader) {
+            plan.stop = !res.stopReason.empty();
+            const uint32_t done = static_cast<uint32_t>(res.phases.size());
+            if (!plan.stop) {
+                uint32_t end = std::min<uint64_t>(uint64_t{done} + ranks, phaseLimit);
+                if (planned) {
+                    if (done == 0 || planBlockEnd(done - 1) == done)
+                        res.blockPlan = {blockLightPaths(), res.integratorState};
+                    end = std::min(end, planBlockEnd(done));
+                }
+                if (!planned || !choice.method->balancesLightPaths)
+                    res.blockPlan.lightPaths = blockLightPaths();
+                plan.first = done;
+                plan.count = std::max<uint32_t>(1, end - done);
+                plan.lightPaths = res.blockPlan.lightPaths;
+                plan.carried = res.blockPlan.carried;
             }
         }
-        const double start = elapsed();
-        PhaseStats st = integrator->runPhase(scene, ctx, img);
-        if (st.aborted) {
-            res.stopReason = "interrupted (running phase discarded)";
-            break;
+        if (team) {
+            std::string bytes = leader ? encodeRoundPlan(plan) : std::string();
+            team->broadcast(bytes);
+            if (!leader) plan = decodeRoundPlan(bytes);
         }
-        res.film.addPhase(img);
-        if (st.lightPaths > 0) {
-            mapMemory.bytesPerLightPath = std::max(
-                1.0, static_cast<double>(st.mapBytes) / static_cast<double>(st.lightPaths));
-            mapMemory.measured = true;
-        }
-        PhaseRecord rec;
-        rec.phase = static_cast<int>(phase + 1);
-        rec.timeS = elapsed();
-        rec.phaseTimeS = rec.timeS - start;
-        rec.noiseError = res.film.relativeError();
-        rec.biasError = res.film.relativeBias();
-        rec.estimatedError = std::hypot(rec.noiseError, rec.biasError);
-        rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
-        rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
-        rec.stats = st;
-        if (balance) {
-            balance->update(img, st, res.film);
-            if (balance->cameraVariance() > 0 || balance->lightVariance() > 0) {
-                rec.cameraVariance = balance->cameraVariance();
-                rec.lightVariance = balance->lightVariance();
-                rec.optimalLightRatio = balance->optimalRatio();
-            }
-            res.balanceState = balance->state();
-        }
-        res.integratorState = integrator->carriedState();
-        if (s.referenceY)
-            compareWithReference(res.film, *s.referenceY, s.referenceStdErr.get(), &rec);
-        res.droppedSamples += st.droppedSamples;
-        res.truncatedPaths += st.truncatedPaths;
-        res.phases.push_back(rec);
-        res.totalTimeS = rec.timeS;
-        if (onPhase) onPhase(res, s);
+        if (plan.stop) break;
 
-        if (interrupt && interrupt->stop) {
-            res.stopReason = "interrupted";
-            break;
+        // ---- every rank renders its phase of the round ----
+        PhaseOutcome mine;
+        const bool renders = static_cast<uint32_t>(myRank) < plan.count;
+        if (renders) {
+            const uint32_t index = plan.first + static_cast<uint32_t>(myRank);
+            PhaseContext ctx;
+            ctx.seed = s.seed;
+            ctx.phase = s.phaseOffset + index * s.phaseStride;
+            ctx.index = index;
+            ctx.samplesPerPixel = s.samplesPerPhase;
+            ctx.maxDepth = s.maxDepth;
+            ctx.abort = interrupt ? &interrupt->abort : nullptr;
+            ctx.photon = s.photon;
+            ctx.photon.lightPathsPerPhase = plan.lightPaths;
+            ctx.mapMemoryBytes = std::max(0.0, mapBudget);
+            ctx.carried = plan.carried;
+            const double start = elapsed();
+            mine.stats = integrator->runPhase(scene, ctx, team ? mine.image : img);
+            mine.timeS = elapsed() - start;
         }
-        res.stopReason = limitReached(rec);
+        std::vector<PhaseOutcome> outcomes;
+        if (team) {
+            std::vector<std::string> all = team->gather(renders ? encodePhaseOutcome(mine) : "");
+            if (!leader) continue;
+            for (uint32_t r = 0; r < plan.count; ++r)
+                outcomes.push_back(r == 0 ? std::move(mine) : decodePhaseOutcome(all[r]));
+        } else {
+            outcomes.push_back(std::move(mine));
+        }
+        ++rounds;
+
+        // ---- the leader takes in the round's phases in order ----
+        for (PhaseOutcome& o : outcomes) {
+            const PhaseImage& phaseImg = team ? o.image : img;
+            const PhaseStats& st = o.stats;
+            if (st.aborted) {
+                res.stopReason = "interrupted (running phase discarded)";
+                break;
+            }
+            res.film.addPhase(phaseImg);
+            if (st.lightPaths > 0) {
+                mapMemory.bytesPerLightPath = std::max(
+                    1.0, static_cast<double>(st.mapBytes) / static_cast<double>(st.lightPaths));
+                mapMemory.measured = true;
+            }
+            PhaseRecord rec;
+            rec.phase = static_cast<int>(res.phases.size() + 1);
+            rec.timeS = elapsed();
+            rec.phaseTimeS = o.timeS;
+            rec.noiseError = res.film.relativeError();
+            rec.biasError = res.film.relativeBias();
+            rec.estimatedError = std::hypot(rec.noiseError, rec.biasError);
+            rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
+            rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
+            rec.stats = st;
+            if (balance) {
+                balance->update(phaseImg, st, res.film);
+                if (balance->cameraVariance() > 0 || balance->lightVariance() > 0) {
+                    rec.cameraVariance = balance->cameraVariance();
+                    rec.lightVariance = balance->lightVariance();
+                    rec.optimalLightRatio = balance->optimalRatio();
+                }
+                res.balanceState = balance->state();
+            }
+            res.integratorState = integrator->carriedAfter(res.integratorState, st);
+            if (s.referenceY)
+                compareWithReference(res.film, *s.referenceY, s.referenceStdErr.get(), &rec);
+            res.droppedSamples += st.droppedSamples;
+            res.truncatedPaths += st.truncatedPaths;
+            res.phases.push_back(rec);
+            res.totalTimeS = rec.timeS;
+            if (onPhase) onPhase(res, s);
+            // A limit reached within a round drops the round's later phases: the run is then
+            // the one a single process would have rendered.
+            res.stopReason = limitReached(rec, &o == &outcomes.back() ? rounds : 0);
+            if (!res.stopReason.empty()) break;
+        }
+        if (res.stopReason.empty() && interrupt && interrupt->stop) res.stopReason = "interrupted";
     }
     res.totalTimeS = elapsed();
+    if (!leader) return res;
     if (std::string w = errorRiseWarning(res.phases); !w.empty()) res.warnings.push_back(w);
     if (cappedAt > 0)
         res.warnings.push_back("the light paths per phase were held at " +

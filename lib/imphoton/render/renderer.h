@@ -11,6 +11,7 @@
 
 #include "imphoton/integrators/method.h"
 #include "imphoton/render/film.h"
+#include "imphoton/render/phase_team.h"
 
 namespace imphoton {
 
@@ -30,6 +31,9 @@ struct RenderSettings {
     /// balances its own phases (still unbiased, but not the single run's image).
     uint32_t phaseOffset = 0;
     uint32_t phaseStride = 1;
+    /// Processes rendering this run together (render/phase_team.h); null: this one alone.
+    /// Only the leader's (rank 0's) result holds the film and the phases.
+    std::shared_ptr<const PhaseTeam> team;
     int threads = 0;        ///< 0 = all cores
     int maxDepth = 16384;   ///< a safety net only: Russian roulette ends paths
     PhotonSettings photon;  ///< pm and cpim
@@ -87,6 +91,21 @@ struct PhaseRecord {
     double optimalLightRatio = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// What the phases of a plan block share (planBlockEnd): pm's and cpim's light paths (0: the
+/// settings') and the integrator's carried state (Integrator::carriedAfter).
+struct BlockPlan {
+    uint64_t lightPaths = 0;
+    std::vector<int64_t> carried;
+};
+
+/// The phase after the plan block of phase `phase` (0-based): the blocks are phases 0, 1,
+/// 2-3, 4-7, ... 32-63, then 64 phases each. A block's plan is decided from the phases
+/// before it (the light-path balance and the carried state take in every phase, in order,
+/// but act at the next block), so that its phases can be rendered at once, by as many ranks,
+/// and give the same image whatever their number. Short early blocks let the balance adapt
+/// quickly; long late ones keep 64 ranks busy.
+uint32_t planBlockEnd(uint32_t phase);
+
 struct RenderResult {
     Film film;
     std::string method;
@@ -105,6 +124,7 @@ struct RenderResult {
     /// that render() can go on from this result (resume) exactly as the run would have.
     std::vector<double> balanceState;
     std::vector<int64_t> integratorState;
+    BlockPlan blockPlan;  ///< the plan of the last phase's block
     /// Phases of this result rendered by an earlier process (0 unless resumed).
     int resumedPhases = 0;
 };

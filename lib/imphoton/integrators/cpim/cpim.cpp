@@ -65,21 +65,29 @@ Cpim::Plan Cpim::planPhase(const Scene& scene, const PhaseContext& ctx) {
                                                    : p.cameraSamples;
     // Starved imphotons (cpim.h): the camera paths go on past x_k; one phase in kStarvedProbe
     // also stores imphotons and counts their hits, without using them.
-    p.cameraContinues = p.imphotons && m_imphotonsStarved;
-    p.probe = p.cameraContinues && ++m_phasesSinceProbe >= kStarvedProbe;
-    if (!p.cameraContinues || p.probe) m_phasesSinceProbe = 0;
+    const bool starved = !ctx.carried.empty() && ctx.carried[0] == 1;
+    p.cameraContinues = p.imphotons && starved;
+    p.probe = p.cameraContinues && ctx.index % kStarvedProbe == 0;
     p.storeImphotons = p.imphotons && (!p.cameraContinues || p.probe);
     return p;
 }
 
-void Cpim::judgeStarved(const Plan& plan, uint64_t imphotonHits) {
-    // Counted as if there were as many light paths as camera samples (the balance may have
-    // made them few); fewer than kStarvedMinImphotons may go unhit by chance.
-    const double invNL = plan.lightPaths ? 1.0 / static_cast<double>(plan.lightPaths) : 0.0;
-    const double hitRate = static_cast<double>(imphotonHits) * invNL *
-                           static_cast<double>(plan.cameraSamples) /
-                           std::max<double>(1, static_cast<double>(m_imphotons.size()));
-    m_imphotonsStarved = m_imphotons.size() >= kStarvedMinImphotons && hitRate < kStarvedHitRate;
+std::vector<int64_t> Cpim::carriedAfter(std::vector<int64_t> carried,
+                                        const PhaseStats& phase) const {
+    if (!phase.imphotonsStored) return carried;
+    // Starved when a map of at least kStarvedMinImphotons got fewer than kStarvedHitRate hits
+    // each, counted as if there were as many light paths as camera samples (the balance may
+    // have made them few); fewer imphotons may go unhit by chance.
+    const double invNL = phase.lightPaths ? 1.0 / static_cast<double>(phase.lightPaths) : 0.0;
+    const double hitRate = static_cast<double>(phase.imphotonHits) * invNL *
+                           static_cast<double>(phase.paths) /
+                           std::max<double>(1, static_cast<double>(phase.imphotons));
+    return {phase.imphotons >= kStarvedMinImphotons && hitRate < kStarvedHitRate ? 1 : 0};
+}
+
+void Cpim::checkCarried(const std::vector<int64_t>& carried) const {
+    if (carried.size() != 1 || carried[0] < 0 || carried[0] > 1)
+        throw InputError("resume: the saved cpim state is not {starved}");
 }
 
 PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) {
@@ -144,7 +152,8 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     splatImphotons(c, invNL, invSpp, m_imphotons, &m_filter, &out, &quarters);
     st.continuationS = secondsSince(t0);
-    if (plan.storeImphotons && !aborted) judgeStarved(plan, c.hits);
+    st.imphotonsStored = plan.storeImphotons && !aborted;
+    st.imphotonHits = c.hits;
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
     t0 = Clock::now();
@@ -162,17 +171,6 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     out.quarters = aborted ? std::vector<float>() : quarters.take();
     st.aborted = aborted;
     return st;
-}
-
-std::vector<int64_t> Cpim::carriedState() const {
-    return {m_imphotonsStarved ? 1 : 0, m_phasesSinceProbe};
-}
-
-void Cpim::restoreCarriedState(const std::vector<int64_t>& state) {
-    if (state.size() != 2 || state[0] < 0 || state[0] > 1 || state[1] < 0)
-        throw InputError("resume: the saved cpim state is not {starved, phases since probe}");
-    m_imphotonsStarved = state[0] == 1;
-    m_phasesSinceProbe = static_cast<int>(state[1]);
 }
 
 const Method& cpimMethod() {

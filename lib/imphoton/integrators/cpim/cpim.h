@@ -36,11 +36,12 @@
 // sun and sky paths spread over a kilometre-wide disc: the HUD scene's imphotons got no hit
 // in any phase), the imphoton row's estimate is zero with near certainty — unbiased, but
 // its light is missing from every image one can afford. After a phase whose imphotons
-// received nothing, the following phases store none and their camera paths go on past x_k
+// received nothing, the following phases (from the next plan block on: render/renderer.h
+// planBlockEnd) store none and their camera paths go on past x_k
 // instead, direct light by MIS at every non-delta vertex as the path tracer does (the rows
-// above without the imphoton row, with k unbounded: again a complete partition). One
-// phase in kStarvedProbe also stores imphotons and traces the forward states into them, but
-// only counts their hits: their light is the continued camera paths' in that phase too. The
+// above without the imphoton row, with k unbounded: again a complete partition). The
+// phases whose index is a multiple of kStarvedProbe also store imphotons and traces the forward states into them, but
+// only count their hits: their light is the continued camera paths' in those phases too. The
 // choice rests on earlier phases only, so each phase stays an unbiased estimate; the log's
 // `camera_continues` marks such phases.
 #include <vector>
@@ -56,11 +57,15 @@ namespace imphoton {
 class Cpim final : public Integrator {
   public:
     PhaseStats runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) override;
-    /// The starved-imphoton state: {starved, phases since the last probe}.
-    std::vector<int64_t> carriedState() const override;
-    void restoreCarriedState(const std::vector<int64_t>& state) override;
+    /// The starved-imphoton state: {1 starved, 0 not}, judged by the last phase that stored
+    /// imphotons.
+    std::vector<int64_t> initialCarried() const override { return {0}; }
+    std::vector<int64_t> carriedAfter(std::vector<int64_t> carried,
+                                      const PhaseStats& phase) const override;
+    void checkCarried(const std::vector<int64_t>& carried) const override;
 
-    /// Phases between two tries of the imphoton map while it is starved.
+    /// While starved, the phases whose index in the run is a multiple of this try the
+    /// imphoton map.
     static constexpr int kStarvedProbe = 16;
     static constexpr size_t kStarvedMinImphotons = 64;
     /// Fewer hits than this per imphoton and N_E light paths: starved. (The glass sphere gets
@@ -75,18 +80,12 @@ class Cpim final : public Integrator {
         bool caustics = false, imphotons = false;
         bool cameraContinues = false, probe = false, storeImphotons = false;
     };
-    Plan planPhase(const Scene& scene, const PhaseContext& ctx);
+    static Plan planPhase(const Scene& scene, const PhaseContext& ctx);
     /// What step 3's camera paths need of the phase.
     static CpimCameraSettings cameraSettings(const Scene& scene, const PhaseContext& ctx,
                                              const Plan& plan, const PhotonMap& caustics,
                                              uint32_t causticSplit, const RadiusRule& radii,
                                              const std::vector<LightBound>& nearLights);
-    /// After step 5: starved when a map of at least kStarvedMinImphotons got fewer than
-    /// kStarvedHitRate hits each.
-    void judgeStarved(const Plan& plan, uint64_t imphotonHits);
-
-    bool m_imphotonsStarved = false;
-    int m_phasesSinceProbe = 0;
     PhotonMap m_caustics;
     ImphotonMap m_imphotons;
     FilterGroups m_filter;

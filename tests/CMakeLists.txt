@@ -228,6 +228,21 @@ if (IMPHOTON_CLI_HAS_MPI AND IMPHOTON_CLI_MPIRUN)
   set_tests_properties(cli.validate_mpi_failing_rank PROPERTIES LABELS "cli;mpi" TIMEOUT 60
     ENVIRONMENT "${IMPHOTON_MPI_ENV}"
     PASS_REGULAR_EXPRESSION "imphoton: error \\(rank 1 of 2\\): .*sky_plane.json: the case's region lies outside the image")
+  # A study's conditions shared by two ranks: one process's summary; a resumed shared study; a
+  # rank whose condition fails ends both with its message.
+  add_test(NAME cli.study_mpi
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_mpi_test.sh ${IMPHOTON_CLI_MPIRUN}
+            $<TARGET_FILE:imphoton> ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_mpi_study.json
+            ${CMAKE_CURRENT_BINARY_DIR}/cli/study_mpi)
+  set_tests_properties(cli.study_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300
+    ENVIRONMENT "${IMPHOTON_MPI_ENV}" PASS_REGULAR_EXPRESSION "study mpi test passed")
+  add_test(NAME cli.study_mpi_failing_rank
+    COMMAND ${IMPHOTON_CLI_MPIRUN} -np 2 --oversubscribe $<TARGET_FILE:imphoton> study --quiet
+            --phases 2 ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_mpi_bad_study.json
+            -o ${CMAKE_CURRENT_BINARY_DIR}/cli/study_mpi_bad)
+  set_tests_properties(cli.study_mpi_failing_rank PROPERTIES LABELS "cli;mpi" TIMEOUT 120
+    ENVIRONMENT "${IMPHOTON_MPI_ENV}"
+    PASS_REGULAR_EXPRESSION "imphoton: error \\(rank 1 of 2\\): [^\n]*hud_mpi_bad_study.json: conditions\\[1\\] \\(night, sun in view\\?\\)[^\n]*: the condition expects the sun in view")
   # A render's phases shared by 2 and 3 ranks: the image of one process, bit for bit.
   add_executable(imphoton_mpi_tests cli/mpi_render_test.cpp)
   target_link_libraries(imphoton_mpi_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)

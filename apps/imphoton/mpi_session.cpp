@@ -55,6 +55,25 @@ const MpiSession& MpiSession::current() {
 namespace {
 // MPI counts are ints: long messages (a phase image of a large picture) go in pieces.
 constexpr size_t kPiece = size_t{1} << 30;
+constexpr int kGatherTag = 17, kHandInTag = 21, kAnswerTag = 23;
+
+void sendBytes(const std::string& bytes, int to, int tag) {
+    const uint64_t len = bytes.size();
+    MPI_Send(&len, 1, MPI_UINT64_T, to, tag, MPI_COMM_WORLD);
+    for (size_t at = 0; at < bytes.size(); at += kPiece)
+        MPI_Send(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)), MPI_CHAR,
+                 to, tag, MPI_COMM_WORLD);
+}
+
+std::string receiveBytes(int from, int tag) {
+    uint64_t len = 0;
+    MPI_Recv(&len, 1, MPI_UINT64_T, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    std::string bytes(static_cast<size_t>(len), '\0');
+    for (size_t at = 0; at < bytes.size(); at += kPiece)
+        MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)), MPI_CHAR,
+                 from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    return bytes;
+}
 }  // namespace
 #endif
 
@@ -62,25 +81,12 @@ std::vector<std::string> MpiSession::gather(const std::string& mine) const {
     if (!distributed()) return {mine};
     std::vector<std::string> out;
 #ifdef IMPHOTON_HAVE_MPI
-    constexpr int kTag = 17;
     if (m_rank != 0) {
-        uint64_t len = mine.size();
-        MPI_Send(&len, 1, MPI_UINT64_T, 0, kTag, MPI_COMM_WORLD);
-        for (size_t at = 0; at < mine.size(); at += kPiece)
-            MPI_Send(mine.data() + at, static_cast<int>(std::min(kPiece, mine.size() - at)),
-                     MPI_CHAR, 0, kTag, MPI_COMM_WORLD);
+        sendBytes(mine, 0, kGatherTag);
         return out;
     }
     out.push_back(mine);
-    for (int r = 1; r < m_size; ++r) {
-        uint64_t len = 0;
-        MPI_Recv(&len, 1, MPI_UINT64_T, r, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        std::string bytes(static_cast<size_t>(len), '\0');
-        for (size_t at = 0; at < bytes.size(); at += kPiece)
-            MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)),
-                     MPI_CHAR, r, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        out.push_back(std::move(bytes));
-    }
+    for (int r = 1; r < m_size; ++r) out.push_back(receiveBytes(r, kGatherTag));
 #endif
     return out;
 }
@@ -95,6 +101,48 @@ void MpiSession::broadcast(std::string& bytes) const {
         MPI_Bcast(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)),
                   MPI_CHAR, 0, MPI_COMM_WORLD);
 #endif
+}
+
+long MpiSession::handIn(long done, const std::string& result) const {
+    int64_t next = -1;
+#ifdef IMPHOTON_HAVE_MPI
+    const int64_t d = done;
+    MPI_Send(&d, 1, MPI_INT64_T, 0, kHandInTag, MPI_COMM_WORLD);
+    sendBytes(result, 0, kHandInTag);
+    MPI_Recv(&next, 1, MPI_INT64_T, 0, kAnswerTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+#else
+    (void)done, (void)result;
+#endif
+    return static_cast<long>(next);
+}
+
+std::vector<study::ConditionTeam::Delivery> MpiSession::serve(const std::function<long()>& next,
+                                                              bool wait) const {
+    std::vector<Delivery> out;
+#ifdef IMPHOTON_HAVE_MPI
+    while (true) {
+        MPI_Status status;
+        int asked = 0;
+        MPI_Iprobe(MPI_ANY_SOURCE, kHandInTag, MPI_COMM_WORLD, &asked, &status);
+        if (!asked) {
+            if (!wait || !out.empty()) break;
+            MPI_Probe(MPI_ANY_SOURCE, kHandInTag, MPI_COMM_WORLD, &status);
+        }
+        Delivery d;
+        d.rank = status.MPI_SOURCE;
+        int64_t done = -1;
+        MPI_Recv(&done, 1, MPI_INT64_T, d.rank, kHandInTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        d.done = static_cast<long>(done);
+        d.result = receiveBytes(d.rank, kHandInTag);
+        const int64_t answer = next();
+        d.released = answer < 0;
+        MPI_Send(&answer, 1, MPI_INT64_T, d.rank, kAnswerTag, MPI_COMM_WORLD);
+        out.push_back(std::move(d));
+    }
+#else
+    (void)next, (void)wait;
+#endif
+    return out;
 }
 
 void MpiSession::abortAll(int code) const {

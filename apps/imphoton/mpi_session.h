@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "imphoton/render/phase_team.h"
+#include "imphoton/study/condition_team.h"
 
 namespace imphoton::cli {
 
-/// Also the team of a render whose phases the ranks share (render/phase_team.h).
-class MpiSession final : public PhaseTeam {
+/// Also the team of a render whose phases the ranks share (render/phase_team.h) and of a
+/// study whose conditions they share (study/condition_team.h).
+class MpiSession final : public PhaseTeam, public study::ConditionTeam {
   public:
     /// Initialises MPI when launched by an MPI launcher (and the build has MPI).
     MpiSession(int* argc, char*** argv);
@@ -29,6 +31,8 @@ class MpiSession final : public PhaseTeam {
     std::vector<std::string> gather(const std::string& mine) const override;
     /// Rank 0's string to every rank.
     void broadcast(std::string& bytes) const override;
+    long handIn(long done, const std::string& result) const override;
+    std::vector<Delivery> serve(const std::function<long()>& next, bool wait) const override;
     /// Ends every rank with `code` (a rank failed: its message is already printed).
     [[noreturn]] void abortAll(int code) const;
 

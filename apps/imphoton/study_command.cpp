@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "imphoton/study/run_study.h"
 #include "interrupt.h"
+#include "mpi_session.h"
 #include "progress.h"
 
 namespace imphoton::cli {
@@ -17,35 +18,45 @@ namespace {
 struct StudyOptions {
     std::string study, output;
     double timeS = -1;
+    int phases = 0;
     RenderOverrides render;
     bool quiet = false;
     bool resume = false;
 };
 
 int run(const StudyOptions& o) {
+    // Under MPI the ranks share the conditions (study/condition_team.h); rank 0 reports.
+    const MpiSession& mpi = MpiSession::current();
+    const bool quiet = o.quiet || !mpi.leader();
     InterruptFlags flags;
     InterruptGuard guard(&flags);
     std::unique_ptr<Progress> progress;
     study::StudyRunOptions opt;
     opt.outputDir = o.output;
     opt.timeS = o.timeS;
+    opt.phases = o.phases;
     opt.render = o.render;
+    if (mpi.distributed()) opt.team = &mpi;
     opt.meshLoader = meshLoader();
     opt.interrupt = &flags;
     opt.resume = o.resume;
-    if (!o.quiet)
+    if (!quiet)
         opt.onMessage = [](const std::string& m) {
             std::fprintf(stderr, "imphoton: study: %s\n", m.c_str());
         };
     opt.onPhase = [&](const RenderResult& rr, const RenderSettings& ss) {
-        if (!progress) progress = std::make_unique<Progress>(!o.quiet);
+        if (!progress) progress = std::make_unique<Progress>(!quiet);
         progress->update(rr, ss);
     };
     opt.onRenderEnd = [&] {
         if (progress) progress->finish();
         progress.reset();
     };
+    if (!quiet && mpi.distributed())
+        std::fprintf(stderr, "imphoton: study: %d ranks share the conditions, rank 0 reports\n",
+                     mpi.size());
     const study::StudyRun r = study::runStudy(o.study, opt);
+    if (!mpi.leader()) return 0;
     if (r.results.empty()) {
         std::fprintf(stderr,
                      "imphoton: study interrupted before the first condition; "
@@ -75,12 +86,19 @@ Runner addStudyCommand(CLI::App& app) {
         "from the eye for glare (NN-name-fisheye.exr), symbol and spot luminance, contrast ratio\n"
         "and visibility level, DGP and the LED luminance range where the symbol passes and the\n"
         "spot is not noticed. OUT/summary.json and OUT/report.html are rewritten after every\n"
-        "condition; Ctrl-C ends the study after the running phase and keeps what is done.");
+        "condition; Ctrl-C ends the study after the running phase and keeps what is done.\n"
+        "Under mpirun the ranks share the conditions, handed out the largest first to whichever\n"
+        "rank is free; rank 0 writes the summary and the report in condition order.");
     c->add_option("study", o->study, "Study file (JSON)")->required()->check(CLI::ExistingFile);
     c->add_option("-o,--output", o->output, "Output folder")->required();
     c->add_option("--time", o->timeS,
                   "Render time per condition in seconds, view and fisheye together (default: "
                   "the study's \"time\", else 20)")
+        ->check(positive());
+    c->add_option("--phases", o->phases,
+                  "Render this many phases for the view and as many for the fisheye of every "
+                  "condition instead of a time: the study's numbers then do not depend on the "
+                  "machine, its load or the number of MPI ranks")
         ->check(positive());
     c->add_option("--method", o->render.method, methodHelp())
         ->check(CLI::IsMember(methodChoices()));

@@ -40,11 +40,11 @@ std::string conditionIdentity(const Study& st, const StudyCondition& c, const St
     return "study " + st.digest + ", scene " + textDigest(c.sceneText) + ", time " +
            std::to_string(o.timeS) + ", method '" + r.method + "', seed " + std::to_string(r.seed) +
            ", samples per phase " + std::to_string(r.samplesPerPhase) + ", light paths " +
-           std::to_string(r.lightPaths);
+           std::to_string(r.lightPaths) +
+           (o.phases > 0 ? ", phases " + std::to_string(o.phases) : "");
 }
 
-void writeConditionResult(const std::string& path, const std::string& identity,
-                          const StudyResult& s) {
+std::string conditionResultText(const std::string& identity, const StudyResult& s) {
     const hud::HudMetrics& m = s.metrics;
     const json j = {{"identity", identity},
                     {"name", s.name},
@@ -83,15 +83,25 @@ void writeConditionResult(const std::string& path, const std::string& identity,
                       {"led_min_for_symbol", optionalJson(m.ledMinForSymbol)},
                       {"led_max_for_spot", optionalJson(m.ledMaxForSpot)}}}};
     // dump() writes doubles so that they read back to the same value.
-    io::writeTextFileAtomically(path, j.dump(1) + "\n", "condition result");
+    return j.dump(1) + "\n";
+}
+
+void writeConditionResult(const std::string& path, const std::string& identity,
+                          const StudyResult& s) {
+    io::writeTextFileAtomically(path, conditionResultText(identity, s), "condition result");
 }
 
 std::optional<StudyResult> readConditionResult(const std::string& path,
                                                const std::string& identity) {
     if (!std::filesystem::exists(path)) return std::nullopt;
+    return parseConditionResult(io::readTextFile(path, "condition result"), path, identity);
+}
+
+std::optional<StudyResult> parseConditionResult(const std::string& text, const std::string& path,
+                                                const std::string& identity) {
     json j;
     try {
-        j = json::parse(io::readTextFile(path, "condition result"));
+        j = json::parse(text);
         if (j.at("identity").get<std::string>() != identity) return std::nullopt;
         StudyResult s;
         s.name = j.at("name").get<std::string>();

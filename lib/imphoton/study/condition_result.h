@@ -14,6 +14,8 @@ namespace imphoton::study {
 std::string conditionIdentity(const Study& study, const StudyCondition& condition,
                               const StudyRunOptions& options);
 
+/// The result file's text (JSON; every number reads back exactly).
+std::string conditionResultText(const std::string& identity, const StudyResult& result);
 void writeConditionResult(const std::string& path, const std::string& identity,
                           const StudyResult& result);
 
@@ -22,5 +24,8 @@ void writeConditionResult(const std::string& path, const std::string& identity,
 /// identity. Throws InputError naming the file when it is damaged.
 std::optional<StudyResult> readConditionResult(const std::string& path,
                                                const std::string& identity);
+/// The same from the text of a result (`path` names it in messages).
+std::optional<StudyResult> parseConditionResult(const std::string& text, const std::string& path,
+                                                const std::string& identity);
 
 }  // namespace imphoton::study

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
 #include <optional>
@@ -144,11 +145,15 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     RenderOverrides ov = o.render;
     ov.targetError = 0;
     ov.spp = 0;
-    ov.phases = 0;
-    ov.timeS = timeS * (1 - st.glareTimeFraction);
+    ov.phases = o.phases > 0 ? o.phases : 0;
+    ov.timeS = o.phases > 0 ? 0 : timeS * (1 - st.glareTimeFraction);
     cr->settings = sf.render;
     applyOverrides(ov, &cr->settings);
-    cr->view = render(*cr->scene, cr->settings, o.interrupt, o.onPhase);
+    cr->view = render(*cr->scene, cr->settings, o.interrupt,
+                      [&o](const RenderResult& r, const RenderSettings& s) {
+                          if (o.onPhase) o.onPhase(r, s);
+                          if (o.onAnyPhase) o.onAnyPhase();
+                      });
     if (o.onRenderEnd) o.onRenderEnd();
     if (cr->view.phases.empty()) return false;
 
@@ -162,8 +167,11 @@ bool renderCondition(const Study& st, const StudyCondition& c, size_t index,
     fish.cameraSeesSunDisc = false;
     cr->fishScene = Scene::build(fish);
     cr->fishSettings = cr->settings;
-    cr->fishSettings.timeS = timeS * st.glareTimeFraction;
-    cr->fish = render(*cr->fishScene, cr->fishSettings, o.interrupt);
+    cr->fishSettings.timeS = o.phases > 0 ? 0 : timeS * st.glareTimeFraction;
+    cr->fish = render(*cr->fishScene, cr->fishSettings, o.interrupt,
+                      [&o](const RenderResult&, const RenderSettings&) {
+                          if (o.onAnyPhase) o.onAnyPhase();
+                      });
     return !cr->fish.phases.empty();
 }
 
@@ -254,6 +262,173 @@ void writeCondition(const fs::path& out, const StudyCondition& c, const StudyRes
     io::writeConvergenceLog((out / (stem + ".log.json")).string(), cr.view, cr.settings, lc);
 }
 
+std::string resultPath(const StudyRunOptions& o, size_t ci, const StudyCondition& c) {
+    return (fs::path(o.outputDir) / (conditionStem(ci, c) + ".result.json")).string();
+}
+
+// A condition an earlier run of the same study and settings finished (resume): its numbers
+// as they were, its picture from its EXR. None when there is none.
+std::optional<StudyResult> keptCondition(const Study& st, size_t ci, const StudyRunOptions& o) {
+    const StudyCondition& c = st.conditions[ci];
+    std::optional<StudyResult> saved =
+        readConditionResult(resultPath(o, ci, c), conditionIdentity(st, c, o));
+    if (!saved) return saved;
+    const io::ExrLuminance e =
+        io::readExrLuminance((fs::path(o.outputDir) / saved->image).string());
+    saved->view = {e.width, e.height, e.Y};
+    for (float& y : saved->view.Y) y = std::max(0.f, y);
+    if (o.onMessage)
+        o.onMessage(std::string("[") + std::to_string(ci + 1) + "/" +
+                    std::to_string(st.conditions.size()) + "] " + c.name +
+                    ": finished by an earlier run, kept");
+    return saved;
+}
+
+// One condition rendered, measured and written (images, log, result file). None when
+// interrupted before it rendered anything.
+std::optional<StudyResult> renderedCondition(const Study& st, size_t ci, const StudyRunOptions& o) {
+    const StudyCondition& c = st.conditions[ci];
+    ConditionRenders cr;
+    if (!renderCondition(st, c, ci, o, &cr)) return std::nullopt;
+    StudyResult res = measureCondition(st, c, ci, cr);
+    writeCondition(fs::path(o.outputDir), c, res, cr);
+    // An interrupted condition keeps its images but is not finished: a resumed study renders
+    // it again.
+    if (!(o.interrupt && o.interrupt->stop))
+        writeConditionResult(resultPath(o, ci, c), conditionIdentity(st, c, o), res);
+    return res;
+}
+
+void writeSummary(const StudyRun& run) {
+    io::writeTextFileAtomically(run.summaryPath, studySummaryJson(run.study, run.results),
+                                "study summary");
+    io::writeTextFileAtomically(run.reportPath, studyReportHtml(run.study, run.results),
+                                "study report");
+}
+
+// A condition's result between ranks: its result file's text and its picture.
+std::string encodeResult(const std::string& identity, const StudyResult& r) {
+    const std::string text = conditionResultText(identity, r);
+    std::string b;
+    const auto put = [&b](const void* p, size_t n) { b.append(static_cast<const char*>(p), n); };
+    const uint64_t n = text.size();
+    put(&n, sizeof n);
+    b += text;
+    put(&r.view.width, sizeof r.view.width);
+    put(&r.view.height, sizeof r.view.height);
+    put(r.view.Y.data(), r.view.Y.size() * sizeof(float));
+    return b;
+}
+StudyResult decodeResult(const std::string& b, const std::string& label,
+                         const std::string& identity) {
+    uint64_t n = 0;
+    std::memcpy(&n, b.data(), sizeof n);
+    std::optional<StudyResult> r = parseConditionResult(b.substr(sizeof n, n), label, identity);
+    if (!r) throw InputError(label + ": a rank's result is for another run of the study");
+    size_t at = sizeof n + n;
+    std::memcpy(&r->view.width, b.data() + at, sizeof(int));
+    std::memcpy(&r->view.height, b.data() + at + sizeof(int), sizeof(int));
+    at += 2 * sizeof(int);
+    r->view.Y.resize((b.size() - at) / sizeof(float));
+    std::memcpy(r->view.Y.data(), b.data() + at, r->view.Y.size() * sizeof(float));
+    return *r;
+}
+
+// The order in which the conditions are handed out: the largest first (the pixels of the
+// view; with a time per condition they take about as long, and stay in the list's order).
+std::vector<long> dealingOrder(const Study& st, const StudyRunOptions& o) {
+    std::vector<std::pair<double, long>> cost;
+    for (size_t ci = 0; ci < st.conditions.size(); ++ci) {
+        const StudyCondition& c = st.conditions[ci];
+        double work = 1;
+        if (o.phases > 0) {
+            const scenefile::SceneFile sf =
+                scenefile::parseScene(c.sceneText, c.label, st.baseDir, o.meshLoader);
+            work = static_cast<double>(sf.scene.camera.width) * sf.scene.camera.height;
+        }
+        cost.emplace_back(-work, static_cast<long>(ci));
+    }
+    std::stable_sort(cost.begin(), cost.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<long> order;
+    for (const auto& [w, ci] : cost) order.push_back(ci);
+    return order;
+}
+
+// The study shared by the ranks of o.team (study/condition_team.h).
+StudyRun runShared(StudyRun run, const StudyRunOptions& o) {
+    const Study& st = run.study;
+    const ConditionTeam& team = *o.team;
+    if (team.rank() != 0) {
+        // A rank that renders what it is given and hands in its results.
+        long done = -1;
+        std::string result;
+        for (long ci; (ci = team.handIn(done, result)) >= 0;) {
+            const std::optional<StudyResult> r = renderedCondition(st, static_cast<size_t>(ci), o);
+            const bool finished = r && !(o.interrupt && o.interrupt->stop);
+            done = finished ? ci : -1;
+            result = finished ? encodeResult(conditionIdentity(st, st.conditions[ci], o), *r) : "";
+        }
+        return run;
+    }
+    std::vector<std::optional<StudyResult>> byCondition(st.conditions.size());
+    std::vector<long> queue;
+    for (long ci : dealingOrder(st, o)) {
+        // The conditions an earlier run finished stay with the leader (resume).
+        if (o.resume) byCondition[ci] = keptCondition(st, static_cast<size_t>(ci), o);
+        if (byCondition[ci])
+            ++run.resumedConditions;
+        else
+            queue.push_back(ci);
+    }
+    size_t nextInQueue = 0;
+    auto next = [&]() -> long {
+        if ((o.interrupt && o.interrupt->stop) || nextInQueue == queue.size()) return -1;
+        return queue[nextInQueue++];
+    };
+    auto collect = [&] {
+        run.results.clear();
+        for (const auto& r : byCondition)
+            if (r) run.results.push_back(*r);
+    };
+    int released = 0;
+    auto take = [&](const std::vector<ConditionTeam::Delivery>& ds) {
+        for (const ConditionTeam::Delivery& d : ds) {
+            released += d.released ? 1 : 0;
+            if (d.done < 0) continue;
+            const StudyCondition& c = st.conditions[d.done];
+            const std::string identity = conditionIdentity(st, c, o);
+            StudyResult r = decodeResult(d.result, c.label, identity);
+            // The result file beside the leader's outputs too (the folder may not be shared).
+            writeConditionResult(resultPath(o, static_cast<size_t>(d.done), c), identity, r);
+            if (o.onMessage)
+                o.onMessage("rank " + std::to_string(d.rank) + ": " +
+                            studyFindings(st, {r}).front());
+            byCondition[d.done] = std::move(r);
+            collect();
+            writeSummary(run);
+        }
+    };
+    StudyRunOptions mine = o;
+    mine.onAnyPhase = [&] {
+        if (o.onAnyPhase) o.onAnyPhase();
+        take(team.serve(next, false));
+    };
+    for (long ci; (ci = next()) >= 0;) {
+        std::optional<StudyResult> r = renderedCondition(st, static_cast<size_t>(ci), mine);
+        take(team.serve(next, false));
+        if (!r) continue;
+        if (o.onMessage) o.onMessage(studyFindings(st, {*r}).front());
+        byCondition[ci] = std::move(r);
+        collect();
+        writeSummary(run);
+    }
+    while (released < team.size() - 1) take(team.serve(next, true));
+    collect();
+    if (!run.results.empty()) writeSummary(run);
+    return run;
+}
+
 }  // namespace
 
 StudyRun runStudy(const std::string& studyPath, const StudyRunOptions& o) {
@@ -264,40 +439,17 @@ StudyRun runStudy(const std::string& studyPath, const StudyRunOptions& o) {
     fs::create_directories(out);
     run.summaryPath = (out / "summary.json").string();
     run.reportPath = (out / "report.html").string();
+    if (o.team && o.team->size() > 1) return runShared(std::move(run), o);
     for (size_t ci = 0; ci < st.conditions.size(); ++ci) {
         if (o.interrupt && o.interrupt->stop) break;
-        const StudyCondition& c = st.conditions[ci];
-        const std::string resultPath = (out / (conditionStem(ci, c) + ".result.json")).string();
-        const std::string identity = conditionIdentity(st, c, o);
-        std::optional<StudyResult> saved;
-        if (o.resume) saved = readConditionResult(resultPath, identity);
-        if (saved) {
-            // Finished by an earlier run of the same study and settings: its numbers as they
-            // were, its picture from its EXR.
-            const io::ExrLuminance e = io::readExrLuminance((out / saved->image).string());
-            saved->view = {e.width, e.height, e.Y};
-            for (float& y : saved->view.Y) y = std::max(0.f, y);
-            run.results.push_back(std::move(*saved));
+        std::optional<StudyResult> r;
+        if (o.resume) r = keptCondition(st, ci, o);
+        if (r)
             ++run.resumedConditions;
-            if (o.onMessage)
-                o.onMessage(std::string("[") + std::to_string(ci + 1) + "/" +
-                            std::to_string(st.conditions.size()) + "] " + c.name +
-                            ": finished by an earlier run, kept");
-        } else {
-            ConditionRenders cr;
-            if (!renderCondition(st, c, ci, o, &cr)) break;
-            StudyResult res = measureCondition(st, c, ci, cr);
-            writeCondition(out, c, res, cr);
-            // An interrupted condition keeps its images but is not finished: a resumed study
-            // renders it again.
-            if (!(o.interrupt && o.interrupt->stop))
-                writeConditionResult(resultPath, identity, res);
-            run.results.push_back(std::move(res));
-        }
-        io::writeTextFileAtomically(run.summaryPath, studySummaryJson(st, run.results),
-                                    "study summary");
-        io::writeTextFileAtomically(run.reportPath, studyReportHtml(st, run.results),
-                                    "study report");
+        else if (!(r = renderedCondition(st, ci, o)))
+            break;
+        run.results.push_back(std::move(*r));
+        writeSummary(run);
         if (o.onMessage) o.onMessage(studyFindings(st, {run.results.back()}).front());
     }
     return run;

@@ -10,6 +10,7 @@
 
 #include "imphoton/render/render_overrides.h"
 #include "imphoton/scenefile/scene_file.h"
+#include "imphoton/study/condition_team.h"
 #include "imphoton/study/study_report.h"
 
 namespace imphoton::study {
@@ -18,6 +19,12 @@ struct StudyRunOptions {
     std::string outputDir;
     /// Render time per condition in seconds, view and fisheye together; <= 0: the study's.
     double timeS = -1;
+    /// > 0: the view and the fisheye render this many phases each instead of a time, so that
+    /// the numbers do not depend on the machine (a reproducible study).
+    int phases = 0;
+    /// Processes sharing the conditions (study/condition_team.h); null: this one alone. Only
+    /// the leader's StudyRun holds the results.
+    const ConditionTeam* team = nullptr;
     /// Method, seed and threads over the scene's (the stopping rule is the study's time).
     RenderOverrides render;
     scenefile::MeshLoader meshLoader;
@@ -30,6 +37,9 @@ struct StudyRunOptions {
     std::function<void(const std::string&)> onMessage;
     PhaseCallback onPhase;
     std::function<void()> onRenderEnd;
+    /// After every phase of every render, the fisheye's too (where the leader of a shared study
+    /// answers the other ranks).
+    std::function<void()> onAnyPhase;
 };
 
 struct StudyRun {

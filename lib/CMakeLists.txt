@@ -2,6 +2,7 @@
 add_library(imphoton_core STATIC
   imphoton/core/distribution.cpp
   imphoton/core/student_t.cpp
+  imphoton/core/process_team.cpp
   imphoton/geometry/shapes.cpp
   imphoton/geometry/embree_scene.cpp
   imphoton/materials/material.cpp

@@ -116,8 +116,8 @@ long MpiSession::handIn(long done, const std::string& result) const {
     return static_cast<long>(next);
 }
 
-std::vector<study::ConditionTeam::Delivery> MpiSession::serve(const std::function<long()>& next,
-                                                              bool wait) const {
+std::vector<ProcessTeam::Delivery> MpiSession::serve(const std::function<long()>& next,
+                                                     bool wait) const {
     std::vector<Delivery> out;
 #ifdef IMPHOTON_HAVE_MPI
     while (true) {

@@ -5,14 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "imphoton/render/phase_team.h"
-#include "imphoton/study/condition_team.h"
+#include "imphoton/core/process_team.h"
 
 namespace imphoton::cli {
 
-/// Also the team of a render whose phases the ranks share (render/phase_team.h) and of a
-/// study whose conditions they share (study/condition_team.h).
-class MpiSession final : public PhaseTeam, public study::ConditionTeam {
+/// Also the team of processes that share a run (core/process_team.h).
+class MpiSession final : public ProcessTeam {
   public:
     /// Initialises MPI when launched by an MPI launcher (and the build has MPI).
     MpiSession(int* argc, char*** argv);

@@ -45,7 +45,7 @@ std::string replaceExtension(const std::string& path, const std::string& ext) {
 }
 
 int run(const RenderOptions& o) {
-    // Under MPI the ranks share the phases (render/phase_team.h): every rank builds the scene,
+    // Under MPI the ranks share the phases (core/process_team.h): every rank builds the scene,
     // rank 0 alone reads the reference and the state, reports and writes.
     const MpiSession& mpi = MpiSession::current();
     const bool leader = mpi.leader();
@@ -55,7 +55,8 @@ int run(const RenderOptions& o) {
     if (o.height > 0) sf.scene.camera.height = o.height;
     RenderSettings s = sf.render;
     applyOverrides(o.render, &s);
-    if (mpi.distributed()) s.team = std::shared_ptr<const PhaseTeam>(&mpi, [](const PhaseTeam*) {});
+    if (mpi.distributed())
+        s.team = std::shared_ptr<const ProcessTeam>(&mpi, [](const ProcessTeam*) {});
     if (!o.reference.empty() && leader) {
         const io::ExrLuminance ref = io::readExrLuminance(o.reference);
         if (ref.width != sf.scene.camera.width || ref.height != sf.scene.camera.height)

@@ -25,7 +25,7 @@ struct StudyOptions {
 };
 
 int run(const StudyOptions& o) {
-    // Under MPI the ranks share the conditions (study/condition_team.h); rank 0 reports.
+    // Under MPI the ranks share the conditions (core/process_team.h); rank 0 reports.
     const MpiSession& mpi = MpiSession::current();
     const bool quiet = o.quiet || !mpi.leader();
     InterruptFlags flags;

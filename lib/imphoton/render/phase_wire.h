@@ -1,7 +1,11 @@
 #pragma once
-// What the ranks of a PhaseTeam (render/phase_team.h) send each other, as bytes: the
-// leader's plan of a round, and each rendered phase back to the leader. Ranks are copies of
-// one binary on one kind of machine (as MPI jobs are), so numbers travel as their bytes.
+// A render shared by the ranks of a ProcessTeam (core/process_team.h). Before each round
+// the leader hands every rank the round's plan (which phases, their light paths and carried
+// state); each rank renders its phase of the round; the leader receives the phase images,
+// adds them to the film in phase order and decides after every phase whether a limit is
+// reached. So the film is the one a single process makes of the same phases, bit for bit,
+// whatever the number of ranks. This file: those messages as bytes. Ranks are copies of one
+// binary on one kind of machine (as MPI jobs are), so numbers travel as their bytes.
 #include <cstdint>
 #include <string>
 #include <vector>

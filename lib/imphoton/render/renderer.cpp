@@ -144,7 +144,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         throw InputError("reference image: its standard errors do not match its luminances");
     const MethodChoice choice = chooseMethod(settings.method, scene.transport());
     auto integrator = choice.method->make();
-    const PhaseTeam* team = settings.team.get();
+    const ProcessTeam* team = settings.team.get();
     const int ranks = team ? team->size() : 1;
     const bool leader = !team || team->rank() == 0;
     if (team && resume && !leader)

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "imphoton/core/process_team.h"
 #include "imphoton/integrators/method.h"
 #include "imphoton/render/film.h"
-#include "imphoton/render/phase_team.h"
 
 namespace imphoton {
 
@@ -31,9 +31,9 @@ struct RenderSettings {
     /// balances its own phases (still unbiased, but not the single run's image).
     uint32_t phaseOffset = 0;
     uint32_t phaseStride = 1;
-    /// Processes rendering this run together (render/phase_team.h); null: this one alone.
+    /// Processes rendering this run together (core/process_team.h); null: this one alone.
     /// Only the leader's (rank 0's) result holds the film and the phases.
-    std::shared_ptr<const PhaseTeam> team;
+    std::shared_ptr<const ProcessTeam> team;
     int threads = 0;        ///< 0 = all cores
     int maxDepth = 16384;   ///< a safety net only: Russian roulette ends paths
     PhotonSettings photon;  ///< pm and cpim

@@ -10,6 +10,7 @@
 #include "imphoton/analysis/false_color.h"
 #include "imphoton/analysis/glare.h"
 #include "imphoton/core/error.h"
+#include "imphoton/core/process_team.h"
 #include "imphoton/hud/hud_polarization.h"
 #include "imphoton/hud/hud_regions.h"
 #include "imphoton/io/convergence_log.h"
@@ -355,77 +356,62 @@ std::vector<long> dealingOrder(const Study& st, const StudyRunOptions& o) {
     return order;
 }
 
-// The study shared by the ranks of o.team (study/condition_team.h).
+// The study shared by the ranks of o.team (core/process_team.h): the conditions not finished
+// before, the largest first.
 StudyRun runShared(StudyRun run, const StudyRunOptions& o) {
     const Study& st = run.study;
-    const ConditionTeam& team = *o.team;
-    if (team.rank() != 0) {
-        // A rank that renders what it is given and hands in its results.
-        long done = -1;
-        std::string result;
-        for (long ci; (ci = team.handIn(done, result)) >= 0;) {
-            const std::optional<StudyResult> r = renderedCondition(st, static_cast<size_t>(ci), o);
-            const bool finished = r && !(o.interrupt && o.interrupt->stop);
-            done = finished ? ci : -1;
-            result = finished ? encodeResult(conditionIdentity(st, st.conditions[ci], o), *r) : "";
-        }
-        return run;
-    }
+    const bool leader = o.team->rank() == 0;
     std::vector<std::optional<StudyResult>> byCondition(st.conditions.size());
-    std::vector<long> queue;
-    for (long ci : dealingOrder(st, o)) {
-        // The conditions an earlier run finished stay with the leader (resume).
-        if (o.resume) byCondition[ci] = keptCondition(st, static_cast<size_t>(ci), o);
-        if (byCondition[ci])
-            ++run.resumedConditions;
-        else
-            queue.push_back(ci);
-    }
-    size_t nextInQueue = 0;
-    auto next = [&]() -> long {
-        if ((o.interrupt && o.interrupt->stop) || nextInQueue == queue.size()) return -1;
-        return queue[nextInQueue++];
-    };
-    auto collect = [&] {
-        run.results.clear();
-        for (const auto& r : byCondition)
-            if (r) run.results.push_back(*r);
-    };
-    int released = 0;
-    auto take = [&](const std::vector<ConditionTeam::Delivery>& ds) {
-        for (const ConditionTeam::Delivery& d : ds) {
-            released += d.released ? 1 : 0;
-            if (d.done < 0) continue;
-            const StudyCondition& c = st.conditions[d.done];
-            const std::string identity = conditionIdentity(st, c, o);
-            StudyResult r = decodeResult(d.result, c.label, identity);
-            // The result file beside the leader's outputs too (the folder may not be shared).
-            writeConditionResult(resultPath(o, static_cast<size_t>(d.done), c), identity, r);
-            if (o.onMessage)
-                o.onMessage("rank " + std::to_string(d.rank) + ": " +
-                            studyFindings(st, {r}).front());
-            byCondition[d.done] = std::move(r);
-            collect();
-            writeSummary(run);
+    std::vector<long> order;
+    if (leader)
+        for (long ci : dealingOrder(st, o)) {
+            // The conditions an earlier run finished stay with the leader (resume).
+            if (o.resume) byCondition[ci] = keptCondition(st, static_cast<size_t>(ci), o);
+            if (byCondition[ci])
+                ++run.resumedConditions;
+            else
+                order.push_back(ci);
         }
-    };
-    StudyRunOptions mine = o;
-    mine.onAnyPhase = [&] {
-        if (o.onAnyPhase) o.onAnyPhase();
-        take(team.serve(next, false));
-    };
-    for (long ci; (ci = next()) >= 0;) {
-        std::optional<StudyResult> r = renderedCondition(st, static_cast<size_t>(ci), mine);
-        take(team.serve(next, false));
-        if (!r) continue;
-        if (o.onMessage) o.onMessage(studyFindings(st, {*r}).front());
+    const auto interrupted = [&] { return o.interrupt && o.interrupt->stop; };
+    const auto update = [&](long ci, StudyResult r, int rank) {
+        if (o.onMessage)
+            o.onMessage((rank > 0 ? "rank " + std::to_string(rank) + ": " : std::string()) +
+                        studyFindings(st, {r}).front());
         byCondition[ci] = std::move(r);
-        collect();
+        run.results.clear();
+        for (const auto& x : byCondition)
+            if (x) run.results.push_back(*x);
         writeSummary(run);
-    }
-    while (released < team.size() - 1) take(team.serve(next, true));
-    collect();
-    if (!run.results.empty()) writeSummary(run);
+    };
+    // The leader keeps its own results as they are; the others' travel as bytes (empty: the
+    // condition was interrupted, not finished).
+    std::optional<StudyResult> own;
+    shareWork(
+        *o.team, order,
+        [&](long ci, const std::function<void()>& serve) -> std::string {
+            StudyRunOptions mine = o;
+            mine.onAnyPhase = [&] {
+                if (o.onAnyPhase) o.onAnyPhase();
+                serve();
+            };
+            own = renderedCondition(st, static_cast<size_t>(ci), mine);
+            if (leader || !own || interrupted()) return {};
+            return encodeResult(conditionIdentity(st, st.conditions[ci], o), *own);
+        },
+        [&](long ci, int rank, const std::string& bytes) {
+            const StudyCondition& c = st.conditions[ci];
+            if (rank == 0) {
+                if (own) update(ci, std::move(*own), 0);
+                return;
+            }
+            if (bytes.empty()) return;
+            const std::string identity = conditionIdentity(st, c, o);
+            StudyResult r = decodeResult(bytes, c.label, identity);
+            // The result file beside the leader's outputs too (the folder may not be shared).
+            writeConditionResult(resultPath(o, static_cast<size_t>(ci), c), identity, r);
+            update(ci, std::move(r), rank);
+        },
+        interrupted);
     return run;
 }
 

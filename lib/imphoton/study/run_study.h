@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "imphoton/core/process_team.h"
 #include "imphoton/render/render_overrides.h"
 #include "imphoton/scenefile/scene_file.h"
-#include "imphoton/study/condition_team.h"
 #include "imphoton/study/study_report.h"
 
 namespace imphoton::study {
@@ -22,9 +22,9 @@ struct StudyRunOptions {
     /// > 0: the view and the fisheye render this many phases each instead of a time, so that
     /// the numbers do not depend on the machine (a reproducible study).
     int phases = 0;
-    /// Processes sharing the conditions (study/condition_team.h); null: this one alone. Only
-    /// the leader's StudyRun holds the results.
-    const ConditionTeam* team = nullptr;
+    /// Processes sharing the conditions (core/process_team.h); null: this one alone. Only the
+    /// leader's StudyRun holds the results.
+    const ProcessTeam* team = nullptr;
     /// Method, seed and threads over the scene's (the stopping rule is the study's time).
     RenderOverrides render;
     scenefile::MeshLoader meshLoader;

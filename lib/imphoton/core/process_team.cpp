@@ -1,0 +1,40 @@
+#include "imphoton/core/process_team.h"
+
+namespace imphoton {
+
+void shareWork(const ProcessTeam& team, const std::vector<long>& order,
+               const std::function<std::string(long, const std::function<void()>&)>& work,
+               const std::function<void(long, int, const std::string&)>& take,
+               const std::function<bool()>& stop) {
+    const auto nothing = [] {};
+    if (team.rank() != 0) {
+        long done = -1;
+        std::string result;
+        for (long i; (i = team.handIn(done, result)) >= 0;) {
+            result = work(i, nothing);
+            done = i;
+        }
+        return;
+    }
+    size_t handedOut = 0;
+    const auto next = [&]() -> long {
+        if ((stop && stop()) || handedOut == order.size()) return -1;
+        return order[handedOut++];
+    };
+    int released = 0;
+    const auto answer = [&](bool wait) {
+        for (const ProcessTeam::Delivery& d : team.serve(next, wait)) {
+            if (d.done >= 0) take(d.done, d.rank, d.result);
+            released += d.released ? 1 : 0;
+        }
+    };
+    const std::function<void()> serveNow = [&] { answer(false); };
+    for (long i; (i = next()) >= 0;) {
+        std::string r = work(i, serveNow);
+        take(i, 0, r);
+        answer(false);
+    }
+    while (released < team.size() - 1) answer(true);
+}
+
+}  // namespace imphoton

@@ -243,6 +243,13 @@ if (IMPHOTON_CLI_HAS_MPI AND IMPHOTON_CLI_MPIRUN)
   set_tests_properties(cli.study_mpi_failing_rank PROPERTIES LABELS "cli;mpi" TIMEOUT 120
     ENVIRONMENT "${IMPHOTON_MPI_ENV}"
     PASS_REGULAR_EXPRESSION "imphoton: error \\(rank 1 of 2\\): [^\n]*hud_mpi_bad_study.json: conditions\\[1\\] \\(night, sun in view\\?\\)[^\n]*: the condition expects the sun in view")
+  # Sun-load's map and series shared by two ranks: the numbers of one process.
+  add_test(NAME cli.sunload_mpi
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sunload_mpi_test.sh ${IMPHOTON_CLI_MPIRUN}
+            $<TARGET_FILE:imphoton> ${PROJECT_SOURCE_DIR}/data/hud/hud.json
+            ${CMAKE_CURRENT_BINARY_DIR}/cli/sunload_mpi)
+  set_tests_properties(cli.sunload_mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 300
+    ENVIRONMENT "${IMPHOTON_MPI_ENV}" PASS_REGULAR_EXPRESSION "sunload mpi test passed")
   # A render's phases shared by 2 and 3 ranks: the image of one process, bit for bit.
   add_executable(imphoton_mpi_tests cli/mpi_render_test.cpp)
   target_link_libraries(imphoton_mpi_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)

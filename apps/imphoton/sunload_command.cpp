@@ -20,6 +20,7 @@
 #include "imphoton/sun/sunload_map.h"
 #include "imphoton/sun/sunload_series.h"
 #include "interrupt.h"
+#include "mpi_session.h"
 
 namespace imphoton::cli {
 
@@ -195,7 +196,10 @@ int runSeries(const SunloadOptions& o, const scenefile::SceneFile& sf, const sun
         moments = sun::dayMoments(site, heading, o.date, offset, o.stepMin);
         what = "parked on " + o.date + ", heading " + formatNumber(heading, 4) + " deg";
     }
-    const auto pts = sun::sunloadSeries(h, moments, o.photonsPerMoment, o.map.seed);
+    const MpiSession& mpi = MpiSession::current();
+    const auto pts = sun::sunloadSeries(h, moments, o.photonsPerMoment, o.map.seed, o.map.turbidity,
+                                        mpi.distributed() ? &mpi : nullptr);
+    if (!mpi.leader()) return 0;
     json series = json::array();
     for (const sun::SeriesPoint& p : pts) series.push_back(seriesPointJson(p, h.reflexPerLx));
     json doc = {{"scene", o.scene},
@@ -224,13 +228,18 @@ int run(const SunloadOptions& o) {
     ms.pathTracing = o.method == "pt";
     InterruptFlags flags;
     InterruptGuard guard(&flags);
+    // Under MPI the ranks trace the sun directions in turn; rank 0 reports.
+    const MpiSession& mpi = MpiSession::current();
+    const bool quiet = o.quiet || !mpi.leader();
     const auto onRound = [&](int rounds, double t) {
-        if (!o.quiet)
+        if (!quiet)
             std::fprintf(
                 stderr, "imphoton: sunload: round %d, %llu samples per direction, %.1f s\n", rounds,
                 static_cast<unsigned long long>(rounds * o.map.photonsPerRound), t);
     };
-    const sun::SunloadMap m = sun::sunloadMap(h, ms, onRound, &flags.stop);
+    const sun::SunloadMap m =
+        sun::sunloadMap(h, ms, onRound, &flags.stop, mpi.distributed() ? &mpi : nullptr);
+    if (!mpi.leader()) return 0;
 
     const sun::SunloadCell& w = m.cells[m.worst];
     json summary = {{"scene", o.scene},
@@ -286,7 +295,8 @@ Runner addSunloadCommand(CLI::App& app) {
         "and the luminance the sun-lit panel adds to the virtual image. Prints the worst\n"
         "direction as JSON. The map is the HUD's: the car and its optics, not the world's "
         "objects.\nWith --date (a parked day) or --route (a drive): the time series of the "
-        "sun-load instead, as JSON\nand an SVG plot (--plot).");
+        "sun-load instead, as JSON\nand an SVG plot (--plot). Under mpirun the ranks share the "
+        "sun directions (or the moments);\nrank 0 prints the numbers one process would.");
     c->add_option("scene", o->scene, "Scene file with a \"hud\" block")
         ->required()
         ->check(CLI::ExistingFile);

@@ -3,7 +3,9 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <stdexcept>
 
 #include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/photon_common.h"
@@ -71,6 +73,35 @@ void ReceiverTally::add(const ReceiverTally& o) {
     for (size_t b = 0; b < flux.size(); ++b) flux[b] += o.flux[b], flux2[b] += o.flux2[b];
     photons += o.photons;
     hits += o.hits;
+}
+
+std::string ReceiverTally::bytes() const {
+    std::string b;
+    const auto put = [&b](const void* p, size_t n) { b.append(static_cast<const char*>(p), n); };
+    const uint64_t n = flux.size();
+    put(&n, sizeof n);
+    put(&photons, sizeof photons);
+    put(&hits, sizeof hits);
+    put(flux.data(), n * sizeof(double));
+    put(flux2.data(), n * sizeof(double));
+    return b;
+}
+
+ReceiverTally ReceiverTally::fromBytes(const std::string& b) {
+    ReceiverTally t;
+    uint64_t n = 0;
+    constexpr size_t kHead = 3 * sizeof(uint64_t);
+    if (b.size() >= sizeof n) std::memcpy(&n, b.data(), sizeof n);
+    if (b.size() < kHead || (b.size() - kHead) / (2 * sizeof(double)) != n ||
+        (b.size() - kHead) % (2 * sizeof(double)) != 0)
+        throw std::logic_error("a receiver tally between ranks is damaged");
+    std::memcpy(&t.photons, b.data() + sizeof n, sizeof t.photons);
+    std::memcpy(&t.hits, b.data() + 2 * sizeof n, sizeof t.hits);
+    t.flux.resize(n);
+    t.flux2.resize(n);
+    std::memcpy(t.flux.data(), b.data() + kHead, n * sizeof(double));
+    std::memcpy(t.flux2.data(), b.data() + kHead + n * sizeof(double), n * sizeof(double));
+    return t;
 }
 
 ReceiverLoad ReceiverTally::load(const Receiver& rx) const {

@@ -13,6 +13,7 @@
 // housing walls) is left out: it is the diffuse part, not the optics'. The estimate is
 // unbiased; its standard error is the photons' own spread.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "imphoton/scene/scene.h"
@@ -59,6 +60,10 @@ struct ReceiverTally {
     uint64_t photons = 0, hits = 0;
     void add(const ReceiverTally& o);
     ReceiverLoad load(const Receiver& rx) const;
+    /// As bytes, between the ranks of a shared run (core/process_team.h).
+    std::string bytes() const;
+    /// Throws std::logic_error on bytes that are not a tally's.
+    static ReceiverTally fromBytes(const std::string& b);
 };
 
 /// Photons first .. first + count - 1 of a sun toward `toSun` (unit, render coordinates).

@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <stdexcept>
 
 #include "imphoton/core/error.h"
 #include "imphoton/hud/hud_optics.h"
@@ -74,7 +76,7 @@ HudSunload makeHudSunload(const SceneDescription& full, const hud::HudBuild& hud
 
 SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
                       const std::function<void(int, double)>& onRound,
-                      const std::atomic<bool>* stop) {
+                      const std::atomic<bool>* stop, const ProcessTeam* team) {
     SunloadMap m;
     m.nAzimuth = cellsOf(360, s.azimuthStepDeg, "--azimuth-step");
     m.nElevation = cellsOf(90, s.elevationStepDeg, "--elevation-step") + 1;
@@ -90,14 +92,20 @@ SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
             m.cells.push_back(c);
         }
     std::vector<ReceiverTally> tallies(m.cells.size());
+    // The cells this process traces: at the zenith every azimuth is the same sun, one cell
+    // computes it; with a team (core/process_team.h) the ranks take turns over the cells.
+    const int ranks = team ? team->size() : 1, rank = team ? team->rank() : 0;
+    std::vector<size_t> mine;
+    for (size_t i = 0, k = 0; i < m.cells.size(); ++i) {
+        if (m.cells[i].elevationDeg >= 90 && m.cells[i].azimuthDeg > 0) continue;
+        if (static_cast<int>(k++ % static_cast<size_t>(ranks)) == rank) mine.push_back(i);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     LoadSettings ls;
     ls.seed = s.seed;
     for (;;) {
-        for (size_t i = 0; i < m.cells.size(); ++i) {
+        for (size_t i : mine) {
             const SunloadCell& c = m.cells[i];
-            // At the zenith every azimuth is the same sun: one cell computes it.
-            if (c.elevationDeg >= 90 && c.azimuthDeg > 0) continue;
             const Vec3 toSun = toFloat(vehicleSunDirection(c.azimuthDeg, c.elevationDeg));
             tallies[i].add(s.pathTracing ? traceSunOnReceiverByPathTracing(*h.scene, h.lcd, toSun,
                                                                            ls, i, m.photonsPerCell,
@@ -108,8 +116,34 @@ SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
         m.photonsPerCell += s.photonsPerRound;
         ++m.rounds;
         m.timeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (onRound) onRound(m.rounds, m.timeS);
-        if ((stop && *stop) || m.timeS * (m.rounds + 1) / m.rounds > s.timeS) break;
+        if (onRound && rank == 0) onRound(m.rounds, m.timeS);
+        // The leader's clock and interrupt decide for every rank: the same rounds everywhere.
+        std::string more(
+            1, (stop && *stop) || m.timeS * (m.rounds + 1) / m.rounds > s.timeS ? '\0' : '\1');
+        if (team) team->broadcast(more);
+        if (more[0] == '\0') break;
+    }
+    if (team && ranks > 1) {
+        // Every rank's tallies to the leader: (cell, size, tally bytes) each.
+        std::string b;
+        for (size_t i : mine) {
+            const std::string t = tallies[i].bytes();
+            const uint64_t head[2] = {i, t.size()};
+            b.append(reinterpret_cast<const char*>(head), sizeof head);
+            b += t;
+        }
+        const std::vector<std::string> all = team->gather(b);
+        if (rank != 0) return m;
+        for (size_t r = 1; r < all.size(); ++r)
+            for (size_t at = 0; at + 2 * sizeof(uint64_t) <= all[r].size();) {
+                uint64_t head[2];
+                std::memcpy(head, all[r].data() + at, sizeof head);
+                at += sizeof head;
+                if (head[0] >= tallies.size() || head[1] > all[r].size() - at)
+                    throw std::logic_error("a rank's sun-load tallies are damaged");
+                tallies[head[0]] = ReceiverTally::fromBytes(all[r].substr(at, head[1]));
+                at += head[1];
+            }
     }
     for (size_t i = 0; i < m.cells.size(); ++i) {
         const size_t from = m.cells[i].elevationDeg >= 90 ? (i / m.nAzimuth) * m.nAzimuth : i;

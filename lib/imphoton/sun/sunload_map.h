@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 
+#include "imphoton/core/process_team.h"
 #include "imphoton/hud/hud_build.h"
 #include "imphoton/sun/sunload.h"
 
@@ -79,9 +80,11 @@ struct SunloadMap {
 
 /// Throws InputError for a step that is not in (0, 90] (elevation) or (0, 360] (azimuth).
 /// onRound(rounds done, seconds so far) after every round; `stop` (may be null) ends the map
-/// after the running round.
+/// after the running round. With a `team` (core/process_team.h) its ranks trace the cells in
+/// turn, the leader's clock and `stop` end the rounds, and the leader's map is the one a
+/// single process makes of as many rounds (the other ranks' has no loads).
 SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
                       const std::function<void(int, double)>& onRound = {},
-                      const std::atomic<bool>* stop = nullptr);
+                      const std::atomic<bool>* stop = nullptr, const ProcessTeam* team = nullptr);
 
 }  // namespace imphoton::sun

@@ -70,10 +70,11 @@ std::vector<Moment> routeMoments(const std::vector<sky::Geodetic>& route, const 
 }
 
 std::vector<SeriesPoint> sunloadSeries(const HudSunload& h, const std::vector<Moment>& moments,
-                                       uint64_t photons, uint64_t seed, double turbidity) {
+                                       uint64_t photons, uint64_t seed, double turbidity,
+                                       const ProcessTeam* team) {
     std::vector<SeriesPoint> out;
-    LoadSettings ls;
-    ls.seed = seed;
+    std::vector<Vec3d> toSun;  // in the vehicle frame
+    std::vector<long> sunUp;
     for (size_t i = 0; i < moments.size(); ++i) {
         SeriesPoint p;
         p.moment = moments[i];
@@ -83,16 +84,32 @@ std::vector<SeriesPoint> sunloadSeries(const HudSunload& h, const std::vector<Mo
         sky::SceneFrame frame;
         frame.vehicle = true;
         frame.headingDeg = p.moment.headingDeg;
-        const Vec3d v = frame.fromEnu(day.sunEnu);
+        toSun.push_back(frame.fromEnu(day.sunEnu));
         p.sunElevationDeg = day.sun.elevationDeg;
         p.sunAzimuthDeg = std::fmod(day.sun.azimuthDeg - p.moment.headingDeg + 720.0, 360.0);
         p.normalLx = day.directNormalLx;
-        if (p.normalLx > 0 && v.z > 0) {
-            p.load = traceSunOnReceiver(*h.scene, h.lcd, h.aim, toFloat(v), ls, i, 0, photons)
-                         .load(h.lcd);
-            p.inAcceptance = p.load.peak >= 1;
-        }
+        if (p.normalLx > 0 && toSun.back().z > 0) sunUp.push_back(static_cast<long>(i));
         out.push_back(std::move(p));
+    }
+    LoadSettings ls;
+    ls.seed = seed;
+    // Photons of moment i: the moment's own random stream, whichever rank traces them.
+    const auto trace = [&](long i) {
+        return traceSunOnReceiver(*h.scene, h.lcd, h.aim, toFloat(toSun[i]), ls,
+                                  static_cast<size_t>(i), 0, photons);
+    };
+    const auto finish = [&](long i, const ReceiverTally& t) {
+        out[i].load = t.load(h.lcd);
+        out[i].inAcceptance = out[i].load.peak >= 1;
+    };
+    if (team && team->size() > 1) {
+        // The moments with the sun up cost the same: handed out in time order.
+        shareWork(
+            *team, sunUp, [&](long i, const std::function<void()>&) { return trace(i).bytes(); },
+            [&](long i, int, const std::string& b) { finish(i, ReceiverTally::fromBytes(b)); });
+        if (team->rank() != 0) return {};
+    } else {
+        for (long i : sunUp) finish(i, trace(i));
     }
     return out;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "imphoton/core/process_team.h"
 #include "imphoton/sky/civil_time.h"
 #include "imphoton/sky/site_frame.h"
 #include "imphoton/sky/solar_position.h"
@@ -45,8 +46,12 @@ struct SeriesPoint {
     bool inAcceptance = false;
 };
 
-/// photons per moment with the sun up; `turbidity` of the clear-sky beam.
+/// photons per moment with the sun up; `turbidity` of the clear-sky beam. With a `team`
+/// (core/process_team.h) the moments with the sun up are handed out to its ranks, and the
+/// leader's result is the series one process computes (every number the same); the other
+/// ranks get an empty list.
 std::vector<SeriesPoint> sunloadSeries(const HudSunload& h, const std::vector<Moment>& moments,
-                                       uint64_t photons, uint64_t seed, double turbidity = 2.5);
+                                       uint64_t photons, uint64_t seed, double turbidity = 2.5,
+                                       const ProcessTeam* team = nullptr);
 
 }  // namespace imphoton::sun

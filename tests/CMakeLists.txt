@@ -472,6 +472,9 @@ target_link_libraries(imphoton_digest_tests PRIVATE imphoton_io GTest::gtest_mai
 target_compile_definitions(imphoton_digest_tests PRIVATE IMPHOTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPHOTON_CLI="$<TARGET_FILE:imphoton>"
   IMPHOTON_DIGESTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/baselines/image_digests.tsv")
+if (IMPHOTON_VTK)
+  target_compile_definitions(imphoton_digest_tests PRIVATE IMPHOTON_HAVE_VTK_READERS)
+endif ()
 add_dependencies(imphoton_digest_tests imphoton)
 gtest_discover_tests(imphoton_digest_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS digest)

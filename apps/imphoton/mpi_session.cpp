@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -36,6 +37,11 @@ MpiSession::MpiSession(int* argc, char*** argv) {
     MPI_Comm_size(MPI_COMM_WORLD, &m_size);
 #else
     (void)argc, (void)argv;
+    if (launchedByMpi())
+        std::fprintf(stderr,
+                     "imphoton: warning: started by an MPI launcher, but this build has no MPI "
+                     "(built with -DIMPHOTON_MPI=OFF or without libopenmpi-dev): every process "
+                     "runs the whole command on its own\n");
 #endif
 }
 
@@ -100,6 +106,8 @@ void MpiSession::broadcast(std::string& bytes) const {
     for (size_t at = 0; at < bytes.size(); at += kPiece)
         MPI_Bcast(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)),
                   MPI_CHAR, 0, MPI_COMM_WORLD);
+#else
+    (void)bytes;
 #endif
 }
 

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -101,6 +102,13 @@ class ImageDigest : public ::testing::TestWithParam<DigestCase> {};
 
 TEST_P(ImageDigest, PixelsAreBitIdenticalToTheRecordedRender) {
     const DigestCase& c = GetParam();
+#ifndef IMPHOTON_HAVE_VTK_READERS
+    // A build without the VTK layer reads no mesh files (its scene files say so).
+    std::ifstream sceneFile(std::string(IMPHOTON_SOURCE_DIR) + "/" + c.scene);
+    const std::string sceneText{std::istreambuf_iterator<char>(sceneFile), {}};
+    if (sceneText.find("\"mesh\"") != std::string::npos)
+        GTEST_SKIP() << c.scene << " has a mesh file, which needs the VTK readers";
+#endif
     const fs::path dir = fs::temp_directory_path() / "imphoton_digest";
     fs::create_directories(dir);
     const fs::path out = dir / (caseName(c) + ".exr");

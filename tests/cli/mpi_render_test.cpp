@@ -101,4 +101,21 @@ TEST(MpiRender, ATargetReachedWithinARoundStopsWhereOneProcessStops) {
     EXPECT_NE(phases(one) % 3, 0) << one;
 }
 
+TEST(MpiRender, ARunResumedUnderTwoRanksGoesOnAsOneProcess) {
+    // 5 phases on one process (in the middle of the plan block 4-7), resumed to 11 under two
+    // ranks: the image of 11 phases on one process.
+    const fs::path dir = fs::temp_directory_path() / "imphoton_mpi_render_resume";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string state = (dir / "run.state").string();
+    ASSERT_EQ(render(1, "--method cpim --phases 11 --seed 4", dir / "one.exr"), 0);
+    ASSERT_EQ(render(1, "--method cpim --phases 5 --seed 4 --resume " + state, dir / "part.exr"),
+              0);
+    ASSERT_EQ(render(2, "--method cpim --phases 11 --seed 4 --resume " + state, dir / "two.exr"), 0)
+        << readText(dir / "two.exr.out");
+    expectSameImage(dir / "one.exr", dir / "two.exr");
+    EXPECT_NE(readText(dir / "two.exr.out").find("11 phases (5 resumed)"), std::string::npos)
+        << readText(dir / "two.exr.out");
+}
+
 }  // namespace

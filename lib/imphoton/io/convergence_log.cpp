@@ -36,6 +36,7 @@ std::string convergenceLogJson(const RenderResult& r, const RenderSettings& s,
         {"seed", s.seed},     {"threads", s.threads}, {"max_depth", s.maxDepth}};
     // Processes that shared the phases (mpirun); each ran `threads` threads.
     j["ranks"] = s.team ? s.team->size() : 1;
+    if (s.team) j["bytes_between_ranks"] = r.bytesBetweenRanks;
     json passes = json::array();
     for (const PassInfo& p : r.passes)
         passes.push_back({{"name", p.name}, {"ran", p.ran}, {"reason", p.reason}});

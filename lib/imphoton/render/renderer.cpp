@@ -275,6 +275,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             std::string bytes = leader ? encodeRoundPlan(plan) : std::string();
             team->broadcast(bytes);
             if (!leader) plan = decodeRoundPlan(bytes);
+            res.bytesBetweenRanks += bytes.size() * static_cast<uint64_t>(ranks - 1);
         }
         if (plan.stop) break;
 
@@ -300,10 +301,13 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         }
         std::vector<PhaseOutcome> outcomes;
         if (team) {
-            std::vector<std::string> all = team->gather(renders ? encodePhaseOutcome(mine) : "");
+            // The leader keeps its own phase as it is.
+            std::vector<std::string> all =
+                team->gather(renders && !leader ? encodePhaseOutcome(mine) : std::string());
             if (!leader) continue;
             for (uint32_t r = 0; r < plan.count; ++r)
                 outcomes.push_back(r == 0 ? std::move(mine) : decodePhaseOutcome(all[r]));
+            for (size_t r = 1; r < all.size(); ++r) res.bytesBetweenRanks += all[r].size();
         } else {
             outcomes.push_back(std::move(mine));
         }

@@ -127,6 +127,8 @@ struct RenderResult {
     BlockPlan blockPlan;  ///< the plan of the last phase's block
     /// Phases of this result rendered by an earlier process (0 unless resumed).
     int resumedPhases = 0;
+    /// With a team: the bytes the leader sent (round plans) and received (phase images).
+    uint64_t bytesBetweenRanks = 0;
 };
 
 /// A warning when the noise part of the estimated error has risen well above (1.5 x) the

@@ -19,24 +19,25 @@ seconds() {  # wall time of a command, in seconds
   t1=$(date +%s.%N)
   python3 -c "print(f'{$t1 - $t0:.2f}')"
 }
-row() {  # name, then the command after the launcher
-  local name="$1"
-  shift
+row() {  # tag, name, then the command after the launcher
+  local tag="$1" name="$2"
+  shift 2
   local one two
-  one=$(seconds "$@" -o "$OUT/one")
-  two=$(seconds mpirun -np 2 "$@" -o "$OUT/two")
+  one=$(seconds "$@" -o "$OUT/$tag-one")
+  two=$(seconds mpirun -np 2 "$@" -o "$OUT/$tag-two")
+  test -e "$OUT/$tag-two" || { echo "mpirun -np 2 $* failed" >&2; exit 1; }
   python3 -c "print(f'| $name | $one | $two | {$one / $two:.2f} |')"
 }
 
 echo "| run | 1 rank (s) | 2 ranks (s) | speed-up |"
 echo "|---|---|---|---|"
-row "study, 4 conditions, $PHASES + $PHASES phases each" \
+row study "study, 4 conditions, $PHASES + $PHASES phases each" \
   "$B" study "$ROOT/data/bench/hud_four_conditions.json" --phases "$PHASES" --threads 1 --quiet
 for m in pt cpim; do
-  row "render, Cornell box 320 x 240, $m, 64 phases" \
+  row "$m" "render, Cornell box 320 x 240, $m, 64 phases" \
     "$B" render "$ROOT/data/scenes/cornell.json" --method "$m" --phases 64 --width 320 \
     --height 240 --threads 1 --checkpoint 0 --quiet
-  python3 - "$OUT/two.log.json" "$m" <<'PY'
+  python3 - "$OUT/$m-two.log.json" "$m" <<'PY'
 import json, sys
 log = json.load(open(sys.argv[1]))
 n = len(log["phases"])

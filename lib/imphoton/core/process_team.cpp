@@ -29,6 +29,15 @@ void shareWork(const ProcessTeam& team, const std::vector<long>& order,
         }
     };
     const std::function<void()> serveNow = [&] { answer(false); };
+    // Every other rank asks as soon as it starts: the first items go to them before the
+    // leader takes one, so none waits for the leader's first pause.
+    int asked = 0;
+    while (asked < team.size() - 1) {
+        for (const ProcessTeam::Delivery& d : team.serve(next, true)) {
+            ++asked;
+            released += d.released ? 1 : 0;
+        }
+    }
     for (long i; (i = next()) >= 0;) {
         std::string r = work(i, serveNow);
         take(i, 0, r);

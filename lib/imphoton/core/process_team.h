@@ -7,8 +7,10 @@
 // everyone's bytes to the leader (gather). Shared lists of independent items (shareWork):
 // the items are handed out one at a time, in the order given (the largest first), to
 // whichever rank asks: a rank asks when it has finished one, handing in its result, and gets
-// the next. The leader (rank 0) works on items too and answers the others whenever its work
-// lets it (between render phases: ProcessTeam::serve), so a rank waits at most about that long.
+// the next. The first items go to the other ranks (the leader waits for their first
+// request); then the leader (rank 0) works on items too and answers the others whenever its
+// work lets it (between render phases: ProcessTeam::serve), so a rank waits at most about that
+// long.
 #include <functional>
 #include <string>
 #include <vector>

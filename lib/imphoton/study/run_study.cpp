@@ -198,8 +198,10 @@ void measureSunReflex(const ConditionRenders& cr, uint64_t seed, StudyResult* re
     res->sunReflexPeakCdM2 = l.peak * en * h.reflexPerLx;
 }
 
+// `between` (may be empty) is called between the longer steps (a shared study's leader
+// answers the other ranks there).
 StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t index,
-                             const ConditionRenders& cr) {
+                             const ConditionRenders& cr, const std::function<void()>& between) {
     analysis::GlareOptions go;
     go.projection = analysis::Projection::Equidistant;
     go.fovDeg = 180;
@@ -227,7 +229,9 @@ StudyResult measureCondition(const Study& st, const StudyCondition& c, size_t in
         res.sunVisibleFraction = cr.sunView->visibleFraction;
         res.sunEyeIlluminanceLx = cr.sunView->eyeIlluminanceLx;
         res.sunAngleFromViewDeg = cr.sunView->angleFromViewDeg;
+        if (between) between();
         measureSunReflex(cr, cr.settings.seed, &res);
+        if (between) between();
     } else if (sf.solarDirection) {
         const Vec3 v = cr.scene->camera().frame().n;
         res.sunAngleFromViewDeg =
@@ -291,8 +295,9 @@ std::optional<StudyResult> renderedCondition(const Study& st, size_t ci, const S
     const StudyCondition& c = st.conditions[ci];
     ConditionRenders cr;
     if (!renderCondition(st, c, ci, o, &cr)) return std::nullopt;
-    StudyResult res = measureCondition(st, c, ci, cr);
+    StudyResult res = measureCondition(st, c, ci, cr, o.onAnyPhase);
     writeCondition(fs::path(o.outputDir), c, res, cr);
+    if (o.onAnyPhase) o.onAnyPhase();
     // An interrupted condition keeps its images but is not finished: a resumed study renders
     // it again.
     if (!(o.interrupt && o.interrupt->stop))

@@ -37,8 +37,9 @@ struct StudyRunOptions {
     std::function<void(const std::string&)> onMessage;
     PhaseCallback onPhase;
     std::function<void()> onRenderEnd;
-    /// After every phase of every render, the fisheye's too (where the leader of a shared study
-    /// answers the other ranks).
+    /// After every phase of every render, the fisheye's too, and between the longer steps of
+    /// measuring and writing a condition (where the leader of a shared study answers the other
+    /// ranks).
     std::function<void()> onAnyPhase;
 };
 

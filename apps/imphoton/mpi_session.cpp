@@ -71,30 +71,33 @@ void sendBytes(const std::string& bytes, int to, int tag) {
                  to, tag, MPI_COMM_WORLD);
 }
 
-std::string receiveBytes(int from, int tag) {
+// Into `bytes`, which keeps its memory (resize within the capacity touches no new pages).
+void receiveBytes(int from, int tag, std::string* bytes) {
     uint64_t len = 0;
     MPI_Recv(&len, 1, MPI_UINT64_T, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    std::string bytes(static_cast<size_t>(len), '\0');
-    for (size_t at = 0; at < bytes.size(); at += kPiece)
-        MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)), MPI_CHAR,
-                 from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    return bytes;
+    bytes->resize(static_cast<size_t>(len));
+    for (size_t at = 0; at < bytes->size(); at += kPiece)
+        MPI_Recv(bytes->data() + at, static_cast<int>(std::min(kPiece, bytes->size() - at)),
+                 MPI_CHAR, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 }
 }  // namespace
 #endif
 
-std::vector<std::string> MpiSession::gather(const std::string& mine) const {
-    if (!distributed()) return {mine};
-    std::vector<std::string> out;
+void MpiSession::gatherInto(const std::string& mine, std::vector<std::string>* all) const {
+    if (!distributed()) {
+        all->assign(1, mine);
+        return;
+    }
 #ifdef IMPHOTON_HAVE_MPI
     if (m_rank != 0) {
+        all->clear();
         sendBytes(mine, 0, kGatherTag);
-        return out;
+        return;
     }
-    out.push_back(mine);
-    for (int r = 1; r < m_size; ++r) out.push_back(receiveBytes(r, kGatherTag));
+    all->resize(static_cast<size_t>(m_size));
+    (*all)[0] = mine;
+    for (int r = 1; r < m_size; ++r) receiveBytes(r, kGatherTag, &(*all)[r]);
 #endif
-    return out;
 }
 
 void MpiSession::broadcast(std::string& bytes) const {
@@ -141,7 +144,7 @@ std::vector<ProcessTeam::Delivery> MpiSession::serve(const std::function<long()>
         int64_t done = -1;
         MPI_Recv(&done, 1, MPI_INT64_T, d.rank, kHandInTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         d.done = static_cast<long>(done);
-        d.result = receiveBytes(d.rank, kHandInTag);
+        receiveBytes(d.rank, kHandInTag, &d.result);
         const int64_t answer = next();
         d.released = answer < 0;
         MPI_Send(&answer, 1, MPI_INT64_T, d.rank, kAnswerTag, MPI_COMM_WORLD);

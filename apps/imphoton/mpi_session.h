@@ -25,8 +25,7 @@ class MpiSession final : public ProcessTeam {
     int size() const override { return m_size; }
     bool distributed() const { return m_size > 1; }
     bool leader() const { return m_rank == 0; }
-    /// Every rank's string, in rank order, at rank 0 (the others get an empty list).
-    std::vector<std::string> gather(const std::string& mine) const override;
+    void gatherInto(const std::string& mine, std::vector<std::string>* all) const override;
     /// Rank 0's string to every rank.
     void broadcast(std::string& bytes) const override;
     long handIn(long done, const std::string& result) const override;

@@ -45,7 +45,11 @@ TEST(PhaseWire, APlanAndAPhaseComeBackAsTheyWent) {
     o.image.width = 2, o.image.height = 1;
     o.image.pixels = {Rgb(1.f, 2.f, 3.f), Rgb(-0.f, 1e30f, 4.f)};
     o.image.quarters = {1, 2, 3, 4, 5, 6, 7, 8};
-    const PhaseOutcome b = decodePhaseOutcome(encodePhaseOutcome(o));
+    std::string bytes;
+    encodePhaseOutcome(o, &bytes);
+    PhaseOutcome b;
+    b.image.bias = {9.f};  // what the message does not hold goes
+    decodePhaseOutcome(bytes, &b);
     EXPECT_EQ(std::memcmp(&b.stats, &o.stats, sizeof o.stats), 0);
     EXPECT_EQ(b.timeS, 0.125);
     EXPECT_EQ(b.image.width, 2);
@@ -65,7 +69,8 @@ TEST(PhaseWire, ADamagedMessageIsRefused) {
     EXPECT_THROW(decodeRoundPlan(bytes + "x"), std::logic_error);
     // A vector length past the message's end.
     PhaseOutcome o;
-    std::string ob = encodePhaseOutcome(o);
+    std::string ob;
+    encodePhaseOutcome(o, &ob);
     ob[sizeof(PhaseStats) + sizeof(double) + 2 * sizeof(int)] = '\x7f';
-    EXPECT_THROW(decodePhaseOutcome(ob), std::logic_error);
+    EXPECT_THROW(decodePhaseOutcome(ob, &o), std::logic_error);
 }

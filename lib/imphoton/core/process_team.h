@@ -25,7 +25,13 @@ class ProcessTeam {
     /// The leader's bytes to every rank (replaced at the others).
     virtual void broadcast(std::string& bytes) const = 0;
     /// Every rank's bytes at the leader, in rank order; the others get an empty list.
-    virtual std::vector<std::string> gather(const std::string& mine) const = 0;
+    std::vector<std::string> gather(const std::string& mine) const {
+        std::vector<std::string> all;
+        gatherInto(mine, &all);
+        return all;
+    }
+    /// The same into `all`, whose strings keep their memory from call to call.
+    virtual void gatherInto(const std::string& mine, std::vector<std::string>* all) const = 0;
 
     /// A rank other than the leader: hands in the item it finished (done < 0: none) with its
     /// result as bytes, and returns the next item to do (< 0: none left).

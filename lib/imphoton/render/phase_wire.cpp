@@ -13,20 +13,24 @@ static_assert(std::is_trivially_copyable_v<Rgb>, "pixels travel as bytes");
 
 class Writer {
   public:
+    Writer() = default;
+    explicit Writer(std::string* into) : m_into(into) {}
     template <class T>
     void put(const T& v) {
         static_assert(std::is_trivially_copyable_v<T>);
-        m_bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+        out().append(reinterpret_cast<const char*>(&v), sizeof v);
     }
     template <class T>
     void putVector(const std::vector<T>& v) {
         put(static_cast<uint64_t>(v.size()));
-        m_bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+        out().append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     }
     std::string take() { return std::move(m_bytes); }
 
   private:
+    std::string& out() { return m_into ? *m_into : m_bytes; }
     std::string m_bytes;
+    std::string* m_into = nullptr;
 };
 
 class Reader {
@@ -41,13 +45,12 @@ class Reader {
         return v;
     }
     template <class T>
-    std::vector<T> getVector() {
+    void getVector(std::vector<T>* v) {
         const uint64_t n = get<uint64_t>();
         if (n > (m_bytes.size() - m_at) / sizeof(T)) fail();
-        std::vector<T> v(static_cast<size_t>(n));
-        std::memcpy(v.data(), m_bytes.data() + m_at, v.size() * sizeof(T));
-        m_at += v.size() * sizeof(T);
-        return v;
+        v->resize(static_cast<size_t>(n));
+        std::memcpy(v->data(), m_bytes.data() + m_at, v->size() * sizeof(T));
+        m_at += v->size() * sizeof(T);
     }
     void end() const {
         if (m_at != m_bytes.size()) fail();
@@ -84,13 +87,13 @@ RoundPlan decodeRoundPlan(const std::string& bytes) {
     p.first = r.get<uint32_t>();
     p.count = r.get<uint32_t>();
     p.lightPaths = r.get<uint64_t>();
-    p.carried = r.getVector<int64_t>();
+    r.getVector(&p.carried);
     r.end();
     return p;
 }
 
-std::string encodePhaseOutcome(const PhaseOutcome& o) {
-    Writer w;
+void encodePhaseOutcome(const PhaseOutcome& o, std::string* into) {
+    Writer w(into);
     w.put(o.stats);
     w.put(o.timeS);
     w.put(o.image.width);
@@ -98,21 +101,18 @@ std::string encodePhaseOutcome(const PhaseOutcome& o) {
     w.putVector(o.image.pixels);
     w.putVector(o.image.quarters);
     w.putVector(o.image.bias);
-    return w.take();
 }
 
-PhaseOutcome decodePhaseOutcome(const std::string& bytes) {
+void decodePhaseOutcome(const std::string& bytes, PhaseOutcome* o) {
     Reader r(bytes);
-    PhaseOutcome o;
-    o.stats = r.get<PhaseStats>();
-    o.timeS = r.get<double>();
-    o.image.width = r.get<int>();
-    o.image.height = r.get<int>();
-    o.image.pixels = r.getVector<Rgb>();
-    o.image.quarters = r.getVector<float>();
-    o.image.bias = r.getVector<float>();
+    o->stats = r.get<PhaseStats>();
+    o->timeS = r.get<double>();
+    o->image.width = r.get<int>();
+    o->image.height = r.get<int>();
+    r.getVector(&o->image.pixels);
+    r.getVector(&o->image.quarters);
+    r.getVector(&o->image.bias);
     r.end();
-    return o;
 }
 
 }  // namespace imphoton

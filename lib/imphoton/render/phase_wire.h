@@ -31,7 +31,9 @@ struct PhaseOutcome {
 
 std::string encodeRoundPlan(const RoundPlan& p);
 RoundPlan decodeRoundPlan(const std::string& bytes);
-std::string encodePhaseOutcome(const PhaseOutcome& o);
-PhaseOutcome decodePhaseOutcome(const std::string& bytes);
+/// Appends to `into`, and reads into `o`, reusing their memory (a phase image is megabytes,
+/// and sent every round).
+void encodePhaseOutcome(const PhaseOutcome& o, std::string* into);
+void decodePhaseOutcome(const std::string& bytes, PhaseOutcome* o);
 
 }  // namespace imphoton

@@ -248,7 +248,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         phaseLimit = std::min<uint32_t>(
             phaseLimit, static_cast<uint32_t>((s.spp + s.samplesPerPhase - 1) / s.samplesPerPhase));
 
-    PhaseImage img;
+    // Kept from round to round, so that the phase images and the messages reuse their memory:
+    // outcomes[r] is rank r's phase of the round at the leader (slot 0: this rank's own).
+    std::vector<PhaseOutcome> outcomes(static_cast<size_t>(ranks));
+    std::string sent;
+    std::vector<std::string> received;
     const int myRank = team ? team->rank() : 0;
     while (true) {
         // ---- the leader plans the round ----
@@ -280,7 +284,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
         if (plan.stop) break;
 
         // ---- every rank renders its phase of the round ----
-        PhaseOutcome mine;
+        PhaseOutcome& mine = outcomes[0];
         const bool renders = static_cast<uint32_t>(myRank) < plan.count;
         if (renders) {
             const uint32_t index = plan.first + static_cast<uint32_t>(myRank);
@@ -296,26 +300,26 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             ctx.mapMemoryBytes = std::max(0.0, mapBudget);
             ctx.carried = plan.carried;
             const double start = elapsed();
-            mine.stats = integrator->runPhase(scene, ctx, team ? mine.image : img);
+            mine.stats = integrator->runPhase(scene, ctx, mine.image);
             mine.timeS = elapsed() - start;
         }
-        std::vector<PhaseOutcome> outcomes;
         if (team) {
             // The leader keeps its own phase as it is.
-            std::vector<std::string> all =
-                team->gather(renders && !leader ? encodePhaseOutcome(mine) : std::string());
+            sent.clear();
+            if (renders && !leader) encodePhaseOutcome(mine, &sent);
+            team->gatherInto(sent, &received);
             if (!leader) continue;
-            for (uint32_t r = 0; r < plan.count; ++r)
-                outcomes.push_back(r == 0 ? std::move(mine) : decodePhaseOutcome(all[r]));
-            for (size_t r = 1; r < all.size(); ++r) res.bytesBetweenRanks += all[r].size();
-        } else {
-            outcomes.push_back(std::move(mine));
+            for (uint32_t r = 1; r < plan.count; ++r) {
+                decodePhaseOutcome(received[r], &outcomes[r]);
+                res.bytesBetweenRanks += received[r].size();
+            }
         }
         ++rounds;
 
         // ---- the leader takes in the round's phases in order ----
-        for (PhaseOutcome& o : outcomes) {
-            const PhaseImage& phaseImg = team ? o.image : img;
+        for (uint32_t r = 0; r < plan.count; ++r) {
+            const PhaseOutcome& o = outcomes[r];
+            const PhaseImage& phaseImg = o.image;
             const PhaseStats& st = o.stats;
             if (st.aborted) {
                 res.stopReason = "interrupted (running phase discarded)";
@@ -356,7 +360,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
             if (onPhase) onPhase(res, s);
             // A limit reached within a round drops the round's later phases: the run is then
             // the one a single process would have rendered.
-            res.stopReason = limitReached(rec, &o == &outcomes.back() ? rounds : 0);
+            res.stopReason = limitReached(rec, r + 1 == plan.count ? rounds : 0);
             if (!res.stopReason.empty()) break;
         }
         if (res.stopReason.empty() && interrupt && interrupt->stop) res.stopReason = "interrupted";

@@ -2,7 +2,7 @@
 # Wall time with 1 and 2 MPI ranks of 1 thread each, side by side in one run: a 4-condition
 # HUD study (data/bench/hud_four_conditions.json, a fixed phase count per render) and fixed-
 # phase renders of the Cornell box; the bytes sent per phase from the render's log. Prints a
-# Markdown table for BENCHMARKS.md. Usage: scripts/mpi_bench.sh [BUILD_DIR] [STUDY_PHASES]
+# Markdown table for BENCHMARKS.md. Usage: scripts/mpi_bench.sh [BUILD_DIR] [STUDY_PHASES] [RENDER_PHASES]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
@@ -33,9 +33,10 @@ echo "| run | 1 rank (s) | 2 ranks (s) | speed-up |"
 echo "|---|---|---|---|"
 row study "study, 4 conditions, $PHASES + $PHASES phases each" \
   "$B" study "$ROOT/data/bench/hud_four_conditions.json" --phases "$PHASES" --threads 1 --quiet
+RPHASES="${3:-64}"
 for m in pt cpim; do
-  row "$m" "render, Cornell box 320 x 240, $m, 64 phases" \
-    "$B" render "$ROOT/data/scenes/cornell.json" --method "$m" --phases 64 --width 320 \
+  row "$m" "render, Cornell box 320 x 240, $m, $RPHASES phases" \
+    "$B" render "$ROOT/data/scenes/cornell.json" --method "$m" --phases "$RPHASES" --width 320 \
     --height 240 --threads 1 --checkpoint 0 --quiet
   python3 - "$OUT/$m-two.log.json" "$m" <<'PY'
 import json, sys

@@ -401,6 +401,28 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     EXPECT_EQ(probes, 3);      // phases 17, 33, 49: imphotons stored, their hits counted
 }
 
+TEST(StiffCaustics, TheLightPathsThatReachAnImphotonAreCounted) {
+    // What guiding light paths would have to change: in a closed room a share of cpim's light
+    // paths hit an imphoton; over the open ground (a 1.4 km disc of sun paths for a few square
+    // metres in view) almost none does.
+    RenderSettings s;
+    s.method = "cpim";
+    s.phases = 1;
+    s.samplesPerPhase = 4;
+    const PhaseStats closed = render(*Scene::build(lampRoom(32, 24)), s).phases[0].stats;
+    const PhaseStats open = render(*Scene::build(sunlitWallOverGround()), s).phases[0].stats;
+    for (const PhaseStats* p : {&closed, &open}) {
+        ASSERT_TRUE(p->imphotonsStored);
+        EXPECT_LE(p->lightPathsReachingImphotons, p->imphotonHits);  // each had a hit
+        EXPECT_LE(p->lightPathsReachingImphotons, p->lightPaths);
+    }
+    // The room: 3.8 % (the Cornell box at 160 x 120: 41 %); the open ground: none.
+    EXPECT_GT(100 * closed.lightPathsReachingImphotons, closed.lightPaths)
+        << closed.lightPathsReachingImphotons << " of " << closed.lightPaths;
+    EXPECT_LT(1000 * open.lightPathsReachingImphotons, open.lightPaths)
+        << open.lightPathsReachingImphotons << " of " << open.lightPaths;
+}
+
 TEST(StiffGeometry, AMirrorThroughAZeroOfRenderCoordinatesDoesNotHitItself) {
     // The camera at the world origin puts the plane z = 0 at render z = 0: its points' z is
     // exact, so their error bound along the normal is 0. A ray reflected there must still

@@ -83,6 +83,9 @@ struct PhaseStats {
     /// hits they got
     bool imphotonsStored = false;
     uint64_t imphotonHits = 0;
+    /// cpim: the light paths that hit at least one imphoton (of lightPaths): how well the
+    /// light side finds what the camera needs
+    uint64_t lightPathsReachingImphotons = 0;
     bool aborted = false;
 };
 

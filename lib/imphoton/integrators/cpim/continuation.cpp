@@ -61,18 +61,23 @@ Continuation continueForwardRays(const Scene& scene, int maxDepth,
     for (size_t wave = 0; wave < nBlocks; wave += kWave) {
         const size_t end = std::min<size_t>(nBlocks, wave + kWave);
         std::vector<std::vector<Splat>> splats(end - wave);
-        std::vector<uint64_t> waveRays(end - wave, 0), waveCandidates(end - wave, 0);
+        std::vector<uint64_t> waveRays(end - wave, 0), waveCandidates(end - wave, 0),
+            waveReached(end - wave, 0);
         tbb::parallel_for(tbb::blocked_range<size_t>(wave, end, 1), [&](const auto& r) {
             enableFlushToZero();
             for (size_t b = r.begin(); b != r.end(); ++b)
-                for (size_t si = b * kBlock; si < std::min(states.size(), (b + 1) * kBlock); ++si)
+                for (size_t si = b * kBlock; si < std::min(states.size(), (b + 1) * kBlock); ++si) {
+                    const size_t before = splats[b - wave].size();
                     continueState(scene, maxDepth, *states[si], si < stateSplit ? 0 : 1, imphotons,
                                   &splats[b - wave], &waveRays[b - wave],
                                   &waveCandidates[b - wave]);
+                    waveReached[b - wave] += splats[b - wave].size() > before ? 1 : 0;
+                }
         });
         for (size_t k = 0; k < splats.size(); ++k) {
             c.rays += waveRays[k];
             c.hits += splats[k].size();
+            c.pathsThatHit += waveReached[k];
             if (probe) continue;  // counted, not used (cpim.h)
             c.usedRays += static_cast<double>(waveRays[k]);
             c.candidates += waveCandidates[k];

@@ -154,6 +154,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     st.continuationS = secondsSince(t0);
     st.imphotonsStored = plan.storeImphotons && !aborted;
     st.imphotonHits = c.hits;
+    st.lightPathsReachingImphotons = c.pathsThatHit;
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
     t0 = Clock::now();
@@ -201,20 +202,23 @@ const Method& cpimMethod() {
                             : "skipped: no imphoton map"}};
         },
         [](const PhaseStats& s, double) {
-            return std::vector<PhaseStat>{{"light_paths", s.lightPaths},
-                                          {"caustic_photons", s.causticPhotons},
-                                          {"imphotons", s.imphotons},
-                                          {"map_bytes", s.mapBytes},
-                                          {"filter_samples", s.filterSamples},
-                                          {"filter_groups", s.filterGroups},
-                                          {"filter_bytes", s.filterBytes},
-                                          {"camera_continues", s.cameraContinues},
-                                          {"steps.forward_s", s.forwardS},
-                                          {"steps.map_build_s", s.mapBuildS},
-                                          {"steps.backward_s", s.backwardS},
-                                          {"steps.imphoton_build_s", s.imphotonBuildS},
-                                          {"steps.continuation_s", s.continuationS},
-                                          {"steps.filter_s", s.filterS}};
+            return std::vector<PhaseStat>{
+                {"light_paths", s.lightPaths},
+                {"caustic_photons", s.causticPhotons},
+                {"imphotons", s.imphotons},
+                {"map_bytes", s.mapBytes},
+                {"filter_samples", s.filterSamples},
+                {"filter_groups", s.filterGroups},
+                {"filter_bytes", s.filterBytes},
+                {"camera_continues", s.cameraContinues},
+                {"imphoton_hits", s.imphotonHits},
+                {"light_paths_reaching_imphotons", s.lightPathsReachingImphotons},
+                {"steps.forward_s", s.forwardS},
+                {"steps.map_build_s", s.mapBuildS},
+                {"steps.backward_s", s.backwardS},
+                {"steps.imphoton_build_s", s.imphotonBuildS},
+                {"steps.continuation_s", s.continuationS},
+                {"steps.filter_s", s.filterS}};
         }};
     return m;
 }

@@ -40,10 +40,10 @@
 // planBlockEnd) store none and their camera paths go on past x_k
 // instead, direct light by MIS at every non-delta vertex as the path tracer does (the rows
 // above without the imphoton row, with k unbounded: again a complete partition). The
-// phases whose index is a multiple of kStarvedProbe also store imphotons and traces the forward states into them, but
-// only count their hits: their light is the continued camera paths' in those phases too. The
-// choice rests on earlier phases only, so each phase stays an unbiased estimate; the log's
-// `camera_continues` marks such phases.
+// phases whose index is a multiple of kStarvedProbe also store imphotons and traces the forward
+// states into them, but only count their hits: their light is the continued camera paths' in those
+// phases too. The choice rests on earlier phases only, so each phase stays an unbiased estimate;
+// the log's `camera_continues` marks such phases.
 #include <vector>
 
 #include "imphoton/integrators/cpim/cpim_camera.h"

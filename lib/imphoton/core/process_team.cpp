@@ -22,22 +22,19 @@ void shareWork(const ProcessTeam& team, const std::vector<long>& order,
         return order[handedOut++];
     };
     int released = 0;
+    // Answers the ranks that asked; returns how many did.
     const auto answer = [&](bool wait) {
-        for (const ProcessTeam::Delivery& d : team.serve(next, wait)) {
+        const std::vector<ProcessTeam::Delivery> ds = team.serve(next, wait);
+        for (const ProcessTeam::Delivery& d : ds) {
             if (d.done >= 0) take(d.done, d.rank, d.result);
             released += d.released ? 1 : 0;
         }
+        return static_cast<int>(ds.size());
     };
     const std::function<void()> serveNow = [&] { answer(false); };
-    // Every other rank asks as soon as it starts: the first items go to them before the
-    // leader takes one, so none waits for the leader's first pause.
-    int asked = 0;
-    while (asked < team.size() - 1) {
-        for (const ProcessTeam::Delivery& d : team.serve(next, true)) {
-            ++asked;
-            released += d.released ? 1 : 0;
-        }
-    }
+    // Every other rank asks as soon as it starts (handing in nothing): the first items go to
+    // them before the leader takes one, so none waits for the leader's first pause.
+    for (int asked = 0; asked < team.size() - 1;) asked += answer(true);
     for (long i; (i = next()) >= 0;) {
         std::string r = work(i, serveNow);
         take(i, 0, r);

@@ -266,9 +266,9 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
                     if (done == 0 || planBlockEnd(done - 1) == done)
                         res.blockPlan = {blockLightPaths(), res.integratorState};
                     end = std::min(end, planBlockEnd(done));
+                } else {
+                    res.blockPlan.lightPaths = blockLightPaths();  // no block: every round
                 }
-                if (!planned || !choice.method->balancesLightPaths)
-                    res.blockPlan.lightPaths = blockLightPaths();
                 plan.first = done;
                 plan.count = std::max<uint32_t>(1, end - done);
                 plan.lightPaths = res.blockPlan.lightPaths;

@@ -28,6 +28,7 @@ add_library(imphoton_core STATIC
   imphoton/integrators/cpim/forward_pass.cpp
   imphoton/integrators/cpim/imphoton_pass.cpp
   imphoton/integrators/cpim/continuation.cpp
+  imphoton/integrators/cpim/light_guide.cpp
   imphoton/integrators/cpim/first_vertex_filter.cpp
   imphoton/integrators/quarter_split.cpp
   imphoton/integrators/window_chain.cpp

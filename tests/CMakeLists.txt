@@ -48,6 +48,7 @@ add_executable(imphoton_scene_tests
   scenes/reference_error_test.cpp
   scenes/resume_test.cpp
   scenes/stiff_test.cpp
+  scenes/guided_light_paths_test.cpp
   scenes/bias_test.cpp
   scenes/luminaire_test.cpp
   scenes/window_test.cpp)

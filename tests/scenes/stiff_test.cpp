@@ -10,6 +10,7 @@
 #include "imphoton/core/student_t.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/scene/scene.h"
+#include "support/render_region.h"
 #include "support/scenes.h"
 
 using namespace imphoton;
@@ -17,53 +18,6 @@ using namespace imphoton::test;
 constexpr double kPiD = std::numbers::pi;
 
 namespace {
-
-struct RegionResult {
-    double mean = 0, se = 0;
-    double firstError = 0, lastError = 0;  ///< the film's standard error after 4 and at the end
-    RenderResult render;
-};
-
-// Mean of the pixel region over the run and its standard error from the per-phase means.
-RegionResult renderRegion(const SceneDescription& d, const char* method, int phases, int spp,
-                          int x0 = 0, int x1 = -1, int y0 = 0, int y1 = -1, int maxDepth = 16384,
-                          int lightPathsPerSample = 1) {
-    auto scene = Scene::build(d);
-    const int w = d.camera.width;
-    if (x1 < 0) x1 = w;
-    if (y1 < 0) y1 = d.camera.height;
-    RenderSettings s;
-    s.method = method;
-    s.phases = phases;
-    s.samplesPerPhase = spp;
-    s.maxDepth = maxDepth;
-    // Light paths fixed at the camera samples: the phase count then sets the test's length
-    // (the balance would give the furnace up to 16 times more of its 1000-bounce paths).
-    s.photon.lightPathsPerPhase =
-        static_cast<uint64_t>(w) * d.camera.height * spp * lightPathsPerSample;
-    std::vector<double> perPhase;
-    double last = 0;
-    RegionResult out;
-    out.render = render(*scene, s, nullptr, [&](const RenderResult& r, const RenderSettings&) {
-        double sum = 0;
-        for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) sum += r.film.meanY(static_cast<size_t>(y) * w + x);
-        const double cumulative = sum / ((x1 - x0) * (y1 - y0));
-        const int p = r.film.phases();
-        perPhase.push_back(p * cumulative - (p - 1) * last);
-        last = cumulative;
-        // The standard errors behind the error bars (less Student's widening, which alone
-        // would make the bar fall from phase 4 to the end).
-        if (p == 4) out.firstError = r.film.relativeError() / errorBarFactor(4);
-    });
-    const double n = static_cast<double>(perPhase.size());
-    for (double v : perPhase) out.mean += v / n;
-    double ss = 0;
-    for (double v : perPhase) ss += (v - out.mean) * (v - out.mean);
-    out.se = std::sqrt(ss / (n - 1) / n);
-    out.lastError = out.render.film.relativeError() / errorBarFactor(out.render.film.phases());
-    return out;
-}
 
 void expectFiniteImage(const RenderResult& r) {
     EXPECT_EQ(r.droppedSamples, 0u);
@@ -386,9 +340,11 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     // of the wall get no hit: cpim must notice, let its camera paths go on (cpim.h, "Starved
     // imphotons") and agree with the path tracer.
     const SceneDescription d = sunlitWallOverGround();
-    // 64 phases: cpim without the fallback is 3.8 % low here, 7 standard errors.
+    // 64 phases: cpim without the fallback is 3.8 % low here, 7 standard errors. The guide
+    // (light_guide.h) is off: it would aim some light paths at the imphotons.
     const RegionResult pt = renderRegion(d, "pt", 64, 16);
-    const RegionResult cpim = renderRegion(d, "cpim", 64, 16);
+    const RegionResult cpim =
+        renderRegion(d, "cpim", 64, 16, 0, -1, 0, -1, 16384, 1, LightGuide::Off);
     expectFiniteImage(cpim.render);
     EXPECT_LE(std::fabs(cpim.mean - pt.mean), 4 * std::hypot(cpim.se, pt.se))
         << "cpim " << cpim.mean << " +- " << cpim.se << ", pt " << pt.mean << " +- " << pt.se;
@@ -399,28 +355,42 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     }
     EXPECT_EQ(continued, 63);  // all but the first; the probes (one in 16) go on too
     EXPECT_EQ(probes, 3);      // phases 17, 33, 49: imphotons stored, their hits counted
+    // With the guide (auto) some light paths reach the imphotons, which then serve in the
+    // phases whose hits suffice: the same luminance.
+    const RegionResult guided = renderRegion(d, "cpim", 64, 16);
+    EXPECT_LE(std::fabs(guided.mean - pt.mean), 4 * std::hypot(guided.se, pt.se))
+        << "guided cpim " << guided.mean << " +- " << guided.se << ", pt " << pt.mean;
+    EXPECT_TRUE(guided.render.phases[0].stats.guide);
 }
 
 TEST(StiffCaustics, TheLightPathsThatReachAnImphotonAreCounted) {
-    // What guiding light paths would have to change: in a closed room a share of cpim's light
-    // paths hit an imphoton; over the open ground (a 1.4 km disc of sun paths for a few square
-    // metres in view) almost none does.
+    // What guiding light paths changes: in a closed room a share of cpim's light paths hit an
+    // imphoton; over the open ground (a 1.4 km disc of sun paths for a few square metres in
+    // view) none does, unless the guide aims some of them at the imphotons.
     RenderSettings s;
     s.method = "cpim";
     s.phases = 1;
     s.samplesPerPhase = 4;
     const PhaseStats closed = render(*Scene::build(lampRoom(32, 24)), s).phases[0].stats;
+    const PhaseStats guided = render(*Scene::build(sunlitWallOverGround()), s).phases[0].stats;
+    s.photon.guideLightPaths = LightGuide::Off;
     const PhaseStats open = render(*Scene::build(sunlitWallOverGround()), s).phases[0].stats;
-    for (const PhaseStats* p : {&closed, &open}) {
+    for (const PhaseStats* p : {&closed, &open, &guided}) {
         ASSERT_TRUE(p->imphotonsStored);
         EXPECT_LE(p->lightPathsReachingImphotons, p->imphotonHits);  // each had a hit
-        EXPECT_LE(p->lightPathsReachingImphotons, p->lightPaths);
+        EXPECT_LE(p->lightPathsReachingImphotons, p->lightPaths + p->guidedLightPaths);
     }
-    // The room: 3.8 % (the Cornell box at 160 x 120: 41 %); the open ground: none.
+    // The room (no light at infinity): 3.8 %, no guide (the Cornell box at 160 x 120: 41 %).
+    EXPECT_FALSE(closed.guide);
     EXPECT_GT(100 * closed.lightPathsReachingImphotons, closed.lightPaths)
         << closed.lightPathsReachingImphotons << " of " << closed.lightPaths;
-    EXPECT_LT(1000 * open.lightPathsReachingImphotons, open.lightPaths)
-        << open.lightPathsReachingImphotons << " of " << open.lightPaths;
+    // The open ground: none, and with the guide (auto) 1.1 %, all of them the guide's.
+    EXPECT_FALSE(open.guide);
+    EXPECT_EQ(open.lightPathsReachingImphotons, 0u);
+    EXPECT_TRUE(guided.guide);
+    EXPECT_GT(200 * guided.guidedPathsReachingImphotons, guided.guidedLightPaths)
+        << guided.guidedPathsReachingImphotons << " of " << guided.guidedLightPaths;
+    EXPECT_EQ(guided.guidedPathsReachingImphotons, guided.lightPathsReachingImphotons);
 }
 
 TEST(StiffGeometry, AMirrorThroughAZeroOfRenderCoordinatesDoesNotHitItself) {

@@ -86,4 +86,13 @@ inline SceneDescription sunlitWallOverGround() {
     return d;
 }
 
+/// The same wall and ground seen from the ground's side: the camera looks at the sunlit ground
+/// before the wall, so the imphotons (the second camera vertex) lie on the wall, which the
+/// sun's light reaches after one bounce off the ground.
+inline SceneDescription sunlitGroundBeforeWall() {
+    SceneDescription d = sunlitWallOverGround();
+    d.camera.lookAt = {0, -0.5, 0};
+    return d;
+}
+
 }  // namespace imphoton::test

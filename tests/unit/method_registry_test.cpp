@@ -55,8 +55,9 @@ TEST(MethodRegistry, PhotonPassesRunOnlyWhereTheSceneNeedsThem) {
     t.indirect = true;
     t.causticsReason = "no delta surface";
     t.indirectReason = "two diffuse surfaces";
+    PhotonSettings settings;
     auto ran = [&](const char* method, const char* pass) {
-        for (const PassInfo& p : findMethod(method)->passes(t))
+        for (const PassInfo& p : findMethod(method)->passes(t, settings))
             if (p.name == pass) return p.ran;
         ADD_FAILURE() << method << " has no pass " << pass;
         return false;
@@ -65,7 +66,16 @@ TEST(MethodRegistry, PhotonPassesRunOnlyWhereTheSceneNeedsThem) {
     EXPECT_TRUE(ran("cpim", "imphoton_map"));
     EXPECT_TRUE(ran("pm", "photon_map"));
     EXPECT_FALSE(ran("pt", "caustic_map"));
+    // The guide needs a light at infinity and is not switched off.
+    EXPECT_FALSE(ran("cpim", "guide"));
+    t.lightsAtInfinity = true;
+    EXPECT_TRUE(ran("cpim", "guide"));
+    settings.guideLightPaths = LightGuide::Off;
+    EXPECT_FALSE(ran("cpim", "guide"));
+    settings.guideLightPaths = LightGuide::On;
+    EXPECT_TRUE(ran("cpim", "guide"));
     t.indirect = false;
+    EXPECT_FALSE(ran("cpim", "guide"));
     EXPECT_FALSE(ran("cpim", "continuation"));
     EXPECT_FALSE(ran("pm", "photon_map"));
 }

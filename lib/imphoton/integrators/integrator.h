@@ -16,6 +16,10 @@ namespace imphoton {
 /// Settings of the photon methods (pm, cpim). Radii are footprint based: a pixel's angular
 /// size times the unfolded path length from the camera times a factor, shrunk from phase to
 /// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
+/// cpim: whether light paths from lights at infinity are aimed at the imphotons
+/// (integrators/cpim/light_guide.h); Auto: when the imphotons' spheres are small in the scene.
+enum class LightGuide : uint8_t { Auto, On, Off };
+
 struct PhotonSettings {
     /// Light paths per phase. 0 = auto: the render loop balances them against the camera
     /// samples from the measured variance and cost of each side (render/light_path_balance.h)
@@ -29,6 +33,7 @@ struct PhotonSettings {
     /// cpim: path-space filter radius at the first vertex in pixel footprints; 0 = off
     /// (integrators/cpim/first_vertex_filter.h).
     float filterRadiusFactor = 3.f;
+    LightGuide guideLightPaths = LightGuide::Auto;  ///< cpim: render.guide_light_paths
 };
 
 struct PhaseContext {
@@ -68,8 +73,8 @@ struct PhaseStats {
     uint64_t filterSamples = 0;   ///< cpim: first vertices filtered
     uint64_t filterGroups = 0;    ///< cpim: the filter's records (samples merged per pixel)
     uint64_t filterBytes = 0;     ///< cpim: memory of the filter's records and pixel index
-    double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, continuationS = 0,
-           filterS = 0;
+    double forwardS = 0, mapBuildS = 0, backwardS = 0, imphotonBuildS = 0, guideS = 0,
+           continuationS = 0, filterS = 0;
     /// pm's and cpim's work in counted units (rays, plus map candidates at
     /// kMapCandidateCost each): the camera side's, and the part that grows with the light
     /// paths.
@@ -86,6 +91,15 @@ struct PhaseStats {
     /// cpim: the light paths that hit at least one imphoton (of lightPaths): how well the
     /// light side finds what the camera needs
     uint64_t lightPathsReachingImphotons = 0;
+    /// cpim: the guide (cpim/light_guide.h) aimed a second stream of light paths at the
+    /// imphotons: its spheres, how much denser its paths fall on them (ImphotonAim::
+    /// densityGain), the paths
+    /// it emitted and those of them that hit an imphoton (counted in the line above too)
+    bool guide = false;
+    uint64_t guideSpheres = 0;
+    double guideDensityGain = 0;
+    uint64_t guidedLightPaths = 0;
+    uint64_t guidedPathsReachingImphotons = 0;
     bool aborted = false;
 };
 

@@ -37,8 +37,9 @@ struct Method {
     std::vector<std::string_view> settings;
     /// Its light paths per phase can be balanced against the camera samples (0 = auto).
     bool balancesLightPaths = false;
-    /// The passes a scene with this transport needs of it, and why the others are skipped.
-    std::vector<PassInfo> (*passes)(const TransportAnalysis& t);
+    /// The passes a scene with this transport needs of it under these settings, and why the
+    /// others are skipped.
+    std::vector<PassInfo> (*passes)(const TransportAnalysis& t, const PhotonSettings& p);
     /// Its statistics of one phase, after the ones every method has (paths, rays, ...);
     /// `phaseTimeS` is the phase's wall time.
     std::vector<PhaseStat> (*phaseStats)(const PhaseStats& s, double phaseTimeS);

@@ -142,7 +142,7 @@ const Method& pathTracerMethod() {
         [] { return std::unique_ptr<Integrator>(std::make_unique<PathTracer>()); },
         {},
         false,
-        [](const TransportAnalysis& t) {
+        [](const TransportAnalysis& t, const PhotonSettings&) {
             return std::vector<PassInfo>{
                 {"path_tracing", true, "next-event estimation and BSDF sampling with MIS"},
                 {"caustic_map", false,

@@ -17,6 +17,8 @@ namespace imphoton {
 inline constexpr uint64_t kLightStreamOffset = uint64_t{1} << 62;
 /// ... and cpim's aimed caustic paths (see CausticAim) from both by this one.
 inline constexpr uint64_t kCausticStreamOffset = uint64_t{3} << 61;
+/// ... and cpim's light paths aimed at the imphotons (cpim/light_guide.h) by this one.
+inline constexpr uint64_t kGuideStreamOffset = uint64_t{5} << 60;
 
 /// s_k with s_k² = prod_{i=1..k} (i + alpha) / (i + 1): the radius scale of phase k (0-based).
 float progressiveRadiusScale(uint32_t phase, float alpha);

@@ -233,7 +233,7 @@ const Method& photonMapperMethod() {
         [] { return std::unique_ptr<Integrator>(std::make_unique<PhotonMapper>()); },
         {"light_paths_per_phase", "radius_factor", "alpha"},
         true,
-        [](const TransportAnalysis& t) {
+        [](const TransportAnalysis& t, const PhotonSettings&) {
             const bool any = t.caustics || t.indirect;
             return std::vector<PassInfo>{
                 {"forward_photons", any,

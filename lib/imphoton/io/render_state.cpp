@@ -64,7 +64,10 @@ RunIdentity runIdentity(const RenderSettings& s, const std::string& method, int 
             {"caustic radius factor", exact(p.causticRadiusFactor)},
             {"filter radius factor", exact(p.filterRadiusFactor)},
             {"alpha", exact(p.alpha)},
-            {"merge depth", std::to_string(p.mergeDepth)}};
+            {"merge depth", std::to_string(p.mergeDepth)},
+            {"guide light paths", p.guideLightPaths == LightGuide::On    ? "true"
+                                  : p.guideLightPaths == LightGuide::Off ? "false"
+                                                                         : "auto"}};
 }
 
 void writeRenderState(const std::string& path, const RenderResult& r, const RunIdentity& id) {

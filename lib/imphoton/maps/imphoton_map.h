@@ -52,6 +52,7 @@ class ImphotonMap {
     size_t bytes() const;
     const Imphoton& record(uint32_t i) const { return m_records[i]; }
     float radius(uint32_t i) const { return m_radii[i]; }
+    Vec3 center(uint32_t i) const { return m_centers[i]; }
 
     /// Calls f(index) — or f(index, squared distance to the centre) — for every sphere that
     /// contains q; returns the number of candidates tested (a cost measure).

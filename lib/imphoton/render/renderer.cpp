@@ -194,7 +194,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     res.method = std::string(choice.method->name);
     res.methodReason = choice.reason;
     if (scene.transport().polarized) res.polarization = scene.transport().polarizedReason;
-    res.passes = choice.method->passes(scene.transport());
+    res.passes = choice.method->passes(scene.transport(), s.photon);
 
     // A resumed run's clock goes on from the earlier run's time.
     const auto t0 = std::chrono::steady_clock::now() -

@@ -277,6 +277,9 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& desc, SceneBuildRepo
     if (s->m_lights.empty())
         rep.warnings.push_back("the scene has no light: the image will be black");
     s->m_transport = analyseTransport(desc, s->m_lights.empty());
+    for (size_t i = 0; i < s->m_lights.size(); ++i)
+        if (isInfinite(s->m_lights[i]) && s->m_lightSelection.pmf(i) > 0.f)
+            s->m_transport.lightsAtInfinity = true;
     s->m_analyzerAxis = toFloat(desc.camera.analyzerAxis);
     s->m_analyzerTransmittance = desc.camera.analyzerTransmittance;
     s->m_analyzerExtinction = desc.camera.analyzerExtinction;

@@ -30,6 +30,8 @@ struct TransportAnalysis {
     /// specular chains (integrators/polarized_chain.h); without, the scalar code runs.
     bool polarized = false;
     std::string polarizedReason;
+    /// A light at infinity (sun, sky, environment map) carries light paths.
+    bool lightsAtInfinity = false;
 };
 
 struct SceneBuildReport {

@@ -4,6 +4,21 @@
 
 namespace imphoton::scenefile::detail {
 
+namespace {
+
+// render.guide_light_paths: true, false or "auto" (the default).
+LightGuide parseGuide(Node& n) {
+    const char* key = "guide_light_paths";
+    if (!n.has(key)) return LightGuide::Auto;
+    const json& v = n.get(key);
+    if (v.is_boolean()) return v.get<bool>() ? LightGuide::On : LightGuide::Off;
+    if (v.is_string() && v.get<std::string>() == "auto") return LightGuide::Auto;
+    n.failAt(n.keyPath(key), "must be true, false or \"auto\", got " +
+                                 (v.is_string() ? "'" + v.get<std::string>() + "'" : typeName(v)));
+}
+
+}  // namespace
+
 RenderSettings parseRender(Node n) {
     RenderSettings r;
     r.method = n.string("method", r.method);
@@ -29,6 +44,7 @@ RenderSettings parseRender(Node n) {
         static_cast<float>(n.number("filter_radius_factor", p.filterRadiusFactor));
     p.alpha = static_cast<float>(n.number("alpha", p.alpha));
     p.mergeDepth = n.integer("merge_depth", p.mergeDepth);
+    p.guideLightPaths = parseGuide(n);
     const std::string polar = n.string("polarization", "auto");
     if (polar != "auto" && polar != "on")
         n.failAt(n.keyPath("polarization"), "must be \"auto\" or \"on\", got '" + polar + "'");

@@ -62,7 +62,7 @@ Continuation continueForwardRays(const Scene& scene, int maxDepth,
         const size_t end = std::min<size_t>(nBlocks, wave + kWave);
         std::vector<std::vector<Splat>> splats(end - wave);
         std::vector<uint64_t> waveRays(end - wave, 0), waveCandidates(end - wave, 0),
-            waveReached(end - wave, 0);
+            waveReached(end - wave, 0), waveAimedReached(end - wave, 0);
         tbb::parallel_for(tbb::blocked_range<size_t>(wave, end, 1), [&](const auto& r) {
             enableFlushToZero();
             for (size_t b = r.begin(); b != r.end(); ++b)
@@ -71,13 +71,16 @@ Continuation continueForwardRays(const Scene& scene, int maxDepth,
                     continueState(scene, maxDepth, *states[si], si < stateSplit ? 0 : 1, imphotons,
                                   &splats[b - wave], &waveRays[b - wave],
                                   &waveCandidates[b - wave]);
-                    waveReached[b - wave] += splats[b - wave].size() > before ? 1 : 0;
+                    const bool reached = splats[b - wave].size() > before;
+                    waveReached[b - wave] += reached ? 1 : 0;
+                    waveAimedReached[b - wave] += reached && states[si]->aimed ? 1 : 0;
                 }
         });
         for (size_t k = 0; k < splats.size(); ++k) {
             c.rays += waveRays[k];
             c.hits += splats[k].size();
             c.pathsThatHit += waveReached[k];
+            c.aimedPathsThatHit += waveAimedReached[k];
             if (probe) continue;  // counted, not used (cpim.h)
             c.usedRays += static_cast<double>(waveRays[k]);
             c.candidates += waveCandidates[k];

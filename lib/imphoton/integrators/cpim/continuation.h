@@ -19,12 +19,13 @@ struct Continuation {
     /// their flux — for the density estimate's bias (halfRadiusBias).
     static constexpr size_t kInner = 6;
     std::vector<std::array<double, 9>> phi;
-    uint64_t rays = 0;          ///< every continuation ray
-    uint64_t hits = 0;          ///< every imphoton hit (a probe phase counts them only)
-    uint64_t pathsThatHit = 0;  ///< forward states with at least one imphoton hit, likewise
-    double usedRays = 0;        ///< the rays whose hits were used (none in a probe phase)
-    uint64_t candidates = 0;    ///< imphotons tested, likewise
-    uint64_t usedHits = 0;      ///< likewise
+    uint64_t rays = 0;               ///< every continuation ray
+    uint64_t hits = 0;               ///< every imphoton hit (a probe phase counts them only)
+    uint64_t pathsThatHit = 0;       ///< forward states with at least one imphoton hit, likewise
+    uint64_t aimedPathsThatHit = 0;  ///< those of them from the guide's stream (light_guide.h)
+    double usedRays = 0;             ///< the rays whose hits were used (none in a probe phase)
+    uint64_t candidates = 0;         ///< imphotons tested, likewise
+    uint64_t usedHits = 0;           ///< likewise
 };
 
 /// Splats are recorded per block of paths and summed in block order, so the result is the

@@ -8,6 +8,7 @@
 #include "imphoton/integrators/cpim/cpim_camera.h"
 #include "imphoton/integrators/cpim/forward_pass.h"
 #include "imphoton/integrators/cpim/imphoton_pass.h"
+#include "imphoton/integrators/cpim/light_guide.h"
 #include "imphoton/integrators/cpim/sample_tag.h"
 #include "imphoton/integrators/photon_common.h"
 #include "imphoton/integrators/quarter_split.h"
@@ -27,6 +28,24 @@ RadiusRule radiusRule(const Scene& scene, const PhaseContext& ctx) {
     const float pixelAngle = std::sqrt(scene.camera().pixelSolidAngle());
     const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
     return {pixelAngle, scale, 1e-6f * scene.radius(), 0.1f * scene.radius()};
+}
+
+// Whether the guide (light_guide.h) may run, and why; each phase's log says whether it did.
+PassInfo guidePass(const TransportAnalysis& t, const PhotonSettings& p) {
+    const char* name = "guide";
+    if (!t.indirect) return {name, false, "skipped: no imphoton map"};
+    if (p.guideLightPaths == LightGuide::Off)
+        return {name, false, "skipped: render.guide_light_paths is false"};
+    if (!t.lightsAtInfinity) return {name, false, "skipped: no light at infinity (sun, sky)"};
+    if (p.guideLightPaths == LightGuide::On)
+        return {name, true,
+                "sun and sky light paths also aimed at the imphotons' spheres "
+                "(render.guide_light_paths is true)"};
+    return {name, true,
+            "sun and sky light paths also aimed at the imphotons' spheres in the phases where "
+            "that puts at least 4 times more of them on the imphotons than scene-wide paths "
+            "(phases: guide, guide_density_gain): an open scene, whose scene-wide light "
+            "paths starve the imphotons"};
 }
 
 }  // namespace
@@ -102,14 +121,14 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // ---- 1. forward rays to the first non-delta event (forward_pass.h) --------------------
     auto t0 = Clock::now();
     const uint64_t chunk = lightChunkSize(nL);
-    const std::vector<ForwardChunk> chunks =
+    std::vector<ForwardChunk> chunks =
         traceForward(scene, ctx, nL, chunk, plan.caustics, plan.storeImphotons);
     st.forwardS = secondsSince(t0);
 
     // ---- 2. caustic photon map (forward_pass.h) -------------------------------------------
     t0 = Clock::now();
     std::vector<const ForwardState*> states;
-    const ForwardHalves fh = collectForward(chunks, nL, chunk, &m_caustics, &states);
+    ForwardHalves fh = collectForward(chunks, nL, chunk, &m_caustics, &states);
     st.rays += fh.rays;
     const RadiusRule radii = radiusRule(scene, ctx);
     buildCausticMap(&m_caustics, cam.position(), radii, ctx.photon.causticRadiusFactor);
@@ -137,6 +156,25 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     st.mapBytes = m_caustics.bytes() + m_imphotons.bytes();
     st.imphotonBuildS = secondsSince(t0);
 
+    // ---- 4b. the guide: light paths aimed at the imphotons (light_guide.h) -----------------
+    t0 = Clock::now();
+    std::vector<ForwardChunk> aimedChunks;
+    if (m_imphotons.size() > 0 && !aborted) {
+        const ImphotonAim aim = ImphotonAim::of(scene, m_imphotons, ctx.photon.guideLightPaths);
+        st.guide = aim.on();
+        st.guideSpheres = aim.spheres().size();
+        st.guideDensityGain = aim.densityGain();
+        if (aim.on()) {
+            aimedChunks = traceAimed(scene, ctx, nL, chunk, aim);
+            weighAgainstAim(&chunks, aim);
+            for (const ForwardChunk& a : aimedChunks) st.guidedLightPaths += a.states.size();
+            const uint64_t aimedRays = mergeAimed(aimedChunks, nL, chunk, &states, &fh.stateSplit);
+            fh.rays += aimedRays;
+            st.rays += aimedRays;
+        }
+    }
+    st.guideS = secondsSince(t0);
+
     // ---- 5. the forward rays continue into the imphoton spheres (continuation.h) ----------
     t0 = Clock::now();
     Continuation c;
@@ -155,6 +193,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     st.imphotonsStored = plan.storeImphotons && !aborted;
     st.imphotonHits = c.hits;
     st.lightPathsReachingImphotons = c.pathsThatHit;
+    st.guidedPathsReachingImphotons = c.aimedPathsThatHit;
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
     t0 = Clock::now();
@@ -180,9 +219,9 @@ const Method& cpimMethod() {
         "caustic photon map + imphoton map, the paper's method",
         [] { return std::unique_ptr<Integrator>(std::make_unique<Cpim>()); },
         {"light_paths_per_phase", "imphoton_radius_factor", "caustic_radius_factor",
-         "filter_radius_factor", "alpha", "merge_depth"},
+         "filter_radius_factor", "alpha", "merge_depth", "guide_light_paths"},
         true,
-        [](const TransportAnalysis& t) {
+        [](const TransportAnalysis& t, const PhotonSettings& p) {
             const bool any = t.caustics || t.indirect;
             return std::vector<PassInfo>{
                 {"forward", any,
@@ -197,6 +236,7 @@ const Method& cpimMethod() {
                  t.indirect ? "spheres at the camera vertices, per radius octave (" +
                                   t.indirectReason + ")"
                             : "skipped: " + t.indirectReason},
+                guidePass(t, p),
                 {"continuation", t.indirect,
                  t.indirect ? "the forward rays continue and hit the imphoton spheres"
                             : "skipped: no imphoton map"}};
@@ -213,10 +253,16 @@ const Method& cpimMethod() {
                 {"camera_continues", s.cameraContinues},
                 {"imphoton_hits", s.imphotonHits},
                 {"light_paths_reaching_imphotons", s.lightPathsReachingImphotons},
+                {"guide", s.guide},
+                {"guide_spheres", s.guideSpheres},
+                {"guide_density_gain", s.guideDensityGain},
+                {"guided_light_paths", s.guidedLightPaths},
+                {"guided_paths_reaching_imphotons", s.guidedPathsReachingImphotons},
                 {"steps.forward_s", s.forwardS},
                 {"steps.map_build_s", s.mapBuildS},
                 {"steps.backward_s", s.backwardS},
                 {"steps.imphoton_build_s", s.imphotonBuildS},
+                {"steps.guide_s", s.guideS},
                 {"steps.continuation_s", s.continuationS},
                 {"steps.filter_s", s.filterS}};
         }};

@@ -15,8 +15,9 @@ namespace {
 // delta event (if `caustics`; not after a window chain from a light at infinity, whose light
 // next-event estimation has), the ray state kept for the continuation (if `keepStates`).
 void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng, int maxDepth,
-                         bool caustics, bool keepStates, ForwardChunk& out) {
+                         bool caustics, bool keepStates, ForwardChunk& out, bool aimed = false) {
     int deltaEvents = 0;
+    const Vec3 lineD = path.atInfinity ? path.ray.d : Vec3();
     WindowChain window = windowChainOf(scene, path);
     walkLightPath(
         scene, path, rng, maxDepth, &window, &out.rays,
@@ -27,7 +28,7 @@ void traceToFirstDiffuse(const Scene& scene, const EmittedPath& path, Pcg32 rng,
             }
             if (caustics && deltaEvents > 0 && !window.unbentTo(d))
                 out.caustics.add(hit.p, makePhoton(hit, d, beta));
-            if (keepStates) out.states.push_back({hit, d, beta, rng});
+            if (keepStates) out.states.push_back({hit, d, beta, rng, path.ray.o, lineD, aimed});
             return LightWalk::Stop;
         });
 }
@@ -54,6 +55,37 @@ void traceLightPath(const Scene& scene, const PhaseContext& ctx, uint64_t i, con
 }
 
 }  // namespace
+
+std::vector<ForwardChunk> traceAimed(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
+                                     uint64_t chunkSize, const ImphotonAim& aim) {
+    const uint64_t nChunks = (nL + chunkSize - 1) / chunkSize;
+    std::vector<ForwardChunk> chunks(nChunks);
+    MapGrowthGuard guard(ctx.mapMemoryBytes);
+    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
+        enableFlushToZero();
+        for (uint64_t c = r.begin(); c != r.end() && guard.open(); ++c) {
+            const uint64_t end = std::min(nL, (c + 1) * chunkSize);
+            for (uint64_t i = c * chunkSize; i < end; ++i) {
+                Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kGuideStreamOffset + i);
+                if (const auto path = aim.emit(scene, rng))
+                    traceToFirstDiffuse(scene, *path, rng, ctx.maxDepth, false, true, chunks[c],
+                                        true);
+            }
+            guard.add(chunks[c].states.size() * sizeof(ForwardState), end - c * chunkSize);
+        }
+    });
+    guard.check("cpim", ctx.phase, nL);
+    return chunks;
+}
+
+void weighAgainstAim(std::vector<ForwardChunk>* chunks, const ImphotonAim& aim) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks->size(), 1), [&](const auto& r) {
+        for (size_t c = r.begin(); c != r.end(); ++c)
+            for (ForwardState& fs : (*chunks)[c].states)
+                if (fs.lineD.x != 0.f || fs.lineD.y != 0.f || fs.lineD.z != 0.f)
+                    fs.beta *= aim.mainFactor(fs.lineO, fs.lineD);
+    });
+}
 
 std::vector<ForwardChunk> traceForward(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
                                        uint64_t chunkSize, bool caustics, bool keepStates) {
@@ -92,6 +124,26 @@ ForwardHalves collectForward(const std::vector<ForwardChunk>& chunks, uint64_t n
             h.stateSplit = states->size();
         });
     return h;
+}
+
+uint64_t mergeAimed(const std::vector<ForwardChunk>& aimed, uint64_t nL, uint64_t chunkSize,
+                    std::vector<const ForwardState*>* states, size_t* stateSplit) {
+    std::vector<const ForwardState*> half[2];
+    half[0].assign(states->begin(), states->begin() + static_cast<std::ptrdiff_t>(*stateSplit));
+    half[1].assign(states->begin() + static_cast<std::ptrdiff_t>(*stateSplit), states->end());
+    uint64_t rays = 0;
+    int h = 0;
+    forEachChunkByHalf(
+        nL, chunkSize,
+        [&](uint64_t c) {
+            for (const ForwardState& fs : aimed[c].states) half[h].push_back(&fs);
+            rays += aimed[c].rays;
+        },
+        [&] { h = 1; });
+    *stateSplit = half[0].size();
+    *states = std::move(half[0]);
+    states->insert(states->end(), half[1].begin(), half[1].end());
+    return rays;
 }
 
 void buildCausticMap(PhotonMap* caustics, Vec3 cameraPosition, const RadiusRule& radii,

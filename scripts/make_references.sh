@@ -21,5 +21,9 @@ done
 # at the windshield by default).
 "$BIN" render data/hud/hud.json --method pt --seed 12345 --time $((T * 3 / 2)) --target-error 0 \
   --threads "$THREADS" -o data/references/hud_pt.exr --log data/references/hud_pt.log.json --quiet
+# An open street canyon in sunlight (160 x 120, data/scenes/street_canyon.json); the committed
+# one ran 600 s on two threads (2026-12-22, 56 472 samples per pixel, estimated error 0.29 %).
+"$BIN" render data/scenes/street_canyon.json --method pt --seed 12345 --time $((T * 5 / 4)) --target-error 0 \
+  --threads "$THREADS" -o data/references/street_canyon_pt.exr --log data/references/street_canyon_pt.log.json --quiet
 # The EXR headers keep method, seed, samples and time; the per-phase logs are too big to commit.
 rm -f data/references/*.png data/references/*.log.json

@@ -4,6 +4,7 @@ method, median of several seeds; writes a Markdown table and one SVG plot per sc
 
 Usage (from the repository root, after building):
   scripts/time_to_error.py [--target 0.05] [--budget 60] [--seeds 1 2 3] [--out out/tte]
+      [--scenes hud ...] [--methods pt cpim cpim-guided ...] [--no-plots]
 """
 import argparse
 import json
@@ -17,6 +18,7 @@ SCENES = {  # scene: (width, height)
     "cornell": (128, 128),
     "single_plane": (128, 96),
     "hud": (240, 120),  # data/hud/hud.json; not in the default list (its reference is long)
+    "street_canyon": (160, 120),  # an open scene in sunlight; not in the default list either
 }
 DEFAULT_SCENES = ["glass_sphere", "mirror_room", "cornell", "single_plane"]
 
@@ -24,6 +26,12 @@ DEFAULT_SCENES = ["glass_sphere", "mirror_room", "cornell", "single_plane"]
 def scene_path(scene):
     return "data/hud/hud.json" if scene == "hud" else f"data/scenes/{scene}.json"
 METHODS = ["pt", "pm", "cpim"]  # auto runs one of these, bit for bit: its row is that method's
+# Rows beyond the methods: a method with settings of its own.
+VARIANTS = {"cpim-guided": ["--method", "cpim", "--guide-light-paths", "true"]}
+
+
+def method_args(method):
+    return VARIANTS.get(method, ["--method", method])
 
 
 def first_time_below(log, target):
@@ -34,6 +42,19 @@ def first_time_below(log, target):
     return None, None, None
 
 
+def reaching_share(log, phase):
+    """cpim: the share of its light paths (both streams) that hit an imphoton, over the phases
+    up to `phase` that stored imphotons; None for the other methods."""
+    reached = paths = 0
+    for p in log["phases"]:
+        if phase is not None and p["phase"] > phase:
+            break
+        if "light_paths_reaching_imphotons" in p and p.get("imphotons", 0) > 0:
+            reached += p["light_paths_reaching_imphotons"]
+            paths += p.get("light_paths", 0) + p.get("guided_light_paths", 0)
+    return reached / paths if paths else None
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--target", type=float, default=0.05)
@@ -42,33 +63,41 @@ def main():
     ap.add_argument("--out", default="out/tte")
     ap.add_argument("--bin", default="build/apps/imphoton")
     ap.add_argument("--scenes", nargs="+", default=DEFAULT_SCENES, choices=list(SCENES))
+    ap.add_argument("--methods", nargs="+", default=METHODS, choices=METHODS + list(VARIANTS))
+    ap.add_argument("--no-plots", action="store_true", help="leave docs/convergence-*.svg as they are")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rows = []
     for scene in a.scenes:
         w, h = SCENES[scene]
         logs = []
-        for method in METHODS:
-            times, mems = [], []
+        for method in a.methods:
+            times, mems, shares = [], [], []
             for seed in a.seeds:
                 stem = f"{a.out}/{scene}_{method}_{seed}"
-                subprocess.run([a.bin, "render", scene_path(scene), "--method", method, "--seed", str(seed),
+                subprocess.run([a.bin, "render", scene_path(scene), *method_args(method), "--seed", str(seed),
                                 "--width", str(w), "--height", str(h), "--time", str(a.budget),
                                 "--target-error", "0", "--reference", f"data/references/{scene}_pt.exr",
                                 "--reference-target", str(a.target),
                                 "-o", stem + ".exr", "--log", stem + ".log.json", "--quiet"],
                                check=True, stdout=subprocess.DEVNULL)
                 log = json.load(open(stem + ".log.json"))
-                t, mem, _ = first_time_below(log, a.target)
+                t, mem, phase = first_time_below(log, a.target)
                 times.append(t if t is not None else float("inf"))
                 mems.append(mem or (0, 0))
+                share = reaching_share(log, phase)
+                if share is not None:
+                    shares.append(share)
                 if seed == a.seeds[0]:
                     logs.append(stem + ".log.json")
                     resolved = log["method"]
             med = statistics.median(times)
             # map bytes and cpim's filter layer (its records and pixel index), the median of each
             mem = tuple(statistics.median(m[k] for m in mems) for k in range(2))
-            rows.append((scene, method, resolved, med, mem, times))
+            reach = f"{100 * statistics.median(shares):.3g} %" if shares else "—"
+            rows.append((scene, method, resolved, med, mem, times, reach))
+        if a.no_plots:
+            continue
         subprocess.run([a.bin, "convergence", *logs, "-o", f"docs/convergence-{scene}.svg",
                         "--title", f"{scene}: mean relative error against the path-traced reference"],
                        check=True, stdout=subprocess.DEVNULL)
@@ -82,12 +111,12 @@ def main():
         print(f"- {scene}: auto runs `{log['method']}` ({log.get('method_reason', '')})")
     print()
     print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | "
-          "map memory at that point | cpim filter layer |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for scene, method, resolved, med, mem, times in rows:
+          "map memory at that point | cpim filter layer | light paths reaching an imphoton |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for scene, method, resolved, med, mem, times, reach in rows:
         fmt = lambda t: "not reached" if t == float("inf") else f"{t:.2f}"
         print(f"| {scene} | {method} | {resolved} | {fmt(med)} | {', '.join(fmt(t) for t in times)} | "
-              f"{mem[0] / 1e6:.1f} MB | {mem[1] / 1e6:.1f} MB |")
+              f"{mem[0] / 1e6:.1f} MB | {mem[1] / 1e6:.1f} MB | {reach} |")
 
 
 if __name__ == "__main__":

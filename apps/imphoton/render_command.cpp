@@ -217,6 +217,12 @@ Runner addRenderCommand(CLI::App& app) {
                   "(the log's light_balance; needs >= 2 samples per phase, else N_L = camera "
                   "samples)")
         ->check(nonNegative());
+    c->add_option("--guide-light-paths", o->render.guideLightPaths,
+                  "cpim: aim a second stream of sun and sky light paths at the imphotons "
+                  "(render.guide_light_paths): true, false, or auto (the default, which leaves it "
+                  "off: in the open scenes measured, letting the camera paths go on past "
+                  "starved imphotons converged faster)")
+        ->check(CLI::IsMember({"auto", "true", "false"}));
     c->add_option("--time", o->render.timeS,
                   "Wall-time budget in seconds (no new phase starts past it)")
         ->check(nonNegative());

@@ -290,3 +290,22 @@ TEST(SceneFile, LuminaireFromAPhotometricFile) {
                           "position": [0, 0, 3], "multiplier": -1})"),
               "scene.json: lights[0].multiplier: must not be negative");
 }
+
+TEST(SceneFile, GuideLightPathsIsTrueFalseOrAuto) {
+    auto guide = [](const std::string& value) {
+        return scenefile::parseScene(
+                   withBody(kLight + R"(, "render": {"guide_light_paths": )" + value + "}"),
+                   "scene.json", "/scenes", {})
+            .render.photon.guideLightPaths;
+    };
+    EXPECT_EQ(guide("true"), LightGuide::On);
+    EXPECT_EQ(guide("false"), LightGuide::Off);
+    EXPECT_EQ(guide(R"("auto")"), LightGuide::Auto);
+    EXPECT_EQ(scenefile::parseScene(withBody(kLight), "scene.json", "/scenes", {})
+                  .render.photon.guideLightPaths,
+              LightGuide::Auto);
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"guide_light_paths": "on"})")),
+              "scene.json: render.guide_light_paths: must be true, false or \"auto\", got 'on'");
+    EXPECT_EQ(messageOf(withBody(kLight + R"(, "render": {"guide_light_paths": 1})")),
+              "scene.json: render.guide_light_paths: must be true, false or \"auto\", got number");
+}

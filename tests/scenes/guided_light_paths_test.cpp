@@ -68,7 +68,8 @@ TEST(GuidedLightPaths, BothStreamsTogetherCarryTheSunsFluxOntoAnyPatch) {
     for (int i = 0; i < 4; ++i)
         map.add(Vec3(-200.f, 300.f + static_cast<float>(i), 0.f) - o, 0.01f, Imphoton{});
     map.build();
-    const ImphotonAim aim = ImphotonAim::of(*scene, map, LightGuide::Auto);
+    const ImphotonAim aim = ImphotonAim::of(*scene, map, LightGuide::On);
+    EXPECT_FALSE(ImphotonAim::of(*scene, map, LightGuide::Auto).on());
     ASSERT_TRUE(aim.on());
     EXPECT_GT(aim.densityGain(), 1e3);
     struct Patch {

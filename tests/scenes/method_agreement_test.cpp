@@ -5,6 +5,7 @@
 // averages out inside a block. Photon-method bias: see the radius setting below.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -48,17 +49,28 @@ std::vector<Block> blocks(int w, int h, const auto& meanAt, const auto& seAt) {
     return out;
 }
 
+// A test name from a method's name ("cpim-guided" -> "cpim_guided").
+std::string testName(std::string n) {
+    std::replace(n.begin(), n.end(), '-', '_');
+    return n;
+}
+
 class MethodAgreement : public ::testing::TestWithParam<std::tuple<Case, const char*>> {};
 
 // Renders `scene` briefly with `method` and compares its 4 x 4 block means with those of
 // the reference, within 4 combined standard errors.
+// "cpim-guided": cpim with its light paths guided (render.guide_light_paths true).
 void expectBlocksMatch(const std::string& scenePath, const std::string& refPath, int width,
-                       int height, int phases, const char* method) {
+                       int height, int phases, std::string method) {
     scenefile::SceneFile sf = scenefile::loadSceneFile(scenePath, {});
     sf.scene.camera.width = width;
     sf.scene.camera.height = height;
     auto scene = Scene::build(sf.scene);
     RenderSettings s;
+    if (method == "cpim-guided") {
+        method = "cpim";
+        s.photon.guideLightPaths = LightGuide::On;
+    }
     s.method = method;
     s.phases = phases;
     s.samplesPerPhase = 4;
@@ -72,6 +84,12 @@ void expectBlocksMatch(const std::string& scenePath, const std::string& refPath,
     s.photon.filterRadiusFactor = 0.5f;  // cpim's path-space filter: the same kind of blur
     const RenderResult r = render(*scene, s);
     EXPECT_EQ(r.droppedSamples, 0u);
+    // Guided where there are imphotons and a light at infinity (the closed rooms have none,
+    // the single plane no imphoton map).
+    if (s.photon.guideLightPaths == LightGuide::On) {
+        const TransportAnalysis& t = scene->transport();
+        EXPECT_EQ(r.phases[0].stats.guide, t.lightsAtInfinity && t.indirect);
+    }
 
     const io::ExrLuminance ref = io::readExrLuminance(refPath);
     ASSERT_EQ(ref.width, width);
@@ -121,15 +139,31 @@ TEST_P(HudAgreement, BlocksMatchTheHudReference) {
                       GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, HudAgreement, ::testing::Values("pt", "cpim"));
+INSTANTIATE_TEST_SUITE_P(Methods, HudAgreement, ::testing::Values("pt", "cpim", "cpim-guided"),
+                         [](const auto& info) { return testName(info.param); });
+
+// A street canyon in sunlight (data/scenes/street_canyon.json, 160 x 120): facades relight
+// each other and the street. cpim's imphotons starve here; with guided light paths they get
+// light (0.7 hits each) and serve. pm is left out for the HUD's reason.
+class StreetCanyonAgreement : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StreetCanyonAgreement, BlocksMatchTheCanyonReference) {
+    const std::string data = IMPHOTON_DATA_DIR;
+    expectBlocksMatch(data + "/scenes/street_canyon.json",
+                      data + "/references/street_canyon_pt.exr", 160, 120, 12, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, StreetCanyonAgreement,
+                         ::testing::Values("pt", "cpim", "cpim-guided"),
+                         [](const auto& info) { return testName(info.param); });
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MethodAgreement,
                          ::testing::Combine(::testing::Values(Case{"single_plane", 128, 96, 8},
                                                               Case{"cornell", 128, 128, 24},
                                                               Case{"glass_sphere", 128, 96, 24},
                                                               Case{"mirror_room", 128, 96, 16}),
-                                            ::testing::Values("pt", "pm", "cpim")),
+                                            ::testing::Values("pt", "pm", "cpim", "cpim-guided")),
                          [](const auto& info) {
-                             return std::string(std::get<0>(info.param).scene) + "_" +
-                                    std::get<1>(info.param);
+                             return testName(std::string(std::get<0>(info.param).scene) + "_" +
+                                             std::get<1>(info.param));
                          });

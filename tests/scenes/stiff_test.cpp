@@ -355,9 +355,10 @@ TEST(StiffCaustics, OpenSceneWhoseImphotonsNoLightPathFinds) {
     }
     EXPECT_EQ(continued, 63);  // all but the first; the probes (one in 16) go on too
     EXPECT_EQ(probes, 3);      // phases 17, 33, 49: imphotons stored, their hits counted
-    // With the guide (auto) some light paths reach the imphotons, which then serve in the
-    // phases whose hits suffice: the same luminance.
-    const RegionResult guided = renderRegion(d, "cpim", 64, 16);
+    // With the guide some light paths reach the imphotons, which then serve in the phases
+    // whose hits suffice: the same luminance.
+    const RegionResult guided =
+        renderRegion(d, "cpim", 64, 16, 0, -1, 0, -1, 16384, 1, LightGuide::On);
     EXPECT_LE(std::fabs(guided.mean - pt.mean), 4 * std::hypot(guided.se, pt.se))
         << "guided cpim " << guided.mean << " +- " << guided.se << ", pt " << pt.mean;
     EXPECT_TRUE(guided.render.phases[0].stats.guide);
@@ -371,9 +372,10 @@ TEST(StiffCaustics, TheLightPathsThatReachAnImphotonAreCounted) {
     s.method = "cpim";
     s.phases = 1;
     s.samplesPerPhase = 4;
+    s.photon.guideLightPaths = LightGuide::On;
     const PhaseStats closed = render(*Scene::build(lampRoom(32, 24)), s).phases[0].stats;
     const PhaseStats guided = render(*Scene::build(sunlitWallOverGround()), s).phases[0].stats;
-    s.photon.guideLightPaths = LightGuide::Off;
+    s.photon.guideLightPaths = LightGuide::Auto;  // leaves it off
     const PhaseStats open = render(*Scene::build(sunlitWallOverGround()), s).phases[0].stats;
     for (const PhaseStats* p : {&closed, &open, &guided}) {
         ASSERT_TRUE(p->imphotonsStored);
@@ -384,7 +386,7 @@ TEST(StiffCaustics, TheLightPathsThatReachAnImphotonAreCounted) {
     EXPECT_FALSE(closed.guide);
     EXPECT_GT(100 * closed.lightPathsReachingImphotons, closed.lightPaths)
         << closed.lightPathsReachingImphotons << " of " << closed.lightPaths;
-    // The open ground: none, and with the guide (auto) 1.1 %, all of them the guide's.
+    // The open ground: none, and with the guide 1 %, all of them the guide's.
     EXPECT_FALSE(open.guide);
     EXPECT_EQ(open.lightPathsReachingImphotons, 0u);
     EXPECT_TRUE(guided.guide);

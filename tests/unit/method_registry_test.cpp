@@ -66,14 +66,16 @@ TEST(MethodRegistry, PhotonPassesRunOnlyWhereTheSceneNeedsThem) {
     EXPECT_TRUE(ran("cpim", "imphoton_map"));
     EXPECT_TRUE(ran("pm", "photon_map"));
     EXPECT_FALSE(ran("pt", "caustic_map"));
-    // The guide needs a light at infinity and is not switched off.
+    // The guide needs a light at infinity and to be asked for (auto leaves it off).
+    settings.guideLightPaths = LightGuide::On;
     EXPECT_FALSE(ran("cpim", "guide"));
     t.lightsAtInfinity = true;
     EXPECT_TRUE(ran("cpim", "guide"));
     settings.guideLightPaths = LightGuide::Off;
     EXPECT_FALSE(ran("cpim", "guide"));
+    settings.guideLightPaths = LightGuide::Auto;
+    EXPECT_FALSE(ran("cpim", "guide"));
     settings.guideLightPaths = LightGuide::On;
-    EXPECT_TRUE(ran("cpim", "guide"));
     t.indirect = false;
     EXPECT_FALSE(ran("cpim", "guide"));
     EXPECT_FALSE(ran("cpim", "continuation"));

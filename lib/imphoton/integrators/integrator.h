@@ -16,8 +16,8 @@ namespace imphoton {
 /// Settings of the photon methods (pm, cpim). Radii are footprint based: a pixel's angular
 /// size times the unfolded path length from the camera times a factor, shrunk from phase to
 /// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
-/// cpim: whether light paths from lights at infinity are aimed at the imphotons
-/// (integrators/cpim/light_guide.h); Auto: when the imphotons' spheres are small in the scene.
+/// cpim: whether light paths from lights at infinity are also aimed at the imphotons
+/// (integrators/cpim/light_guide.h); Auto, the default, leaves it off (measured slower).
 enum class LightGuide : uint8_t { Auto, On, Off };
 
 struct PhotonSettings {

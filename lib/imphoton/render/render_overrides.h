@@ -17,6 +17,7 @@ struct RenderOverrides {
     int64_t seed = -1;
     int threads = 0;  ///< <= 0: the scene's
     int64_t lightPaths = -1;
+    std::string guideLightPaths;  ///< "auto", "true", "false"; empty: the scene's
 };
 
 /// Applies every override that is set; the result is checked (checkRenderSettings).
@@ -30,6 +31,10 @@ inline void applyOverrides(const RenderOverrides& o, RenderSettings* s) {
     if (o.seed >= 0) s->seed = static_cast<uint64_t>(o.seed);
     if (o.threads > 0) s->threads = o.threads;
     if (o.lightPaths >= 0) s->photon.lightPathsPerPhase = static_cast<uint64_t>(o.lightPaths);
+    if (!o.guideLightPaths.empty())
+        s->photon.guideLightPaths = o.guideLightPaths == "true"    ? LightGuide::On
+                                    : o.guideLightPaths == "false" ? LightGuide::Off
+                                                                   : LightGuide::Auto;
     checkRenderSettings(*s);
 }
 

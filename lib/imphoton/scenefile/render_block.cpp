@@ -13,8 +13,9 @@ LightGuide parseGuide(Node& n) {
     const json& v = n.get(key);
     if (v.is_boolean()) return v.get<bool>() ? LightGuide::On : LightGuide::Off;
     if (v.is_string() && v.get<std::string>() == "auto") return LightGuide::Auto;
-    n.failAt(n.keyPath(key), "must be true, false or \"auto\", got " +
-                                 (v.is_string() ? "'" + v.get<std::string>() + "'" : typeName(v)));
+    std::string got = typeName(v);
+    if (v.is_string()) got = std::string("'").append(v.get<std::string>()).append("'");
+    n.failAt(n.keyPath(key), std::string("must be true, false or \"auto\", got ").append(got));
 }
 
 }  // namespace

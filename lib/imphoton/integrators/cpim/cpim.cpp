@@ -40,12 +40,11 @@ PassInfo guidePass(const TransportAnalysis& t, const PhotonSettings& p) {
     if (p.guideLightPaths == LightGuide::On)
         return {name, true,
                 "sun and sky light paths also aimed at the imphotons' spheres "
-                "(render.guide_light_paths is true)"};
-    return {name, true,
-            "sun and sky light paths also aimed at the imphotons' spheres in the phases where "
-            "that puts at least 4 times more of them on the imphotons than scene-wide paths "
-            "(phases: guide, guide_density_gain): an open scene, whose scene-wide light "
-            "paths starve the imphotons"};
+                "(render.guide_light_paths is true; phases: guide, guide_density_gain)"};
+    return {name, false,
+            "skipped: render.guide_light_paths is auto, which leaves it off: in the open "
+            "scenes measured, continuing the camera paths past starved imphotons converges "
+            "faster than guided light paths reaching them; true turns it on"};
 }
 
 }  // namespace

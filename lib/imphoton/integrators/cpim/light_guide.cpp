@@ -102,8 +102,9 @@ ImphotonAim ImphotonAim::of(const Scene& scene, const ImphotonMap& imphotons, Li
     ImphotonAim a;
     a.m_sceneCenter = scene.center();
     a.m_sceneRadius = scene.radius();
-    if (mode == LightGuide::Off || !scene.transport().lightsAtInfinity) return a;
-    if (imphotons.size() < (mode == LightGuide::On ? 1 : kMinImphotons)) return a;
+    // auto leaves it off (light_guide.h: measured slower than the continued camera paths).
+    if (mode != LightGuide::On || !scene.transport().lightsAtInfinity) return a;
+    if (imphotons.size() == 0) return a;
     std::vector<Vec3> centers(imphotons.size());
     std::vector<float> radii(imphotons.size());
     for (uint32_t i = 0; i < imphotons.size(); ++i) {
@@ -122,7 +123,7 @@ ImphotonAim ImphotonAim::of(const Scene& scene, const ImphotonMap& imphotons, Li
         a.m_densityGain +=
             double{s.weight} * double{s.weight} * discArea(a.m_sceneRadius) / discArea(s.radius);
     }
-    a.m_on = mode == LightGuide::On || a.m_densityGain >= kAutoGain;
+    a.m_on = true;
     return a;
 }
 

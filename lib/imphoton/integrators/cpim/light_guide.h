@@ -24,6 +24,16 @@
 // paths, drawn before either stream's continuation, so each phase stays an independent
 // estimate and the result does not depend on threads or ranks. Only the imphoton row uses
 // the second stream: caustic photons and direct light are unchanged.
+//
+// When: only on request (render.guide_light_paths true); auto leaves it off. It does what it
+// is for — on the sunlit ground before a wall 15 % of the light paths reach an imphoton
+// instead of none, in a street canyon 10 %, and the imphotons no longer starve — but in
+// every open scene measured the image then converges more slowly than when cpim lets its
+// camera paths go on past the starved imphotons (BENCHMARKS.md, 2026-12-22): there the
+// imphoton row is light that has bounced twice before the imphoton, a small and noisy part
+// that next-event estimation toward the sun and sky at the continued camera vertices finds
+// more cheaply. On the HUD it reaches 0.04 % of the light paths, and the imphotons stay
+// starved either way.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -42,11 +52,6 @@ class ImphotonAim {
     /// A sphere's radius over its imphotons' bounding radius: room for the surfaces that
     /// light them (the ground before a façade, the dashboard under a windshield).
     static constexpr float kMargin = 1.5f;
-    /// auto: the guide runs when it puts at least this many times more light paths on the
-    /// average imphoton's disc than the scene-wide stream does (densityGain).
-    static constexpr double kAutoGain = 4;
-    /// ... and the phase stored at least this many imphotons.
-    static constexpr size_t kMinImphotons = 64;
 
     struct Sphere {
         Vec3 center;
@@ -54,7 +59,8 @@ class ImphotonAim {
         float weight = 0;  ///< w_k: the share of the imphotons
     };
 
-    /// The aim for this phase's imphotons, on or off by `mode` and the rule above.
+    /// The aim for this phase's imphotons: on with LightGuide::On in a scene with a light at
+    /// infinity (auto leaves it off, see above).
     static ImphotonAim of(const Scene& scene, const ImphotonMap& imphotons, LightGuide mode);
 
     bool on() const { return m_on; }

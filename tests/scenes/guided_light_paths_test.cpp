@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "imphoton/integrators/cpim/light_guide.h"
 #include "imphoton/render/renderer.h"
@@ -13,6 +17,7 @@
 
 using namespace imphoton;
 using namespace imphoton::test;
+constexpr double kPiD = std::numbers::pi;
 
 TEST(GuidedLightPaths, SpheresHoldTheirPointsAndALonePointGetsItsOwn) {
     // Two groups 500 m apart and a lone point 900 m off: no sphere may span two of them (a
@@ -138,4 +143,108 @@ TEST(GuidedLightPaths, CpimAgreesWithThePathTracerWhereOnlyTheGuideReachesTheImp
     EXPECT_EQ(off.render.phases[0].stats.lightPathsReachingImphotons, 0u);
     EXPECT_FALSE(off.render.phases[0].stats.guide);
     EXPECT_TRUE(off.render.phases[1].stats.cameraContinues);
+}
+
+namespace {
+
+// The view factor from a surface element at p with normal n to a planar polygon in front of
+// it, by Lambert's contour formula: F = 1/(2 pi) |sum_i gamma_i n . (r_i x r_i+1) / |r_i x r_i+1||
+// with r_i the vectors to the vertices and gamma_i the angle between r_i and r_i+1.
+double viewFactorToPolygon(Vec3d p, Vec3d n, const std::vector<Vec3d>& polygon) {
+    double sum = 0;
+    for (size_t i = 0; i < polygon.size(); ++i) {
+        const Vec3d a = polygon[i] - p, b = polygon[(i + 1) % polygon.size()] - p;
+        const Vec3d c = cross(a, b);
+        const double gamma = std::atan2(length(c), dot(a, b));
+        sum += gamma * dot(n, c) / length(c);
+    }
+    return std::fabs(sum) / (2 * kPiD);
+}
+
+}  // namespace
+
+TEST(GuidedLightPaths, TheGroundBeforeASunlitWallHasItsClosedForm) {
+    // A zenith sun (E = 1e5 lx) over a 2 km ground (rho_g 0.3) with a 4 m x 3 m wall (rho_w 0.8)
+    // standing on it, the ground before the wall seen from 3 m. The wall sees ground over
+    // exactly half its hemisphere, so to first order its luminance is uniform,
+    // L_w = rho_w rho_g E / (2 pi), and a ground point x before it has
+    //     L(x) = rho_g / pi (E + pi L_w F(x)),
+    // F(x) its view factor to the wall (Lambert's formula). The wall's part, 2-6 % here, is
+    // cpim's imphoton row: light paths sun -> ground -> wall -> imphoton on the wall. The
+    // first-order form leaves out the wall relit by the ground it brightens, below 0.3 %.
+    SceneDescription d = sunlitGroundBeforeWall();
+    d.materials = {Material::diffuse(Rgb(0.3f)), Material::diffuse(Rgb(0.8f))};
+    d.objects[1].material = 1;
+    d.camera.width = d.camera.height = 32;
+    const double E = 1e5, rhoG = 0.3, rhoW = 0.8;
+    const double Lw = rhoW * rhoG * E / (2 * kPiD);
+    const std::vector<Vec3d> wall = {{-2, 0, 0}, {2, 0, 0}, {2, 0, 3}, {-2, 0, 3}};
+
+    // The pixels whose every corner sees the ground at least 5 cm before the wall, and the
+    // closed form at their centres (render coordinates put the camera at the origin).
+    const auto scene = Scene::build(d);
+    const Vec3d origin = scene->origin();
+    auto groundPoint = [&](float x, float y) -> std::optional<Vec3d> {
+        const auto ray = scene->camera().generateRay(x, y);
+        if (!ray || !(ray->d.z < 0.f)) return std::nullopt;
+        const Vec3d o = toDouble(ray->o) + origin, dir = toDouble(ray->d);
+        const Vec3d p = o + dir * (-o.z / dir.z);
+        if (!(p.y < -0.05)) return std::nullopt;
+        return p;
+    };
+    std::vector<int> pixels;
+    double closed = 0, wallShare = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+            if (!groundPoint(fx, fy) || !groundPoint(fx + 1, fy) || !groundPoint(fx, fy + 1) ||
+                !groundPoint(fx + 1, fy + 1))
+                continue;
+            const Vec3d p = *groundPoint(fx + 0.5f, fy + 0.5f);
+            const double F = viewFactorToPolygon(p, {0, 0, 1}, wall);
+            closed += rhoG / kPiD * (E + kPiD * Lw * F);
+            wallShare += kPiD * Lw * F / (E + kPiD * Lw * F);
+            pixels.push_back(y * 32 + x);
+        }
+    ASSERT_GT(pixels.size(), 200u);
+    closed /= static_cast<double>(pixels.size());
+    wallShare /= static_cast<double>(pixels.size());
+    EXPECT_GT(wallShare, 0.02);  // the imphoton row's part: enough to be seen
+
+    for (const auto& [method, guide] :
+         {std::pair{"pt", LightGuide::Auto}, std::pair{"cpim", LightGuide::On},
+          std::pair{"cpim", LightGuide::Off}}) {
+        RenderSettings s;
+        s.method = method;
+        s.phases = 24;
+        s.samplesPerPhase = 16;
+        s.photon.guideLightPaths = guide;
+        std::vector<double> perPhase;
+        double last = 0;
+        const RenderResult r =
+            render(*scene, s, nullptr, [&](const RenderResult& res, const RenderSettings&) {
+                double sum = 0;
+                for (int i : pixels) sum += res.film.meanY(static_cast<size_t>(i));
+                const double cumulative = sum / static_cast<double>(pixels.size());
+                const int k = res.film.phases();
+                perPhase.push_back(k * cumulative - (k - 1) * last);
+                last = cumulative;
+            });
+        const double n = static_cast<double>(perPhase.size());
+        double mean = 0, ss = 0;
+        for (double v : perPhase) mean += v / n;
+        for (double v : perPhase) ss += (v - mean) * (v - mean);
+        const double se = std::sqrt(ss / (n - 1) / n);
+        const bool guided = guide == LightGuide::On;
+        EXPECT_LE(std::fabs(mean - closed), 4 * se + 0.003 * closed)
+            << method << (guided ? " guided" : "") << ": " << mean << " +- " << se
+            << ", closed form " << closed;
+        EXPECT_LT(std::fabs(mean - closed), 0.02 * closed);
+        if (guided) {
+            for (const PhaseRecord& p : r.phases) {
+                EXPECT_TRUE(p.stats.guide);
+                EXPECT_FALSE(p.stats.cameraContinues);  // the imphotons serve
+            }
+        }
+    }
 }

@@ -164,7 +164,9 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         st.guideSpheres = aim.spheres().size();
         st.guideDensityGain = aim.densityGain();
         if (aim.on()) {
-            aimedChunks = traceAimed(scene, ctx, nL, chunk, aim);
+            const double used =
+                static_cast<double>(st.mapBytes + states.size() * sizeof(ForwardState));
+            aimedChunks = traceAimed(scene, ctx, nL, chunk, aim, used);
             weighAgainstAim(&chunks, aim);
             for (const ForwardChunk& a : aimedChunks) st.guidedLightPaths += a.states.size();
             const uint64_t aimedRays = mergeAimed(aimedChunks, nL, chunk, &states, &fh.stateSplit);

@@ -57,10 +57,12 @@ void traceLightPath(const Scene& scene, const PhaseContext& ctx, uint64_t i, con
 }  // namespace
 
 std::vector<ForwardChunk> traceAimed(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
-                                     uint64_t chunkSize, const ImphotonAim& aim) {
+                                     uint64_t chunkSize, const ImphotonAim& aim, double bytesUsed) {
     const uint64_t nChunks = (nL + chunkSize - 1) / chunkSize;
     std::vector<ForwardChunk> chunks(nChunks);
-    MapGrowthGuard guard(ctx.mapMemoryBytes);
+    // What the first stream left counts against the maps' memory too.
+    MapGrowthGuard guard(ctx.mapMemoryBytes > 0 ? std::max(1.0, ctx.mapMemoryBytes - bytesUsed)
+                                                : 0.0);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
         enableFlushToZero();
         for (uint64_t c = r.begin(); c != r.end() && guard.open(); ++c) {

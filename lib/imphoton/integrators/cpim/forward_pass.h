@@ -41,9 +41,10 @@ std::vector<ForwardChunk> traceForward(const Scene& scene, const PhaseContext& c
                                        uint64_t chunkSize, bool caustics, bool keepStates);
 
 /// The guide's stream (light_guide.h): light paths 0..nL-1 of the phase aimed at the
-/// imphotons, their states only.
+/// imphotons, their states only; `bytesUsed` of the maps' memory (PhaseContext::
+/// mapMemoryBytes) are already taken.
 std::vector<ForwardChunk> traceAimed(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
-                                     uint64_t chunkSize, const ImphotonAim& aim);
+                                     uint64_t chunkSize, const ImphotonAim& aim, double bytesUsed);
 /// The first stream's states from lights at infinity weighed against the guide's stream.
 void weighAgainstAim(std::vector<ForwardChunk>* chunks, const ImphotonAim& aim);
 

@@ -118,6 +118,9 @@ ImphotonAim ImphotonAim::of(const Scene& scene, const ImphotonMap& imphotons, Li
     for (size_t k = 0; k < a.m_spheres.size(); ++k) {
         Sphere& s = a.m_spheres[k];
         s.weight = a.m_pick.pmf(k);
+        // A disc of no area would carry infinite weight; the imphotons' radii keep it from
+        // happening, this keeps it from happening whatever they are.
+        s.radius = std::max(s.radius, 1e-6f * a.m_sceneRadius);
         // An imphoton of sphere k (a share w_k of them) gets w_k / (pi r_k²) of the aimed
         // paths per unit of disc area, against 1 / (pi R²) scene-wide.
         a.m_densityGain +=

@@ -1,6 +1,7 @@
 // Guided light paths (integrators/cpim/light_guide.h): the spheres hold their imphotons, the
-// two streams' balance-heuristic weights add up to the light's flux exactly, and cpim with the
-// guide agrees with the path tracer in an open scene whose imphotons only the guide reaches.
+// two streams' balance-heuristic weights add up to the light's flux exactly, cpim with the
+// guide agrees with the path tracer in an open scene whose imphotons only the guide reaches,
+// and pt and cpim with and without the guide meet that scene's closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>

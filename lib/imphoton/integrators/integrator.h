@@ -13,13 +13,13 @@
 
 namespace imphoton {
 
-/// Settings of the photon methods (pm, cpim). Radii are footprint based: a pixel's angular
-/// size times the unfolded path length from the camera times a factor, shrunk from phase to
-/// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
 /// cpim: whether light paths from lights at infinity are also aimed at the imphotons
 /// (integrators/cpim/light_guide.h); Auto, the default, leaves it off (measured slower).
 enum class LightGuide : uint8_t { Auto, On, Off };
 
+/// Settings of the photon methods (pm, cpim). Radii are footprint based: a pixel's angular
+/// size times the unfolded path length from the camera times a factor, shrunk from phase to
+/// phase by the progressive schedule r_k² = r_0² prod_{j<k} (j + alpha) / (j + 1).
 struct PhotonSettings {
     /// Light paths per phase. 0 = auto: the render loop balances them against the camera
     /// samples from the measured variance and cost of each side (render/light_path_balance.h)
@@ -92,9 +92,9 @@ struct PhaseStats {
     /// light side finds what the camera needs
     uint64_t lightPathsReachingImphotons = 0;
     /// cpim: the guide (cpim/light_guide.h) aimed a second stream of light paths at the
-    /// imphotons: its spheres, how much denser its paths fall on them (ImphotonAim::
-    /// densityGain), the paths
-    /// it emitted and those of them that hit an imphoton (counted in the line above too)
+    /// imphotons: its spheres, how much denser its paths fall on them
+    /// (ImphotonAim::densityGain), the paths it emitted and those of them that hit an
+    /// imphoton (counted in the line above too)
     bool guide = false;
     uint64_t guideSpheres = 0;
     double guideDensityGain = 0;

@@ -54,30 +54,40 @@ void traceLightPath(const Scene& scene, const PhaseContext& ctx, uint64_t i, con
         traceToFirstDiffuse(scene, *path, aimed, ctx.maxDepth, true, false, out);
 }
 
-}  // namespace
-
-std::vector<ForwardChunk> traceAimed(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
-                                     uint64_t chunkSize, const ImphotonAim& aim, double bytesUsed) {
+// Light paths 0..nL-1 of the phase, `trace(i, chunk)` each, in chunks of chunkSize in
+// parallel; stops, and throws with the numbers (MapGrowthGuard), once the chunks' records
+// pass limitBytes (0: no limit).
+template <class Trace>
+std::vector<ForwardChunk> traceInChunks(const PhaseContext& ctx, uint64_t nL, uint64_t chunkSize,
+                                        double limitBytes, Trace&& trace) {
     const uint64_t nChunks = (nL + chunkSize - 1) / chunkSize;
     std::vector<ForwardChunk> chunks(nChunks);
-    // What the first stream left counts against the maps' memory too.
-    MapGrowthGuard guard(ctx.mapMemoryBytes > 0 ? std::max(1.0, ctx.mapMemoryBytes - bytesUsed)
-                                                : 0.0);
+    MapGrowthGuard guard(limitBytes);
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
         enableFlushToZero();
         for (uint64_t c = r.begin(); c != r.end() && guard.open(); ++c) {
             const uint64_t end = std::min(nL, (c + 1) * chunkSize);
-            for (uint64_t i = c * chunkSize; i < end; ++i) {
-                Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kGuideStreamOffset + i);
-                if (const auto path = aim.emit(scene, rng))
-                    traceToFirstDiffuse(scene, *path, rng, ctx.maxDepth, false, true, chunks[c],
-                                        true);
-            }
-            guard.add(chunks[c].states.size() * sizeof(ForwardState), end - c * chunkSize);
+            for (uint64_t i = c * chunkSize; i < end; ++i) trace(i, chunks[c]);
+            guard.add(chunks[c].caustics.bytes() + chunks[c].states.size() * sizeof(ForwardState),
+                      end - c * chunkSize);
         }
     });
     guard.check("cpim", ctx.phase, nL);
     return chunks;
+}
+
+}  // namespace
+
+std::vector<ForwardChunk> traceAimed(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
+                                     uint64_t chunkSize, const ImphotonAim& aim, double bytesUsed) {
+    // What the first stream left counts against the maps' memory too.
+    const double limit =
+        ctx.mapMemoryBytes > 0 ? std::max(1.0, ctx.mapMemoryBytes - bytesUsed) : 0.0;
+    return traceInChunks(ctx, nL, chunkSize, limit, [&](uint64_t i, ForwardChunk& out) {
+        Pcg32 rng = Pcg32::forPath(ctx.seed, ctx.phase, kGuideStreamOffset + i);
+        if (const auto path = aim.emit(scene, rng))
+            traceToFirstDiffuse(scene, *path, rng, ctx.maxDepth, false, true, out, true);
+    });
 }
 
 void weighAgainstAim(std::vector<ForwardChunk>* chunks, const ImphotonAim& aim) {
@@ -91,22 +101,11 @@ void weighAgainstAim(std::vector<ForwardChunk>* chunks, const ImphotonAim& aim) 
 
 std::vector<ForwardChunk> traceForward(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
                                        uint64_t chunkSize, bool caustics, bool keepStates) {
-    const uint64_t nChunks = (nL + chunkSize - 1) / chunkSize;
-    std::vector<ForwardChunk> chunks(nChunks);
     const CausticAim aim = CausticAim::of(scene);
-    MapGrowthGuard guard(ctx.mapMemoryBytes);
-    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, nChunks, 1), [&](const auto& r) {
-        enableFlushToZero();
-        for (uint64_t c = r.begin(); c != r.end() && guard.open(); ++c) {
-            const uint64_t end = std::min(nL, (c + 1) * chunkSize);
-            for (uint64_t i = c * chunkSize; i < end; ++i)
-                traceLightPath(scene, ctx, i, aim, caustics, keepStates, chunks[c]);
-            guard.add(chunks[c].caustics.bytes() + chunks[c].states.size() * sizeof(ForwardState),
-                      end - c * chunkSize);
-        }
-    });
-    guard.check("cpim", ctx.phase, nL);
-    return chunks;
+    return traceInChunks(ctx, nL, chunkSize, ctx.mapMemoryBytes,
+                         [&](uint64_t i, ForwardChunk& out) {
+                             traceLightPath(scene, ctx, i, aim, caustics, keepStates, out);
+                         });
 }
 
 ForwardHalves collectForward(const std::vector<ForwardChunk>& chunks, uint64_t nL,

@@ -26,14 +26,11 @@ struct Box {
         const Vec3 e = hi - lo;
         return e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
     }
+    float extent() const { return maxComponent(hi - lo); }
 };
 
 double discArea(float r) {
     return double{kPi} * double{r} * double{r};
-}
-
-float axis(Vec3 p, int a) {
-    return a == 0 ? p.x : (a == 1 ? p.y : p.z);
 }
 
 }  // namespace
@@ -74,18 +71,17 @@ std::vector<ImphotonAim::Sphere> groupIntoSpheres(const std::vector<Vec3>& cente
         size_t pick = nodes.size();
         for (size_t k = 0; k < nodes.size(); ++k) {
             const Node& nd = nodes[k];
-            const Vec3 e = nd.box.hi - nd.box.lo;
-            if (nd.end - nd.begin < 2 || std::max({e.x, e.y, e.z}) <= 0.f) continue;
+            if (nd.end - nd.begin < 2 || nd.box.extent() <= 0.f) continue;
             if (pick == nodes.size() || priority(nd) > priority(nodes[pick])) pick = k;
         }
         if (pick == nodes.size()) break;
         const Node nd = nodes[pick];
         const int a = nd.box.longestAxis();
-        const float mid = 0.5f * (axis(nd.box.lo, a) + axis(nd.box.hi, a));
+        const float mid = 0.5f * (nd.box.lo[a] + nd.box.hi[a]);
         const auto first = idx.begin() + static_cast<std::ptrdiff_t>(nd.begin);
         const auto cut =
             std::stable_partition(first, idx.begin() + static_cast<std::ptrdiff_t>(nd.end),
-                                  [&](uint32_t i) { return axis(centers[i], a) < mid; });
+                                  [&](uint32_t i) { return centers[i][a] < mid; });
         size_t m = nd.begin + static_cast<size_t>(cut - first);
         // Rounding can put every point on one side of the middle: split the range in two.
         if (m == nd.begin || m == nd.end) m = nd.begin + (nd.end - nd.begin) / 2;
@@ -126,7 +122,6 @@ ImphotonAim ImphotonAim::of(const Scene& scene, const ImphotonMap& imphotons, Li
         a.m_densityGain +=
             double{s.weight} * double{s.weight} * discArea(a.m_sceneRadius) / discArea(s.radius);
     }
-    a.m_on = true;
     return a;
 }
 

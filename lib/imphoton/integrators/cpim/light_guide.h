@@ -27,7 +27,7 @@
 //
 // When: only on request (render.guide_light_paths true); auto leaves it off. It does what it
 // is for — on the sunlit ground before a wall 15 % of the light paths reach an imphoton
-// instead of none, in a street canyon 10 %, and the imphotons no longer starve — but in
+// instead of none, in a street canyon 4-5 %, and the imphotons no longer starve — but in
 // every open scene measured the image then converges more slowly than when cpim lets its
 // camera paths go on past the starved imphotons (BENCHMARKS.md, 2026-12-22): there the
 // imphoton row is light that has bounced twice before the imphoton, a small and noisy part
@@ -36,7 +36,6 @@
 // starved either way.
 #include <cstdint>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "imphoton/core/rng.h"
@@ -63,7 +62,7 @@ class ImphotonAim {
     /// infinity (auto leaves it off, see above).
     static ImphotonAim of(const Scene& scene, const ImphotonMap& imphotons, LightGuide mode);
 
-    bool on() const { return m_on; }
+    bool on() const { return !m_spheres.empty(); }
     const std::vector<Sphere>& spheres() const { return m_spheres; }
     /// sum_k w_k² R² / r_k²: how many times denser the aimed paths fall than the scene-wide
     /// ones, on average over the imphotons (each counted in its own sphere only).
@@ -79,8 +78,7 @@ class ImphotonAim {
     /// p_main + q on the line (o, d); `own` (the sphere the path was drawn in, or none) is
     /// counted without the test, which rounding could fail on its rim.
     double density(Vec3 o, Vec3 d, int own) const;
-    bool m_on = false;
-    std::vector<Sphere> m_spheres;
+    std::vector<Sphere> m_spheres;  ///< empty: the guide is off
     Distribution1D m_pick;
     Vec3 m_sceneCenter;
     float m_sceneRadius = 0;

@@ -193,7 +193,7 @@ TEST(GuidedLightPaths, TheGroundBeforeASunlitWallHasItsClosedForm) {
         if (!(p.y < -0.05)) return std::nullopt;
         return p;
     };
-    std::vector<int> pixels;
+    std::vector<size_t> pixels;
     double closed = 0, wallShare = 0;
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
@@ -205,7 +205,7 @@ TEST(GuidedLightPaths, TheGroundBeforeASunlitWallHasItsClosedForm) {
             const double F = viewFactorToPolygon(p, {0, 0, 1}, wall);
             closed += rhoG / kPiD * (E + kPiD * Lw * F);
             wallShare += kPiD * Lw * F / (E + kPiD * Lw * F);
-            pixels.push_back(y * 32 + x);
+            pixels.push_back(static_cast<size_t>(y) * 32 + static_cast<size_t>(x));
         }
     ASSERT_GT(pixels.size(), 200u);
     closed /= static_cast<double>(pixels.size());
@@ -220,29 +220,15 @@ TEST(GuidedLightPaths, TheGroundBeforeASunlitWallHasItsClosedForm) {
         s.phases = 24;
         s.samplesPerPhase = 16;
         s.photon.guideLightPaths = guide;
-        std::vector<double> perPhase;
-        double last = 0;
-        const RenderResult r =
-            render(*scene, s, nullptr, [&](const RenderResult& res, const RenderSettings&) {
-                double sum = 0;
-                for (int i : pixels) sum += res.film.meanY(static_cast<size_t>(i));
-                const double cumulative = sum / static_cast<double>(pixels.size());
-                const int k = res.film.phases();
-                perPhase.push_back(k * cumulative - (k - 1) * last);
-                last = cumulative;
-            });
-        const double n = static_cast<double>(perPhase.size());
-        double mean = 0, ss = 0;
-        for (double v : perPhase) mean += v / n;
-        for (double v : perPhase) ss += (v - mean) * (v - mean);
-        const double se = std::sqrt(ss / (n - 1) / n);
+        const RegionResult region = renderPixels(*scene, s, pixels);
+        const double mean = region.mean, se = region.se;
         const bool guided = guide == LightGuide::On;
         EXPECT_LE(std::fabs(mean - closed), 4 * se + 0.003 * closed)
             << method << (guided ? " guided" : "") << ": " << mean << " +- " << se
             << ", closed form " << closed;
         EXPECT_LT(std::fabs(mean - closed), 0.02 * closed);
         if (guided) {
-            for (const PhaseRecord& p : r.phases) {
+            for (const PhaseRecord& p : region.render.phases) {
                 EXPECT_TRUE(p.stats.guide);
                 EXPECT_FALSE(p.stats.cameraContinues);  // the imphotons serve
             }

@@ -16,7 +16,33 @@ struct RegionResult {
     RenderResult render;
 };
 
-// Mean of the pixel region over the run and its standard error from the per-phase means.
+// Mean of the pixels' luminance over the run and its standard error from the per-phase means.
+inline RegionResult renderPixels(const Scene& scene, const RenderSettings& s,
+                                 const std::vector<size_t>& pixels) {
+    std::vector<double> perPhase;
+    double last = 0;
+    RegionResult out;
+    out.render = render(scene, s, nullptr, [&](const RenderResult& r, const RenderSettings&) {
+        double sum = 0;
+        for (size_t i : pixels) sum += r.film.meanY(i);
+        const double cumulative = sum / static_cast<double>(pixels.size());
+        const int p = r.film.phases();
+        perPhase.push_back(p * cumulative - (p - 1) * last);
+        last = cumulative;
+        // The standard errors behind the error bars (less Student's widening, which alone
+        // would make the bar fall from phase 4 to the end).
+        if (p == 4) out.firstError = r.film.relativeError() / errorBarFactor(4);
+    });
+    const double n = static_cast<double>(perPhase.size());
+    for (double v : perPhase) out.mean += v / n;
+    double ss = 0;
+    for (double v : perPhase) ss += (v - out.mean) * (v - out.mean);
+    out.se = std::sqrt(ss / (n - 1) / n);
+    out.lastError = out.render.film.relativeError() / errorBarFactor(out.render.film.phases());
+    return out;
+}
+
+// The same for the pixel rectangle [x0, x1) x [y0, y1) (-1: to the image's edge).
 inline RegionResult renderRegion(const SceneDescription& d, const char* method, int phases, int spp,
                                  int x0 = 0, int x1 = -1, int y0 = 0, int y1 = -1,
                                  int maxDepth = 16384, int lightPathsPerSample = 1,
@@ -35,28 +61,10 @@ inline RegionResult renderRegion(const SceneDescription& d, const char* method, 
     // (the balance would give the furnace up to 16 times more of its 1000-bounce paths).
     s.photon.lightPathsPerPhase =
         static_cast<uint64_t>(w) * d.camera.height * spp * lightPathsPerSample;
-    std::vector<double> perPhase;
-    double last = 0;
-    RegionResult out;
-    out.render = render(*scene, s, nullptr, [&](const RenderResult& r, const RenderSettings&) {
-        double sum = 0;
-        for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) sum += r.film.meanY(static_cast<size_t>(y) * w + x);
-        const double cumulative = sum / ((x1 - x0) * (y1 - y0));
-        const int p = r.film.phases();
-        perPhase.push_back(p * cumulative - (p - 1) * last);
-        last = cumulative;
-        // The standard errors behind the error bars (less Student's widening, which alone
-        // would make the bar fall from phase 4 to the end).
-        if (p == 4) out.firstError = r.film.relativeError() / errorBarFactor(4);
-    });
-    const double n = static_cast<double>(perPhase.size());
-    for (double v : perPhase) out.mean += v / n;
-    double ss = 0;
-    for (double v : perPhase) ss += (v - out.mean) * (v - out.mean);
-    out.se = std::sqrt(ss / (n - 1) / n);
-    out.lastError = out.render.film.relativeError() / errorBarFactor(out.render.film.phases());
-    return out;
+    std::vector<size_t> pixels;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) pixels.push_back(static_cast<size_t>(y) * w + x);
+    return renderPixels(*scene, s, pixels);
 }
 
 }  // namespace imphoton::test

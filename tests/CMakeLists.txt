@@ -51,7 +51,8 @@ add_executable(imphoton_scene_tests
   scenes/guided_light_paths_test.cpp
   scenes/bias_test.cpp
   scenes/luminaire_test.cpp
-  scenes/window_test.cpp)
+  scenes/window_test.cpp
+  scenes/roulette_test.cpp)
 target_link_libraries(imphoton_scene_tests PRIVATE imphoton_core imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_scene_tests PRIVATE IMPHOTON_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

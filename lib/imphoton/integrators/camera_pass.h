@@ -27,19 +27,6 @@ inline bool isValidSample(const Rgb& L) {
     return L.isFinite() && L.r >= 0.f && L.g >= 0.f && L.b >= 0.f;
 }
 
-/// Russian roulette for camera paths (applied from their third vertex on): the path goes on
-/// with probability min(1, max throughput x etaScale), its throughput divided by that. The
-/// product of squared relative IORs of the transmissions so far, etaScale, keeps paths inside
-/// glass alive (their radiance throughput is scaled by it). False when the path ends.
-inline bool cameraRoulette(Rgb& beta, float etaScale, Pcg32& rng) {
-    const float m = beta.maxComponent() * etaScale;
-    if (m >= 1.f) return true;
-    const float q = std::max(0.f, m);
-    if (rng.uniform() >= q) return false;
-    beta *= 1.f / q;
-    return true;
-}
-
 /// Vertex `depth` of a camera path: the camera pass's packet hit at depth 0, a single-ray
 /// intersection after that. False when the ray escapes.
 inline bool cameraPathVertex(const Scene& scene, const Ray& ray, int depth,

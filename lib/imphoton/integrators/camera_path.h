@@ -3,6 +3,7 @@
 // path-space partition needs written once: the throughput, the product of squared relative
 // IORs (for Russian roulette), the last non-delta vertex and its BSDF pdf (the MIS weight of
 // emission found after it) and the window chain toward a light at infinity (window_chain.h).
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -25,6 +26,8 @@ struct CameraPathState {
     float prevPdf = 0.f;  ///< BSDF pdf (solid angle) at prevP of the direction sampled there
     Vec3 prevP;           ///< the last non-delta vertex
     WindowChain window;
+    /// Non-delta vertices scattered from so far (survivesRoulette() counts them).
+    int scatterings = 0;
 
     /// Samples the BSDF at `hit` (radiance mode; wo toward the previous vertex; draws uc then
     /// u from rng), multiplies beta by f |cos| / pdf and keeps the bookkeeping; the next ray,
@@ -35,6 +38,7 @@ struct CameraPathState {
         const Vec2 u{rng.uniform(), rng.uniform()};
         const auto bs = bsdf.sample(wo, uc, u, TransportMode::Radiance);
         if (!bs || bs->pdf <= 0.f || bs->f.isBlack()) return std::nullopt;
+        if (!bsdf.isDelta()) ++scatterings;
         beta *= bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
         if (bs->transmission) etaScale *= bs->etaRel * bs->etaRel;
         lastDelta = bs->delta;
@@ -49,6 +53,24 @@ struct CameraPathState {
             view.deltaEvent(bs->transmission && bsdf.isDelta());
         }
         return scene.spawnRay(hit, bs->wi);
+    }
+
+    /// Russian roulette, played after scatter() from the third non-delta vertex on: the path
+    /// goes on with probability min(1, max throughput x etaScale), its throughput divided by
+    /// that. etaScale, the product of squared relative IORs of the transmissions so far, keeps
+    /// paths inside glass alive (their radiance throughput is scaled by it). Delta vertices are
+    /// not counted: a camera behind a windshield or a mirror would otherwise play at its first
+    /// diffuse vertex, and the BSDF-sampled rays that find the sky there — half of that
+    /// vertex's direct light by MIS — would be cut, most of them on a dark surface (measured: 8x
+    /// the per-pixel variance on the head-up display's road). False when the path ends.
+    bool survivesRoulette(Pcg32& rng) {
+        if (scatterings < 3) return true;
+        const float m = beta.maxComponent() * etaScale;
+        if (m >= 1.f) return true;
+        const float q = std::max(0.f, m);
+        if (rng.uniform() >= q) return false;
+        beta *= 1.f / q;
+        return true;
     }
 };
 

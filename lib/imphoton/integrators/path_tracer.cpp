@@ -72,7 +72,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         if (polar && bsdf.isDelta())  // the non-delta events depolarized above
             polar->deltaEvent(scene.material(hit.materialId), hit.ng, ray.d, next->d);
         ray = *next;
-        if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, rng)) break;
+        if (!st.survivesRoulette(rng)) break;
         if (beta.isBlack()) break;
     }
     return L;

@@ -4,7 +4,7 @@
 // caustics (L S+ D E) come only from BSDF sampling hitting the light, so they converge
 // slowly — which is what the photon methods are for.
 //
-// Russian roulette (pbrt-v4 rule) from the third vertex: survive with probability
+// Russian roulette (pbrt-v4 rule) from the third non-delta vertex: survive with probability
 // min(1, max(beta) * etaScale), divide by it; etaScale undoes the (n_o/n_i)^2 radiance
 // scaling of refraction so that paths inside glass are not cut. A closed enclosure of reflectance
 // 0.99 then keeps beta near 1 and paths average ~100 vertices with no truncation bias; maxDepth is

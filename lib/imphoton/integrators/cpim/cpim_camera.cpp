@@ -106,7 +106,7 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
         if (!next) break;
         if (polar.active && delta) polar.deltaEvent(mat, hit.ng, ray.d, next->d);
         ray = *next;
-        if (depth >= 2 && !cameraRoulette(st.beta, st.etaScale, m_rng)) break;
+        if (!st.survivesRoulette(m_rng)) break;
     }
 }
 

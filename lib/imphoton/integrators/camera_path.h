@@ -61,8 +61,10 @@ struct CameraPathState {
     /// paths inside glass alive (their radiance throughput is scaled by it). Delta vertices are
     /// not counted: a camera behind a windshield or a mirror would otherwise play at its first
     /// diffuse vertex, and the BSDF-sampled rays that find the sky there — half of that
-    /// vertex's direct light by MIS — would be cut, most of them on a dark surface (measured: 8x
-    /// the per-pixel variance on the head-up display's road). False when the path ends.
+    /// vertex's direct light by MIS — would be cut, most of them on a dark surface (measured:
+    /// 2.6x the per-sample variance on the head-up display's road). Playing it instead at each
+    /// vertex before it scatters, so that no such ray is ever cut, cost the Cornell box 16 %
+    /// (BENCHMARKS.md). False when the path ends.
     bool survivesRoulette(Pcg32& rng) {
         if (scatterings < 3) return true;
         const float m = beta.maxComponent() * etaScale;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -58,7 +59,12 @@ std::string testName(std::string n) {
 class MethodAgreement : public ::testing::TestWithParam<std::tuple<Case, const char*>> {};
 
 // Renders `scene` briefly with `method` and compares its 4 x 4 block means with those of
-// the reference, within 4 combined standard errors.
+// the reference. A block's standard error: its pixels' own errors summed as if independent,
+// times the over-dispersion of the per-phase block means against that, pooled over the
+// blocks (never below 1). The photon methods' pixels can be correlated — one light path
+// reaches the photons or imphotons of many neighbours — and then the sum alone understates
+// their blocks' error (measured: x1.46 for cpim on the street canyon, x1.32 for pm in the
+// mirror room); a block's own 12 phase means would give a bound too loose to test.
 // "cpim-guided": cpim with its light paths guided (render.guide_light_paths true).
 void expectBlocksMatch(const std::string& scenePath, const std::string& refPath, int width,
                        int height, int phases, std::string method) {
@@ -82,8 +88,24 @@ void expectBlocksMatch(const std::string& scenePath, const std::string& refPath,
     s.photon.causticRadiusFactor = 0.5f;
     s.photon.imphotonRadiusFactor = 0.5f;
     s.photon.filterRadiusFactor = 0.5f;  // cpim's path-space filter: the same kind of blur
-    const RenderResult r = render(*scene, s);
+    // Each phase's block means, from the film's running means after it.
+    std::vector<std::array<double, 16>> perPhase;
+    std::array<double, 16> last{};
+    const RenderResult r =
+        render(*scene, s, nullptr, [&](const RenderResult& now, const RenderSettings&) {
+            const auto running = blocks(
+                width, height, [&](size_t i) { return now.film.meanY(i); },
+                [](size_t) { return 0.0; });
+            const int p = now.film.phases();
+            std::array<double, 16> v{};
+            for (int k = 0; k < 16; ++k) {
+                v[k] = p * running[k].mean - (p - 1) * last[k];
+                last[k] = running[k].mean;
+            }
+            perPhase.push_back(v);
+        });
     EXPECT_EQ(r.droppedSamples, 0u);
+    ASSERT_EQ(static_cast<int>(perPhase.size()), phases);
     // Guided where there are imphotons and a light at infinity (the closed rooms have none,
     // the single plane no imphoton map).
     if (s.photon.guideLightPaths == LightGuide::On) {
@@ -100,13 +122,26 @@ void expectBlocksMatch(const std::string& scenePath, const std::string& refPath,
     const auto b = blocks(
         width, height, [&](size_t i) { return double{ref.Y[i]}; },
         [&](size_t i) { return double{ref.Ystderr[i]}; });
+    double ratioSum = 0;
+    int ratios = 0;
+    for (int k = 0; k < 16; ++k) {
+        if (!(a[k].se > 0)) continue;
+        double ss = 0;
+        for (const auto& v : perPhase) ss += (v[k] - a[k].mean) * (v[k] - a[k].mean);
+        ratioSum += ss / (phases - 1) / phases / (a[k].se * a[k].se);
+        ++ratios;
+    }
+    const double inflation = std::max(1.0, ratios ? ratioSum / ratios : 1.0);
     for (int k = 0; k < 16; ++k) {
         if (b[k].mean <= 0) continue;
-        const double sigma = std::sqrt(a[k].se * a[k].se + b[k].se * b[k].se);
-        // 4 sigma over 16 blocks x 14 cases: a false alarm about once in 700 runs.
+        const double se = a[k].se * std::sqrt(inflation);
+        const double sigma = std::sqrt(se * se + b[k].se * b[k].se);
+        // 4 sigma: two-sided 6.3e-5 if normal; over 16 blocks x 21 cases a false alarm about
+        // once in 50 runs of the suite, more where an estimate is heavy-tailed.
         EXPECT_LE(std::fabs(a[k].mean - b[k].mean), 4 * sigma)
-            << scenePath << " " << method << " block " << k << ": " << a[k].mean << " +- "
-            << a[k].se << " vs reference " << b[k].mean << " +- " << b[k].se;
+            << scenePath << " " << method << " block " << k << ": " << a[k].mean << " +- " << se
+            << " (pixels' errors x " << std::sqrt(inflation) << ") vs reference " << b[k].mean
+            << " +- " << b[k].se;
     }
 }
 

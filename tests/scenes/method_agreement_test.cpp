@@ -82,12 +82,15 @@ void expectBlocksMatch(const std::string& scenePath, const std::string& refPath,
     s.samplesPerPhase = 4;
     s.seed = 3;
     // Kernel and boundary bias of the density estimates (and of cpim's filter) grows like r² and is
-    // not part of the noise-only error estimate; half-footprint radii keep it well below the noise
-    // of these short runs (it then falls further as the radii shrink from phase to phase).
-    s.photon.radiusFactor = 0.5f;
-    s.photon.causticRadiusFactor = 0.5f;
-    s.photon.imphotonRadiusFactor = 0.5f;
-    s.photon.filterRadiusFactor = 0.5f;  // cpim's path-space filter: the same kind of blur
+    // not part of the noise-only error estimate; quarter-footprint radii keep it well below the
+    // noise of these short runs (it then falls further as the radii shrink from phase to phase).
+    // At half footprints the guided cpim's street-canyon blocks, whose imphotons line the
+    // facades' edges, read 0.4 standard errors low on average over 8 seeds (one block 4.3 at
+    // one seed); at a quarter 0.0.
+    s.photon.radiusFactor = 0.25f;
+    s.photon.causticRadiusFactor = 0.25f;
+    s.photon.imphotonRadiusFactor = 0.25f;
+    s.photon.filterRadiusFactor = 0.25f;  // cpim's path-space filter: the same kind of blur
     // Each phase's block means, from the film's running means after it.
     std::vector<std::array<double, 16>> perPhase;
     std::array<double, 16> last{};

@@ -23,6 +23,18 @@ double illuminance(const L& light, Vec3 p, Vec3 n, int samples, uint64_t seed = 
     }
     return s / samples;
 }
+
+// Quadrature over an environment map's sphere: f(w, dOmega) at sub x sub points a pixel.
+template <class F>
+void overSphere(const ImageRgb& img, F f, int sub = 8) {
+    for (int y = 0; y < img.height * sub; ++y)
+        for (int x = 0; x < img.width * sub; ++x) {
+            const Vec2 uv{(x + 0.5f) / (img.width * sub), (y + 0.5f) / (img.height * sub)};
+            f(EnvMapLight::directionOf(uv), 2 * std::numbers::pi * std::numbers::pi *
+                                                std::sin(std::numbers::pi * uv.y) /
+                                                (double(img.width) * sub * img.height * sub));
+        }
+}
 }  // namespace
 
 TEST(Sun, NormalIlluminanceAndDiskLuminance) {
@@ -67,17 +79,10 @@ TEST(EnvMap, PdfIntegratesToOneAndImportanceSamplingIsUnbiased) {
     EnvMapLight env(img, 2.f);
     // Reference: horizontal illuminance by quadrature over the pixels.
     double eRef = 0, pdfIntegral = 0;
-    const int sub = 8;
-    for (int y = 0; y < img->height * sub; ++y)
-        for (int x = 0; x < img->width * sub; ++x) {
-            const Vec2 uv{(x + 0.5f) / (img->width * sub), (y + 0.5f) / (img->height * sub)};
-            const Vec3 w = EnvMapLight::directionOf(uv);
-            const double dOmega = 2 * std::numbers::pi * std::numbers::pi *
-                                  std::sin(std::numbers::pi * uv.y) /
-                                  (double(img->width) * sub * img->height * sub);
-            eRef += double{env.Le(w).luminance()} * std::max(0.f, w.z) * dOmega;
-            pdfIntegral += double{env.pdfLi(w)} * dOmega;
-        }
+    overSphere(*img, [&](Vec3 w, double dOmega) {
+        eRef += double{env.Le(w).luminance()} * std::max(0.f, w.z) * dOmega;
+        pdfIntegral += double{env.pdfLi(w)} * dOmega;
+    });
     EXPECT_NEAR(pdfIntegral, 1.0, 2e-3);
     EXPECT_NEAR(illuminance(env, {}, {0, 0, 1}, 200000), eRef, 0.01 * eRef);
     Pcg32 r(3, 3);
@@ -86,6 +91,74 @@ TEST(EnvMap, PdfIntegratesToOneAndImportanceSamplingIsUnbiased) {
         ASSERT_TRUE(ls);
         EXPECT_NEAR(env.pdfLi(ls->wi), ls->pdf, 2e-3f * ls->pdf);
     }
+}
+
+TEST(EnvMap, TowardAReceiverEachHalfIsDrawnByItsShareOfTheIrradiance) {
+    // A sky of 1000 cd/m² over a ground half of 800 cd/m² (a CIE sky image over a ground of
+    // reflectance 0.15 is about that balanced), with a brighter patch in each half.
+    auto img = std::make_shared<ImageRgb>();
+    img->width = 32;
+    img->height = 16;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < img->width; ++x) {
+            float v = y < 8 ? 1000.f : 800.f;
+            if ((x == 5 && y == 3) || (x == 20 && y == 12)) v *= 20.f;
+            img->pixels.push_back(Rgb(v));
+        }
+    const EnvMapLight env(img, 1.f);
+    auto quadrature = [&](Vec3 n, double* pdfIntegral) {
+        double e = 0, pdf = 0;
+        overSphere(*img, [&](Vec3 w, double dOmega) {
+            e += double{env.Le(w).luminance()} * std::max(0.f, dot(n, w)) * dOmega;
+            pdf += double{env.pdfLi(w, n)} * dOmega;
+        });
+        *pdfIntegral = pdf;
+        return e;
+    };
+    for (const Vec3 n :
+         {Vec3(0, 0, 1), Vec3(0, 0, -1), normalize(Vec3(1, 0, 0.3f)), Vec3(0, 1, 0)}) {
+        double pdfIntegral;
+        const double eRef = quadrature(n, &pdfIntegral);
+        EXPECT_NEAR(pdfIntegral, 1.0, 2e-3) << "n " << n.x << " " << n.y << " " << n.z;
+        // Unbiased, and consistent with pdfLi(w, n).
+        Pcg32 r(5, 7);
+        const int N = 200000;
+        double s = 0, s2 = 0, sFull = 0, s2Full = 0;
+        for (int i = 0; i < N; ++i) {
+            const Vec2 u{r.uniform(), r.uniform()};
+            if (auto ls = env.sampleLi({}, n, u); ls && ls->pdf > 0) {
+                if (i < 500) {
+                    EXPECT_NEAR(env.pdfLi(ls->wi, n), ls->pdf, 2e-3f * ls->pdf);
+                }
+                const double v =
+                    double{ls->L.luminance()} * std::max(0.f, dot(n, ls->wi)) / ls->pdf;
+                s += v, s2 += v * v;
+            }
+            if (auto ls = env.sampleLi({}, u); ls && ls->pdf > 0) {
+                const double v =
+                    double{ls->L.luminance()} * std::max(0.f, dot(n, ls->wi)) / ls->pdf;
+                sFull += v, s2Full += v * v;
+            }
+        }
+        const double mean = s / N, var = s2 / N - mean * mean;
+        const double varFull = s2Full / N - (sFull / N) * (sFull / N);
+        EXPECT_NEAR(mean, eRef, 4 * std::sqrt(var / N)) << "n.z " << n.z;
+        // Facing up or down the other half is wasted on the whole image's draw; the halves
+        // drawn by share spend at most 5 % of the samples there (measured: 0.29 and 0.20 of
+        // the variance).
+        if (std::fabs(n.z) == 1.f) {
+            EXPECT_LT(var, 0.6 * varFull) << "n.z " << n.z << ": " << var / varFull;
+        }
+    }
+    // The shares: facing up, the upper half but for kMinHalf; on a wall, by the halves' sums.
+    EXPECT_FLOAT_EQ(env.upperShare({0, 0, 1}), 1.f - EnvMapLight::kMinHalf);
+    EXPECT_FLOAT_EQ(env.upperShare({0, 0, -1}), EnvMapLight::kMinHalf);
+    double half[2] = {0, 0};
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < img->width; ++x)
+            half[y < 8 ? 0 : 1] += double{img->at(x, y).luminance()} *
+                                   std::sin(std::numbers::pi * (y + 0.5) / img->height);
+    EXPECT_NEAR(env.upperShare({1, 0, 0}), half[0] / (half[0] + half[1]), 1e-5);
 }
 
 TEST(AreaLight, RectangleIlluminanceMatchesConfigurationFactor) {

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "imphoton/core/rng.h"
+#include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
@@ -25,6 +26,7 @@ struct CameraPathState {
     WindowChain view;
     float prevPdf = 0.f;  ///< BSDF pdf (solid angle) at prevP of the direction sampled there
     Vec3 prevP;           ///< the last non-delta vertex
+    Vec3 prevN;           ///< its receiverNormal (direct_lighting.h)
     WindowChain window;
     /// Non-delta vertices scattered from so far (survivesRoulette() counts them).
     int scatterings = 0;
@@ -48,6 +50,7 @@ struct CameraPathState {
             window.start(bs->wi);
             prevPdf = bs->pdf;
             prevP = hit.p;
+            prevN = receiverNormal(hit, wo);
         } else {
             window.deltaEvent(bs->transmission && bsdf.isDelta());
             view.deltaEvent(bs->transmission && bsdf.isDelta());

@@ -13,7 +13,7 @@ PendingDirect prepareDirect(const Scene& scene, const SurfaceHit& hit, const Sur
     float pmf;
     const size_t li = scene.directLights().sample(hit.p, uSel, &pmf);
     if (pmf <= 0.f) return pd;
-    const auto ls = sampleLight(scene.lights()[li], hit.p, u);
+    const auto ls = sampleLight(scene.lights()[li], hit.p, receiverNormal(hit, wo), u);
     if (!ls || ls->pdf <= 0.f || ls->L.isBlack()) return pd;
     const auto [f, bsdfPdf] = bsdf.evaluate(wo, ls->wi, mode);
     if (f.isBlack()) return pd;
@@ -48,17 +48,17 @@ Rgb directWhenBlocked(const Scene& scene, const PendingDirect& pd, uint64_t* ray
 }
 
 Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,
-                  Vec3 prevP, float bsdfPdf) {
+                  Vec3 prevP, Vec3 prevN, float bsdfPdf) {
     const auto& lights = scene.lights();
     if (!hit) {
         Rgb L;
         for (uint32_t li : scene.infiniteLights()) {
             const Rgb Le = infiniteLe(lights[li], ray.d);
             if (Le.isBlack()) continue;
-            const float w = misWeighted
-                                ? bsdfMisWeight(bsdfPdf, scene.directLights().pmf(prevP, li) *
-                                                             infinitePdfLi(lights[li], ray.d))
-                                : 1.f;
+            const float w =
+                misWeighted ? bsdfMisWeight(bsdfPdf, scene.directLights().pmf(prevP, li) *
+                                                         infinitePdfLi(lights[li], ray.d, prevN))
+                            : 1.f;
             L += Le * w;
         }
         return L;

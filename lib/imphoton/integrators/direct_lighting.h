@@ -7,6 +7,12 @@
 
 namespace imphoton {
 
+/// The receiving side's normal at `hit` for light leaving toward wo: the shading normal
+/// turned to wo's side (what a light sampler may importance-sample for).
+inline Vec3 receiverNormal(const SurfaceHit& hit, Vec3 wo) {
+    return dot(hit.ns, wo) >= 0.f ? hit.ns : -hit.ns;
+}
+
 /// One light sample for the vertex `hit` with BSDF `bsdf` and outgoing direction wo:
 /// light chosen by power, MIS (power heuristic) against BSDF sampling unless the light is
 /// a delta light or `misWithBsdf` is false (then weight 1). Lights at infinity are also seen
@@ -35,9 +41,10 @@ Rgb directWhenBlocked(const Scene& scene, const PendingDirect& pd, uint64_t* ray
 /// BSDF-sampled at prevP with solid-angle pdf bsdfPdf and the result carries the power-heuristic
 /// weight against next-event estimation from prevP; otherwise (a camera ray, or a ray after a
 /// delta event) the weight is 1. A ray that leaves the scene after a window chain from prevP
-/// (window_chain.h) is MIS-weighted too. Not multiplied by the path throughput.
+/// (window_chain.h) is MIS-weighted too. prevN: prevP's receiverNormal. Not multiplied by the
+/// path throughput.
 Rgb emissionFound(const Scene& scene, const Ray& ray, const SurfaceHit* hit, bool misWeighted,
-                  Vec3 prevP, float bsdfPdf);
+                  Vec3 prevP, Vec3 prevN, float bsdfPdf);
 
 /// The lights at infinity that a camera path of delta events only finds, with weight 1: all
 /// of them, but the sun when the scene hides its disc and the path is the camera's direct

@@ -38,8 +38,9 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
         ++*rays;
         if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
             const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
-            Rgb e = st.cameraChain ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
-                                   : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevPdf);
+            Rgb e = st.cameraChain
+                        ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
+                        : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevN, st.prevPdf);
             if (polar) e *= static_cast<float>(polar->depolarize());
             L += beta * e;
             break;
@@ -48,7 +49,7 @@ Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, cons
 
         // Emission seen by this ray.
         if (hit.lightId >= 0) {
-            Rgb e = emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevPdf);
+            Rgb e = emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevN, st.prevPdf);
             if (polar)
                 e *= static_cast<float>(polar->emitted(scene.material(hit.materialId), ray.d));
             L += beta * e;

@@ -65,14 +65,15 @@ void addBsdfSampledEmission(const Scene& scene, const SurfaceHit& hit, const Sur
     if (!bs || !(bs->pdf > 0.f) || bs->f.isBlack()) return;
     const Rgb fb = beta * bs->f * (std::fabs(dot(bs->wi, hit.ns)) / bs->pdf);
     const Ray r2 = scene.spawnRay(hit, bs->wi);
+    const Vec3 n = receiverNormal(hit, wo);
     SurfaceHit h2;
     ++*rays;
     const bool escaped = !scene.intersect(r2, &h2);
-    *L += fb * emissionFound(scene, r2, escaped ? nullptr : &h2, true, hit.p, bs->pdf);
+    *L += fb * emissionFound(scene, r2, escaped ? nullptr : &h2, true, hit.p, n, bs->pdf);
     Vec3 exit;
     if (!escaped && scene.material(h2.materialId).isWindow())
         if (const Rgb T = windowTransmittance(scene, r2, rays, &exit); !T.isBlack())
-            *L += fb * T * emissionFound(scene, Ray{r2.o, exit}, nullptr, true, hit.p, bs->pdf);
+            *L += fb * T * emissionFound(scene, Ray{r2.o, exit}, nullptr, true, hit.p, n, bs->pdf);
 }
 
 // One camera sample: E S* to the first non-delta vertex, direct light there by MIS; the

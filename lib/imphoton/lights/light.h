@@ -65,19 +65,34 @@ inline Rgb infiniteLe(const Light& l, Vec3 w) {
         },
         l);
 }
-inline float infinitePdfLi(const Light& l, Vec3 w) {
+inline std::optional<LightSample> sampleLight(const Light& l, Vec3 p, Vec2 u) {
+    return std::visit([&](const auto& m) { return m.sampleLi(p, u); }, l);
+}
+
+/// Next-event estimation toward a receiver at p whose normal on its receiving side is n:
+/// the models that sample better knowing it (the environment map's halves) use it.
+inline std::optional<LightSample> sampleLight(const Light& l, Vec3 p, Vec3 n, Vec2 u) {
     return std::visit(
-        [&](const auto& m) -> float {
-            if constexpr (std::decay_t<decltype(m)>::kAtInfinity)
-                return m.pdfLi(w);
+        [&](const auto& m) {
+            if constexpr (requires { m.sampleLi(p, n, u); })
+                return m.sampleLi(p, n, u);
             else
-                return 0.f;
+                return m.sampleLi(p, u);
         },
         l);
 }
-
-inline std::optional<LightSample> sampleLight(const Light& l, Vec3 p, Vec2 u) {
-    return std::visit([&](const auto& m) { return m.sampleLi(p, u); }, l);
+/// The pdf of that sampling for a ray that left the scene in direction w.
+inline float infinitePdfLi(const Light& l, Vec3 w, Vec3 n) {
+    return std::visit(
+        [&](const auto& m) -> float {
+            if constexpr (!std::decay_t<decltype(m)>::kAtInfinity)
+                return 0.f;
+            else if constexpr (requires { m.pdfLi(w, n); })
+                return m.pdfLi(w, n);
+            else
+                return m.pdfLi(w);
+        },
+        l);
 }
 
 inline std::optional<LightBound> lightBounds(const Light& l) {

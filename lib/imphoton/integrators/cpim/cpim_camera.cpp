@@ -54,16 +54,17 @@ void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
                 *m_cameraOut += beta * infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d));
             else if (countEmission || st.window.unbentTo(ray.d))
                 *m_cameraOut +=
-                    beta * emissionFound(scene, ray, nullptr, true, st.prevP, st.prevPdf);
+                    beta * emissionFound(scene, ray, nullptr, true, st.prevP, st.prevN, st.prevPdf);
             break;
         }
         pathLength += hit.t;
         const Material& mat = scene.material(hit.materialId);
         const Vec3 wo = -ray.d;
         if (hit.lightId >= 0 && countEmission)
-            *m_cameraOut += beta *
-                            emissionFound(scene, ray, &hit, diffuse > 0, st.prevP, st.prevPdf) *
-                            (polar.active ? static_cast<float>(polar.emitted(mat, ray.d)) : 1.f);
+            *m_cameraOut +=
+                beta *
+                emissionFound(scene, ray, &hit, diffuse > 0, st.prevP, st.prevN, st.prevPdf) *
+                (polar.active ? static_cast<float>(polar.emitted(mat, ray.d)) : 1.f);
         const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
         if (isAbsorber(bsdf.bsdf)) break;
         const bool delta = bsdf.isDelta();

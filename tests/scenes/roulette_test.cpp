@@ -109,8 +109,8 @@ TEST_P(RouletteBehindGlass, AGroundSeenThroughAPaneIsNoNoisierThanSeenDirectly) 
     const double T4 = std::pow(1 - F, 4);
     EXPECT_LE(std::fabs(glazed.mean - T4 * exact), 4 * glazed.se + 1e-3 * exact)
         << glazed.mean << " +- " << glazed.se;
-    // The film's mean relative standard error over 256 pixels: the pane's own reflection
-    // choice adds ~1 % to it.
+    // The film's mean relative standard error over 256 pixels (measured through the pane
+    // against without: 1.03 for pt, 0.76 for cpim).
     const double ratio = glazed.lastError / open.lastError;
     EXPECT_LT(ratio, 1.25) << "ratio " << ratio << ", through the pane " << glazed.lastError
                            << ", open " << open.lastError;

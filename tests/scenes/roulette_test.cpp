@@ -76,19 +76,6 @@ SceneDescription groundUnderSky(bool pane) {
     return d;
 }
 
-RegionResult renderGround(bool pane, const char* method) {
-    const SceneDescription d = groundUnderSky(pane);
-    auto scene = Scene::build(d);
-    RenderSettings s;
-    s.method = method;
-    s.phases = 16;
-    s.samplesPerPhase = 4;
-    s.seed = 5;
-    std::vector<size_t> all(static_cast<size_t>(d.camera.width) * d.camera.height);
-    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-    return renderPixels(*scene, s, all);
-}
-
 }  // namespace
 
 class RouletteBehindGlass : public ::testing::TestWithParam<const char*> {};
@@ -99,10 +86,10 @@ TEST_P(RouletteBehindGlass, AGroundSeenThroughAPaneIsNoNoisierThanSeenDirectly) 
     // pane's faces pass (1 - F)^2 of it on the way to the ground and again to the camera. The
     // pane's two delta events put the ground at the path's third vertex: a roulette counting
     // them would cut 90 % of the ground's BSDF-sampled rays to the sky — half its light by MIS
-    // — and multiply the per-pixel error (measured: 5.3x for pt; 1.6x for cpim, whose
+    // — and multiply the per-pixel error (measured: 4.8x for pt; 1.5x for cpim, whose
     // first-vertex filter averages part of it).
-    const RegionResult open = renderGround(false, GetParam());
-    const RegionResult glazed = renderGround(true, GetParam());
+    const RegionResult open = renderRegion(groundUnderSky(false), GetParam(), 16, 4);
+    const RegionResult glazed = renderRegion(groundUnderSky(true), GetParam(), 16, 4);
     const double F = std::pow((1.01 - 1) / (1.01 + 1), 2);
     const double exact = 0.1 * 2000;
     EXPECT_LE(std::fabs(open.mean - exact), 4 * open.se) << open.mean << " +- " << open.se;
@@ -110,7 +97,7 @@ TEST_P(RouletteBehindGlass, AGroundSeenThroughAPaneIsNoNoisierThanSeenDirectly) 
     EXPECT_LE(std::fabs(glazed.mean - T4 * exact), 4 * glazed.se + 1e-3 * exact)
         << glazed.mean << " +- " << glazed.se;
     // The film's mean relative standard error over 256 pixels (measured through the pane
-    // against without: 1.03 for pt, 0.76 for cpim).
+    // against without: 1.00 for pt, 0.71 for cpim).
     const double ratio = glazed.lastError / open.lastError;
     EXPECT_LT(ratio, 1.25) << "ratio " << ratio << ", through the pane " << glazed.lastError
                            << ", open " << open.lastError;

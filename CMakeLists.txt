@@ -16,6 +16,10 @@ option(IMPHOTON_TESTS "Build the test suite" ON)
 option(IMPHOTON_WERROR "Treat warnings as errors" OFF)
 option(IMPHOTON_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan everywhere)" OFF)
 option(IMPHOTON_SANITIZE "Build everything with ASan + UBSan (the 'asan' preset)" OFF)
+# The libraries and the command line compile eight sources per compiler run: their headers
+# (Embree's, TBB's, CLI11's above all) are parsed once per batch, which halves a fresh build.
+# An edit recompiles its batch. -DIMPHOTON_UNITY=OFF compiles file by file.
+option(IMPHOTON_UNITY "Compile the libraries and the command line in batches of eight sources" ON)
 
 # Warnings live in one INTERFACE target that every project target links (pbrt's habit).
 add_library(imphoton_warnings INTERFACE)

@@ -1,4 +1,6 @@
 # libimphoton: the renderer (no file formats, no VTK) ...
+set(CMAKE_UNITY_BUILD ${IMPHOTON_UNITY})  # the top-level CMakeLists.txt says why
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_library(imphoton_core STATIC
   imphoton/core/distribution.cpp
   imphoton/core/student_t.cpp

@@ -4,6 +4,9 @@ include(GoogleTest)
 # Tests mix float and double freely in their reference arithmetic: no -Wdouble-promotion.
 add_library(imphoton_test_warnings INTERFACE)
 target_compile_options(imphoton_test_warnings INTERFACE -Wall -Wextra)
+# The tests' own code is glue around the libraries, which keep their -O3: -O1 compiles it a
+# third faster, and the renders a test runs cost the same.
+target_compile_options(imphoton_test_warnings INTERFACE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 
 # Unit tests of the library: sampling, BSDFs, lights, film.
 add_executable(imphoton_unit_tests
@@ -28,7 +31,7 @@ gtest_discover_tests(imphoton_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # Sun position and civil time.
 add_executable(imphoton_sky_tests unit/solar_position_test.cpp)
 target_link_libraries(imphoton_sky_tests PRIVATE imphoton_sky imphoton_core GTest::gtest_main imphoton_test_warnings)
-gtest_discover_tests(imphoton_sky_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sky)
+gtest_discover_tests(imphoton_sky_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;sky")
 
 # The validation suite's statistics (imphoton validate, --coverage).
 add_executable(imphoton_validation_tests unit/validation_test.cpp)
@@ -38,7 +41,7 @@ gtest_discover_tests(imphoton_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES L
 # Glare and visibility analysis.
 add_executable(imphoton_analysis_tests unit/glare_test.cpp unit/visibility_test.cpp)
 target_link_libraries(imphoton_analysis_tests PRIVATE imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
-gtest_discover_tests(imphoton_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analysis)
+gtest_discover_tests(imphoton_analysis_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;analysis")
 
 # Whole-scene renders against closed-form answers, with tolerances from the error estimate.
 add_executable(imphoton_scene_tests
@@ -62,7 +65,7 @@ gtest_discover_tests(imphoton_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 add_executable(imphoton_sun_tests sun/sun_view_test.cpp sun/sunload_test.cpp)
 target_link_libraries(imphoton_sun_tests PRIVATE imphoton_sun imphoton_analysis imphoton_core GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_sun_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-gtest_discover_tests(imphoton_sun_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sun)
+gtest_discover_tests(imphoton_sun_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "scene;sun")
 
 # Scene files and bad input: exact messages.
 add_executable(imphoton_io_tests cli/scene_file_test.cpp cli/exr_test.cpp cli/photometric_file_test.cpp
@@ -76,7 +79,7 @@ if (IMPHOTON_VTK)
 endif ()
 target_compile_definitions(imphoton_io_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   IMPHOTON_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-gtest_discover_tests(imphoton_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS io)
+gtest_discover_tests(imphoton_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;io")
 
 # The command line itself.
 add_test(NAME cli.help COMMAND imphoton render --help)
@@ -98,6 +101,7 @@ set_tests_properties(cli.bad_scene_message PROPERTIES
 # The analytic scenes through the command line: the EXR against the closed forms.
 add_executable(imphoton_cli_tests cli/analytic_cli_test.cpp cli/resume_cli_test.cpp)
 target_link_libraries(imphoton_cli_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_cli_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   IMPHOTON_CLI="$<TARGET_FILE:imphoton>")
 add_dependencies(imphoton_cli_tests imphoton)
@@ -116,7 +120,7 @@ add_executable(imphoton_hud_tests hud/hud_test.cpp hud/eyebox_optics_test.cpp)
 target_link_libraries(imphoton_hud_tests PRIVATE imphoton_study imphoton_scenefile imphoton_io GTest::gtest_main imphoton_test_warnings)
 target_include_directories(imphoton_hud_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_hud_tests PRIVATE IMPHOTON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(imphoton_hud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hud)
+gtest_discover_tests(imphoton_hud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "scene;hud")
 
 add_test(NAME cli.interrupt_writes_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh $<TARGET_FILE:imphoton>
@@ -267,11 +271,11 @@ set_tests_properties(cli.validate_times_need_coverage PROPERTIES PASS_REGULAR_EX
 # A short coverage measurement: two cases, two seeds, read off at 0.2 and 0.5 s.
 add_test(NAME cli.validate_coverage_short
   COMMAND imphoton validate --coverage --seeds 2 --times 0.2,0.5 --method pt --method cpim --case "reflectance 0.5" --case "uniform sky")
-set_tests_properties(cli.validate_coverage_short PROPERTIES PASS_REGULAR_EXPRESSION "\\| pt \\| 0.5 \\| 4 \\|.*method-time rows below 90" LABELS validate)
+set_tests_properties(cli.validate_coverage_short PROPERTIES PASS_REGULAR_EXPRESSION "\\| pt \\| 0.5 \\| 4 \\|.*method-time rows below 90" LABELS "cli;validate")
 add_test(NAME cli.validate_short
   COMMAND imphoton validate --time 1 --method pt --method cpim --case "point source" --case "uniform sky"
           --case "plate" --case "reflectance 0.5" --json ${CMAKE_CURRENT_BINARY_DIR}/cli/validation.json)
-set_tests_properties(cli.validate_short PROPERTIES PASS_REGULAR_EXPRESSION "^.*10 passed, 0 failed" LABELS validate)
+set_tests_properties(cli.validate_short PROPERTIES PASS_REGULAR_EXPRESSION "^.*10 passed, 0 failed" LABELS "cli;validate")
 
 # imphoton study: two night conditions end to end, and a bad override.
 add_test(NAME cli.study_night
@@ -404,7 +408,7 @@ endif ()
 # tree and from an install. (Not in a sanitizer build: Debian's python3 is not instrumented.)
 if (IMPHOTON_VTK AND NOT IMPHOTON_SANITIZE)
   add_test(NAME python.pipeline COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pipeline.py)
-  set_tests_properties(python.pipeline PROPERTIES LABELS python
+  set_tests_properties(python.pipeline PROPERTIES LABELS "vtk;python"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${IMPHOTON_PYTHON_DESTINATION};IMPHOTON_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/vtk/data")
   add_test(NAME python.installed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/installed_test.sh
     ${CMAKE_BINARY_DIR} ${IMPHOTON_PYTHON_DESTINATION} ${Python3_EXECUTABLE})
@@ -412,7 +416,7 @@ if (IMPHOTON_VTK AND NOT IMPHOTON_SANITIZE)
   if (IMPHOTON_PARAVIEW_PLUGIN)
     string(APPEND installed_regex ".*installed plugin: ImphotonRenderer, 8 x 6")
   endif ()
-  set_tests_properties(python.installed PROPERTIES LABELS python
+  set_tests_properties(python.installed PROPERTIES LABELS "vtk;python"
     PASS_REGULAR_EXPRESSION "${installed_regex}")
 endif ()
 
@@ -425,7 +429,7 @@ if (IMPHOTON_VTK AND IMPHOTON_PARAVIEW_PLUGIN)
     add_test(NAME paraview.plugin
       COMMAND ${IMPHOTON_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/plugin_test.py
               $<TARGET_FILE:ImphotonPlugin> ${CMAKE_CURRENT_BINARY_DIR}/paraview)
-    set_tests_properties(paraview.plugin PROPERTIES LABELS paraview
+    set_tests_properties(paraview.plugin PROPERTIES LABELS "vtk;paraview"
       PASS_REGULAR_EXPRESSION "plugin luminance .* closed form .*saved .*plugin_luminance.vti")
   endif ()
   if (IMPHOTON_PVBATCH AND IMPHOTON_MPIRUN)
@@ -433,7 +437,7 @@ if (IMPHOTON_VTK AND IMPHOTON_PARAVIEW_PLUGIN)
       COMMAND ${IMPHOTON_MPIRUN} -np 2 --oversubscribe ${IMPHOTON_PVBATCH}
               ${CMAKE_CURRENT_SOURCE_DIR}/paraview/mpi_test.py $<TARGET_FILE:ImphotonPlugin>)
     # CI runs as root; Open MPI refuses that unless told.
-    set_tests_properties(paraview.mpi_split PROPERTIES LABELS paraview
+    set_tests_properties(paraview.mpi_split PROPERTIES LABELS "vtk;paraview;mpi"
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_plm=isolated;OMPI_MCA_btl_vader_single_copy_mechanism=none"
       PASS_REGULAR_EXPRESSION "mpi split: 2 ranks, phases per rank \\[4, 4\\]")
   endif ()
@@ -442,20 +446,30 @@ endif ()
 if (IMPHOTON_VTK AND NOT IMPHOTON_SANITIZE)
   add_test(NAME python.readme_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/readme_example_test.sh
     ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
-  set_tests_properties(python.readme_example PROPERTIES LABELS python
+  set_tests_properties(python.readme_example PROPERTIES LABELS "vtk;python"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${IMPHOTON_PYTHON_DESTINATION}"
     PASS_REGULAR_EXPRESSION "cd/m2")
 endif ()
 
 # The parsers under libFuzzer (ASan + UBSan), a bounded run in a clang build of their own;
 # `tests/fuzz/run_fuzzers.sh SRC DIR SECONDS` runs them longer (the issue's 10-minute runs).
+# One test builds, three fuzz side by side with the rest of the suite; the build is the
+# suite's longest step, so its COST puts it first in the queue of a fresh tree (ctest starts
+# the costliest tests first, and a fresh tree has no timings of its own yet).
 find_program(IMPHOTON_CLANGXX clang++)
 if (IMPHOTON_CLANGXX AND NOT IMPHOTON_SANITIZE)
-  add_test(NAME fuzz.parsers
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR}
-            ${CMAKE_BINARY_DIR}/fuzz-build 30)
-  set_tests_properties(fuzz.parsers PROPERTIES LABELS fuzz TIMEOUT 1800
-    PASS_REGULAR_EXPRESSION "fuzz_scene_json: .*no crash.*fuzz_exr: .*no crash.*fuzz_photometry: .*no crash")
+  set(IMPHOTON_FUZZ_DIR ${CMAKE_BINARY_DIR}/fuzz-build)
+  add_test(NAME fuzz.build
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} ${IMPHOTON_FUZZ_DIR} 0)
+  set_tests_properties(fuzz.build PROPERTIES LABELS fuzz TIMEOUT 1200 COST 10000
+    FIXTURES_SETUP fuzz_build PASS_REGULAR_EXPRESSION "fuzz targets built")
+  foreach (fuzzer scene_json exr photometry)
+    add_test(NAME fuzz.${fuzzer}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} ${IMPHOTON_FUZZ_DIR} 30 ${fuzzer})
+    set_tests_properties(fuzz.${fuzzer} PROPERTIES LABELS fuzz TIMEOUT 600 COST 5000
+      FIXTURES_REQUIRED fuzz_build ENVIRONMENT IMPHOTON_FUZZ_BUILT=1
+      PASS_REGULAR_EXPRESSION "fuzz_${fuzzer}: .*no crash")
+  endforeach ()
 endif ()
 
 # The analysis commands on an EXR that carries no luminance (only a depth channel).
@@ -471,6 +485,7 @@ set_tests_properties(cli.contrast_no_luminance PROPERTIES LABELS cli
 # that must not alter them (scripts/image_digests.sh records them).
 add_executable(imphoton_digest_tests cli/image_digest_test.cpp)
 target_link_libraries(imphoton_digest_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)
+target_include_directories(imphoton_digest_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imphoton_digest_tests PRIVATE IMPHOTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPHOTON_CLI="$<TARGET_FILE:imphoton>"
   IMPHOTON_DIGESTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/baselines/image_digests.tsv")
@@ -480,3 +495,50 @@ endif ()
 add_dependencies(imphoton_digest_tests imphoton)
 gtest_discover_tests(imphoton_digest_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS digest)
+
+# MPI and the VTK layer are optional at build time. Only two files of the command line depend on
+# them (apps/CMakeLists.txt): its variant without either, imphoton_nompi, is built beside the
+# program and tested on what differs — the launcher it does not have, the mesh files it cannot
+# read, and its images, bit for bit the recorded ones — instead of a second tree building and
+# testing everything again. A configure of such a tree checks that CMake needs neither.
+if (TARGET imphoton_nompi)
+  set(nompi_tmp ${CMAKE_CURRENT_BINARY_DIR}/nompi)
+  file(MAKE_DIRECTORY ${nompi_tmp})
+  # TMPDIR: the CLI tests write their images to the temporary folder; these must not meet the
+  # same tests' files of the shipped program when both run at once.
+  set(nompi_env "IMPHOTON_CLI=$<TARGET_FILE:imphoton_nompi>;IMPHOTON_CLI_WITHOUT_VTK=1;TMPDIR=${nompi_tmp}")
+  add_test(NAME nompi.digests COMMAND imphoton_digest_tests
+    "--gtest_filter=*cornell_json*:*glass_sphere_json_cpim:*mirror_room_json_pm:*hud_hud_json*:*env_night_json*")
+  add_test(NAME nompi.analytic_and_resume COMMAND imphoton_cli_tests
+    "--gtest_filter=AnalyticCli.PointSourceOverPlane:AnalyticCli.PlaneUnderUniformSky:*ResumeCli*")
+  set_tests_properties(nompi.digests nompi.analytic_and_resume PROPERTIES LABELS "nompi;cli"
+    ENVIRONMENT "${nompi_env}" FAIL_REGULAR_EXPRESSION "\\[  FAILED  \\]|YOU HAVE 0 ENABLED|0 tests from 0")
+  # The commands that deal their work to a team of processes, with a team of one.
+  add_test(NAME nompi.validate
+    COMMAND imphoton_nompi validate --time 0.5 --method pt --method cpim --case "point source")
+  set_tests_properties(nompi.validate PROPERTIES LABELS "nompi;cli"
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
+  add_test(NAME nompi.study
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:imphoton_nompi>
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/hud_night_study.json ${nompi_tmp}/study)
+  set_tests_properties(nompi.study PROPERTIES LABELS "nompi;cli" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "study test passed")
+  add_test(NAME nompi.mesh_files_refused
+    COMMAND imphoton_nompi render ${CMAKE_CURRENT_SOURCE_DIR}/vtk/data/point_plane_obj.json -o ${nompi_tmp}/mesh.exr --quiet)
+  set_tests_properties(nompi.mesh_files_refused PROPERTIES LABELS "nompi;cli"
+    PASS_REGULAR_EXPRESSION "point_plane_obj.json: objects\\[[0-9]+\\].mesh: mesh files need the VTK readers, which this build lacks")
+  if (IMPHOTON_CLI_MPIRUN)
+    # Under a launcher it warns and runs the command on its own. (Each process does; mpirun
+    # does not always pass on the output of a process that ends after the first.)
+    add_test(NAME nompi.mpirun_warns
+      COMMAND ${IMPHOTON_CLI_MPIRUN} -np 2 --oversubscribe $<TARGET_FILE:imphoton_nompi> sun
+              --lat 48 --lon 11 --time 2026-06-21T12:00:00Z)
+    set_tests_properties(nompi.mpirun_warns PROPERTIES LABELS "nompi;cli;mpi" ENVIRONMENT "${IMPHOTON_MPI_ENV}"
+      PASS_REGULAR_EXPRESSION "this build has no MPI .*every process runs the whole command on its own.*zenith_deg")
+  endif ()
+  add_test(NAME nompi.configure
+    COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${nompi_tmp}/tree -DIMPHOTON_MPI=OFF -DIMPHOTON_VTK=OFF
+            -DCMAKE_BUILD_TYPE=Release)
+  set_tests_properties(nompi.configure PROPERTIES LABELS nompi
+    PASS_REGULAR_EXPRESSION "Build files have been written")
+endif ()

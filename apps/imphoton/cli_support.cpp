@@ -18,6 +18,13 @@
 
 namespace imphoton::cli {
 
+std::string jsonNumber(double v) {
+    if (!std::isfinite(v)) return "null";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
 void emitJson(const std::string& json, const std::string& path) {
     std::fputs(json.c_str(), stdout);
     if (path.empty()) return;

@@ -23,6 +23,9 @@ Runner addHudCommand(CLI::App& app);
 Runner addStudyCommand(CLI::App& app);
 Runner addSunloadCommand(CLI::App& app);
 
+/// A number for a JSON document: 6 significant digits, null when not finite.
+std::string jsonNumber(double v);
+
 /// Prints a JSON document and, when `path` is not empty, also writes it there.
 void emitJson(const std::string& json, const std::string& path);
 

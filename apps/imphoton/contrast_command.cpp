@@ -27,13 +27,6 @@ struct ContrastCliOptions {
     double fovDeg = -1, age = 23, exposure = 2, k = 1, veiling = 0, requiredVl = 1;
 };
 
-std::string num(double v) {
-    if (!std::isfinite(v)) return "null";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-
 int run(const ContrastCliOptions& o) {
     const io::ExrLuminance e = io::readLuminanceImage(o.input);
     io::Mask t, b;
@@ -84,19 +77,19 @@ int run(const ContrastCliOptions& o) {
     }
     std::ostringstream j;
     j << "{\n  \"image\": \"" << o.input
-      << "\",\n  \"target_luminance_cd_m2\": " << num(r.targetCdM2)
-      << ",\n  \"background_luminance_cd_m2\": " << num(r.backgroundCdM2)
-      << ",\n  \"veiling_luminance_cd_m2\": " << num(o.veiling)
-      << ",\n  \"weber_contrast\": " << num(r.weber)
-      << ",\n  \"michelson_contrast\": " << num(r.michelson)
-      << ",\n  \"contrast_ratio\": " << num(r.ratio)
-      << ",\n  \"target_size_arcmin\": " << num(r.targetArcmin)
-      << ",\n  \"threshold_delta_l_cd_m2\": " << num(r.thresholdDeltaLCdM2)
-      << ",\n  \"visibility_level\": " << num(r.visibilityLevel)
-      << ",\n  \"required_visibility_level\": " << num(o.requiredVl)
+      << "\",\n  \"target_luminance_cd_m2\": " << jsonNumber(r.targetCdM2)
+      << ",\n  \"background_luminance_cd_m2\": " << jsonNumber(r.backgroundCdM2)
+      << ",\n  \"veiling_luminance_cd_m2\": " << jsonNumber(o.veiling)
+      << ",\n  \"weber_contrast\": " << jsonNumber(r.weber)
+      << ",\n  \"michelson_contrast\": " << jsonNumber(r.michelson)
+      << ",\n  \"contrast_ratio\": " << jsonNumber(r.ratio)
+      << ",\n  \"target_size_arcmin\": " << jsonNumber(r.targetArcmin)
+      << ",\n  \"threshold_delta_l_cd_m2\": " << jsonNumber(r.thresholdDeltaLCdM2)
+      << ",\n  \"visibility_level\": " << jsonNumber(r.visibilityLevel)
+      << ",\n  \"required_visibility_level\": " << jsonNumber(o.requiredVl)
       << ",\n  \"visible\": " << (r.visible ? "true" : "false")
-      << ",\n  \"model\": \"Adrian 1989, k " << num(o.k) << ", age " << num(o.age) << ", exposure "
-      << num(o.exposure) << " s\"\n}\n";
+      << ",\n  \"model\": \"Adrian 1989, k " << jsonNumber(o.k) << ", age " << jsonNumber(o.age)
+      << ", exposure " << jsonNumber(o.exposure) << " s\"\n}\n";
     emitJson(j.str(), o.json);
     return 0;
 }

@@ -22,13 +22,6 @@ struct GlareCliOptions {
     std::vector<double> taskZone;
 };
 
-std::string num(double v) {
-    if (!std::isfinite(v)) return "null";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-
 int run(const GlareCliOptions& o) {
     const io::ExrLuminance e = io::readLuminanceImage(o.input);
     analysis::GlareOptions opt;
@@ -75,22 +68,23 @@ int run(const GlareCliOptions& o) {
     }
     std::ostringstream j;
     j << "{\n  \"image\": \"" << o.input << "\",\n  \"projection\": \"" << proj
-      << "\",\n  \"fov_deg\": " << num(opt.fovDeg)
-      << ",\n  \"threshold_cd_m2\": " << num(r.thresholdCdM2)
-      << ",\n  \"task_luminance_cd_m2\": " << num(r.taskLuminanceCdM2)
-      << ",\n  \"ev_lx\": " << num(r.evLx) << ",\n  \"direct_ev_lx\": " << num(r.directEvLx)
-      << ",\n  \"background_luminance_cd_m2\": " << num(r.backgroundCdM2)
-      << ",\n  \"dgp\": " << num(r.dgp) << ",\n  \"ugr\": " << num(r.ugr)
-      << ",\n  \"dgi\": " << num(r.dgi)
-      << ",\n  \"veiling_luminance_cd_m2\": " << num(r.veilingLuminanceCdM2)
-      << ",\n  \"age_years\": " << num(opt.ageYears) << ",\n  \"sources\": [";
+      << "\",\n  \"fov_deg\": " << jsonNumber(opt.fovDeg)
+      << ",\n  \"threshold_cd_m2\": " << jsonNumber(r.thresholdCdM2)
+      << ",\n  \"task_luminance_cd_m2\": " << jsonNumber(r.taskLuminanceCdM2)
+      << ",\n  \"ev_lx\": " << jsonNumber(r.evLx)
+      << ",\n  \"direct_ev_lx\": " << jsonNumber(r.directEvLx)
+      << ",\n  \"background_luminance_cd_m2\": " << jsonNumber(r.backgroundCdM2)
+      << ",\n  \"dgp\": " << jsonNumber(r.dgp) << ",\n  \"ugr\": " << jsonNumber(r.ugr)
+      << ",\n  \"dgi\": " << jsonNumber(r.dgi)
+      << ",\n  \"veiling_luminance_cd_m2\": " << jsonNumber(r.veilingLuminanceCdM2)
+      << ",\n  \"age_years\": " << jsonNumber(opt.ageYears) << ",\n  \"sources\": [";
     for (size_t i = 0; i < r.sources.size(); ++i) {
         const auto& s = r.sources[i];
-        j << (i ? ",\n" : "\n") << "    {\"luminance_cd_m2\": " << num(s.luminanceCdM2)
-          << ", \"solid_angle_sr\": " << num(s.solidAngleSr)
-          << ", \"position_index\": " << num(s.positionIndex) << ", \"direction\": ["
-          << num(s.direction.x) << ", " << num(s.direction.y) << ", " << num(s.direction.z)
-          << "], \"pixels\": " << s.pixels << "}";
+        j << (i ? ",\n" : "\n") << "    {\"luminance_cd_m2\": " << jsonNumber(s.luminanceCdM2)
+          << ", \"solid_angle_sr\": " << jsonNumber(s.solidAngleSr)
+          << ", \"position_index\": " << jsonNumber(s.positionIndex) << ", \"direction\": ["
+          << jsonNumber(s.direction.x) << ", " << jsonNumber(s.direction.y) << ", "
+          << jsonNumber(s.direction.z) << "], \"pixels\": " << s.pixels << "}";
     }
     j << (r.sources.empty() ? "]\n}\n" : "\n  ]\n}\n");
     emitJson(j.str(), o.json);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "imphoton/core/format.h"
 #include "imphoton/io/figure.h"
 
 namespace imphoton::cli {
@@ -13,13 +14,6 @@ namespace {
 
 constexpr io::FigureColour kIdeal{170, 170, 170}, kTraced{30, 80, 200}, kGhost{210, 40, 40},
     kText{20, 20, 20};
-
-std::string fixed(double v, int precision) {
-    std::ostringstream s;
-    s.precision(precision);
-    s << std::fixed << v;
-    return s.str();
-}
 
 double percentile(std::vector<double> v, double q) {
     if (v.empty()) return 0;
@@ -80,8 +74,8 @@ void writeEyeboxPlot(const std::string& path, const hud::EyeboxOptics& r) {
     fig.labels.push_back(
         {10, 20, 15, "Virtual image over the eyebox (eye points as seen from behind the driver)",
          kText});
-    std::string legend = "grey: ideal grid   blue: traced image, deviations x" + fixed(kd, 0);
-    if (gmax > 0) legend += "   red: ghost offset x" + fixed(kg, 0);
+    std::string legend = "grey: ideal grid   blue: traced image, deviations x" + formatFixed(kd, 0);
+    if (gmax > 0) legend += "   red: ghost offset x" + formatFixed(kg, 0);
     fig.labels.push_back({10, 38, 12, legend, kText});
 
     for (const hud::EyePointOptics& e : r.eyes) {
@@ -119,9 +113,9 @@ void writeEyeboxPlot(const std::string& path, const hud::EyeboxOptics& r) {
                     fig.segments.push_back({x, y, x + kg * (q.ghostTanX - q.tanX) * scale,
                                             y - kg * (q.ghostTanY - q.tanY) * scale, 1.5, kGhost});
             }
-        std::string title = e.name + ": max " + fixed(e.distortionMaxMrad, 1) + " mrad";
+        std::string title = e.name + ": max " + formatFixed(e.distortionMaxMrad, 1) + " mrad";
         if (e.ghostSeparationMaxArcmin)
-            title += ", ghost " + fixed(*e.ghostSeparationMaxArcmin, 1) + " arcmin";
+            title += ", ghost " + formatFixed(*e.ghostSeparationMaxArcmin, 1) + " arcmin";
         fig.labels.push_back({ox + 10, oy + 18, 12, title, kText});
     }
     io::writeFigure(path, fig);

@@ -27,7 +27,7 @@ struct SunOptions {
     double turbidity = 2.5;
 };
 
-std::string num(double v, int digits = 6) {
+std::string fixedNumber(double v, int digits = 6) {
     if (!std::isfinite(v)) return "null";
     char b[64];
     std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -56,9 +56,10 @@ int runRoute(const SunOptions& o) {
             "\"sun_azimuth_deg\": %s, "
             "\"sun_elevation_deg\": %s, \"sun_relative_azimuth_deg\": %s, \"sun_vehicle\": [%s, "
             "%s, %s]}%s\n",
-            num(w[i].latitudeDeg).c_str(), num(w[i].longitudeDeg).c_str(), num(headings[i]).c_str(),
-            num(p.azimuthDeg).c_str(), num(p.elevationDeg).c_str(), num(rel).c_str(),
-            num(v.x, 9).c_str(), num(v.y, 9).c_str(), num(v.z, 9).c_str(),
+            fixedNumber(w[i].latitudeDeg).c_str(), fixedNumber(w[i].longitudeDeg).c_str(),
+            fixedNumber(headings[i]).c_str(), fixedNumber(p.azimuthDeg).c_str(),
+            fixedNumber(p.elevationDeg).c_str(), fixedNumber(rel).c_str(),
+            fixedNumber(v.x, 9).c_str(), fixedNumber(v.y, 9).c_str(), fixedNumber(v.z, 9).c_str(),
             i + 1 < w.size() ? "," : "");
     }
     std::printf("  ]\n}\n");
@@ -85,27 +86,28 @@ int run(const SunOptions& o) {
     std::printf("{\n");
     std::printf("  \"time\": \"%s\",\n",
                 sky::formatIso8601(sky::julianDay(t), t.offsetMinutes).c_str());
-    std::printf("  \"latitude_deg\": %s,\n  \"longitude_deg\": %s,\n", num(o.lat).c_str(),
-                num(o.lon).c_str());
-    std::printf("  \"zenith_deg\": %s,\n", num(p.zenithDeg).c_str());
-    std::printf("  \"azimuth_deg\": %s,\n", num(p.azimuthDeg).c_str());
-    std::printf("  \"elevation_deg\": %s,\n", num(p.elevationDeg).c_str());
-    std::printf("  \"true_elevation_deg\": %s,\n", num(p.trueElevationDeg).c_str());
-    std::printf("  \"sun_enu\": [%s, %s, %s],\n", num(d.x, 9).c_str(), num(d.y, 9).c_str(),
-                num(d.z, 9).c_str());
+    std::printf("  \"latitude_deg\": %s,\n  \"longitude_deg\": %s,\n", fixedNumber(o.lat).c_str(),
+                fixedNumber(o.lon).c_str());
+    std::printf("  \"zenith_deg\": %s,\n", fixedNumber(p.zenithDeg).c_str());
+    std::printf("  \"azimuth_deg\": %s,\n", fixedNumber(p.azimuthDeg).c_str());
+    std::printf("  \"elevation_deg\": %s,\n", fixedNumber(p.elevationDeg).c_str());
+    std::printf("  \"true_elevation_deg\": %s,\n", fixedNumber(p.trueElevationDeg).c_str());
+    std::printf("  \"sun_enu\": [%s, %s, %s],\n", fixedNumber(d.x, 9).c_str(),
+                fixedNumber(d.y, 9).c_str(), fixedNumber(d.z, 9).c_str());
     std::printf("  \"sunrise\": %s,\n", when(r.sunriseJd).c_str());
     std::printf("  \"transit\": %s,\n", when(r.transitJd).c_str());
     std::printf("  \"sunset\": %s,\n", when(r.sunsetJd).c_str());
     std::printf("  \"polar_day\": %s,\n  \"polar_night\": %s,\n", r.polarDay ? "true" : "false",
                 r.polarNight ? "true" : "false");
-    std::printf("  \"earth_sun_distance_au\": %s,\n", num(p.earthSunDistanceAu, 9).c_str());
-    std::printf("  \"equation_of_time_min\": %s,\n", num(p.equationOfTimeMin).c_str());
+    std::printf("  \"earth_sun_distance_au\": %s,\n", fixedNumber(p.earthSunDistanceAu, 9).c_str());
+    std::printf("  \"equation_of_time_min\": %s,\n", fixedNumber(p.equationOfTimeMin).c_str());
     std::printf("  \"sky\": \"%s\",\n", o.sky.c_str());
-    std::printf("  \"direct_normal_illuminance_lx\": %s,\n", num(day.directNormalLx, 1).c_str());
+    std::printf("  \"direct_normal_illuminance_lx\": %s,\n",
+                fixedNumber(day.directNormalLx, 1).c_str());
     std::printf("  \"diffuse_horizontal_illuminance_lx\": %s,\n",
-                num(day.diffuseHorizontalLx, 1).c_str());
+                fixedNumber(day.diffuseHorizontalLx, 1).c_str());
     std::printf("  \"global_horizontal_illuminance_lx\": %s,\n",
-                num(day.globalHorizontalLx, 1).c_str());
+                fixedNumber(day.globalHorizontalLx, 1).c_str());
     std::printf("  \"algorithm\": \"NREL SPA (Reda & Andreas 2004), +-0.0003 deg\"\n}\n");
     return 0;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "imphoton/io/exr.h"
+#include "support/cli_under_test.h"
 
 using namespace imphoton;
 namespace fs = std::filesystem;
@@ -15,7 +16,7 @@ namespace {
 
 io::ExrLuminance renderWithCli(const std::string& scene) {
     const fs::path out = fs::temp_directory_path() / ("imphoton_cli_" + scene + ".exr");
-    const std::string cmd = std::string(IMPHOTON_CLI) + " render " + IMPHOTON_DATA_DIR +
+    const std::string cmd = test::cliUnderTest() + " render " + IMPHOTON_DATA_DIR +
                             "/scenes/analytic/" + scene + ".json -o " + out.string() +
                             " --quiet > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -68,7 +69,8 @@ TEST(AnalyticCli, FurnaceAtReflectance099) {
 
 TEST(AnalyticCli, MillimetrePlateOverTenKilometreGround) {
     const auto e = renderWithCli("tiny_optic");
-    // The plate spans pixels x 5.4..16.4, y 8.7..19.7 (the camera is 0.1 mm, 0.2 mm off its centre).
+    // The plate spans pixels x 5.4..16.4, y 8.7..19.7 (the camera is 0.1 mm, 0.2 mm off its
+    // centre).
     expectClosedForm(region(e, 7, 15, 10, 18), 800.0);
     // The corners see the ground: rho_ground L_sky.
     expectClosedForm(region(e, 0, 3, 0, 3), 300.0);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "imphoton/io/exr.h"
+#include "support/cli_under_test.h"
 
 using namespace imphoton;
 namespace fs = std::filesystem;
@@ -102,19 +103,24 @@ class ImageDigest : public ::testing::TestWithParam<DigestCase> {};
 
 TEST_P(ImageDigest, PixelsAreBitIdenticalToTheRecordedRender) {
     const DigestCase& c = GetParam();
-#ifndef IMPHOTON_HAVE_VTK_READERS
-    // A build without the VTK layer reads no mesh files (its scene files say so).
-    std::ifstream sceneFile(std::string(IMPHOTON_SOURCE_DIR) + "/" + c.scene);
-    const std::string sceneText{std::istreambuf_iterator<char>(sceneFile), {}};
-    if (sceneText.find("\"mesh\"") != std::string::npos)
-        GTEST_SKIP() << c.scene << " has a mesh file, which needs the VTK readers";
+#ifdef IMPHOTON_HAVE_VTK_READERS
+    const bool readsMeshes = test::cliReadsMeshes();
+#else
+    const bool readsMeshes = false;
 #endif
+    if (!readsMeshes) {
+        // A build without the VTK layer reads no mesh files (its scene files say so).
+        std::ifstream sceneFile(std::string(IMPHOTON_SOURCE_DIR) + "/" + c.scene);
+        const std::string sceneText{std::istreambuf_iterator<char>(sceneFile), {}};
+        if (sceneText.find("\"mesh\"") != std::string::npos)
+            GTEST_SKIP() << c.scene << " has a mesh file, which needs the VTK readers";
+    }
     const fs::path dir = fs::temp_directory_path() / "imphoton_digest";
     fs::create_directories(dir);
     const fs::path out = dir / (caseName(c) + ".exr");
     // No time budget or target error: the phase count alone stops the render.
     const std::string cmd =
-        std::string(IMPHOTON_CLI) + " render " + IMPHOTON_SOURCE_DIR + "/" + c.scene + " -o " +
+        test::cliUnderTest() + " render " + IMPHOTON_SOURCE_DIR + "/" + c.scene + " -o " +
         out.string() + " --method " + c.method + " --width " + std::to_string(c.width) +
         " --height " + std::to_string(c.height) + " --phases " + std::to_string(c.phases) +
         " --samples-per-phase " + std::to_string(c.samplesPerPhase) + " --seed " +

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "imphoton/io/exr.h"
+#include "support/cli_under_test.h"
 
 using namespace imphoton;
 namespace fs = std::filesystem;
@@ -17,7 +18,7 @@ namespace {
 
 int renderCornell(const std::string& method, int phases, const fs::path& out,
                   const std::string& extra, int seed = 3) {
-    const std::string cmd = std::string(IMPHOTON_CLI) + " render " + IMPHOTON_DATA_DIR +
+    const std::string cmd = test::cliUnderTest() + " render " + IMPHOTON_DATA_DIR +
                             "/scenes/cornell.json --width 24 --height 16 --samples-per-phase 2 "
                             "--checkpoint 0 --quiet --method " +
                             method + " --seed " + std::to_string(seed) + " --phases " +

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/stopwatch.h"
 #include "imphoton/core/student_t.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/study/validation.h"

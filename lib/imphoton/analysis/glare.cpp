@@ -5,28 +5,25 @@
 #include <opencv2/imgproc.hpp>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/math.h"
 
 namespace imphoton::analysis {
 
-namespace {
-constexpr double kDeg = 180.0 / std::numbers::pi;
-}
-
 double positionIndex(Vec3d d) {
-    const double sigma = std::acos(std::clamp(d.z, -1.0, 1.0)) * kDeg;
+    const double sigma = std::acos(std::clamp(d.z, -1.0, 1.0)) * kDegPerRad;
     double p;
     if (d.y >= 0) {
         // Guth: tau = angle between the vertical plane through the line of sight and the plane
         // through the line of sight and the source.
-        const double tau = std::atan2(std::fabs(d.x), d.y) * kDeg;
+        const double tau = std::atan2(std::fabs(d.x), d.y) * kDegPerRad;
         p = std::exp((35.2 - 0.31889 * tau - 1.22 * std::exp(-2.0 * tau / 9.0)) * 1e-3 * sigma +
                      (21.0 + 0.26667 * tau - 0.002963 * tau * tau) * 1e-5 * sigma * sigma);
     } else {
         // Iwata, below the line of sight (CIE 2010 / Kikuchi transform, as in evalglare).
         const double tau = std::atan2(std::fabs(d.x), -d.y);
-        const double beta = std::atan(std::tan(sigma / kDeg) *
+        const double beta = std::atan(std::tan(sigma / kDegPerRad) *
                                       std::sqrt(1.0 + 0.3225 * std::cos(tau) * std::cos(tau))) *
-                            kDeg;
+                            kDegPerRad;
         p = std::exp(6.49e-3 * beta + 21.0e-5 * beta * beta);
     }
     return std::min(p, 16.0);
@@ -50,7 +47,7 @@ double eyeIlluminanceStdErr(const LuminanceImage& se, const GlareOptions& opt) {
     for (int y = 0; y < se.height; ++y)
         for (int x = 0; x < se.width; ++x) {
             if (!geo.inside(x, y)) continue;
-            const double e = se.Y[static_cast<size_t>(y) * se.width + x] *
+            const double e = static_cast<double>(se.Y[static_cast<size_t>(y) * se.width + x]) *
                              std::max(0.0, std::cos(geo.theta(x, y))) * geo.solidAngle(x, y);
             var += e * e;
         }
@@ -89,7 +86,7 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
             throw InputError("glare: disc source " + std::to_string(i) +
                              " needs a direction, and a finite luminance and solid angle >= 0");
         d.direction = normalize(d.direction);
-        const double theta = std::acos(std::clamp(d.direction.z, -1.0, 1.0)) * kDeg;
+        const double theta = std::acos(std::clamp(d.direction.z, -1.0, 1.0)) * kDegPerRad;
         if (theta > 0.5 * opt.fovDeg || d.luminanceCdM2 * d.solidAngleSr <= 0) continue;
         const double e = d.luminanceCdM2 * d.solidAngleSr * std::max(0.0, d.direction.z);
         r.evLx += e;
@@ -143,9 +140,10 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
             dir[k] = dir[k] + d * (l * om);
             ++count[k];
             r.directEvLx += l * std::max(0.0, d.z) * om;
-            r.veilingLuminanceCdM2 += l * std::max(0.0, d.z) * om *
-                                      veilingFactor(std::acos(std::clamp(d.z, -1.0, 1.0)) * kDeg,
-                                                    opt.ageYears, opt.pigmentation);
+            r.veilingLuminanceCdM2 +=
+                l * std::max(0.0, d.z) * om *
+                veilingFactor(std::acos(std::clamp(d.z, -1.0, 1.0)) * kDegPerRad, opt.ageYears,
+                              opt.pigmentation);
         }
     for (int k = 1; k < n; ++k) {
         GlareSource s;

@@ -13,6 +13,8 @@ namespace imphoton {
 inline constexpr float kPi = std::numbers::pi_v<float>;
 inline constexpr float kInvPi = 1.0f / kPi;
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 inline constexpr float degToRad(float d) {
     return d * (kPi / 180.0f);

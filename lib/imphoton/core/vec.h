@@ -99,6 +99,9 @@ inline double length(Vec3d a) {
 inline Vec3d normalize(Vec3d a) {
     return a * (1.0 / length(a));
 }
+inline bool isFinite(Vec3d a) {
+    return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
 inline Vec3 toFloat(Vec3d a) {
     return {static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(a.z)};
 }

@@ -7,22 +7,16 @@
 #include <sstream>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/format.h"
+#include "imphoton/core/math.h"
 
 namespace imphoton::hud {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kArcminPerRad = 180.0 * 60.0 / std::numbers::pi;
 constexpr double kVergenceStep = 0.002;  // m: neighbouring rays, small against a pupil's reach
 constexpr int kMaxEyeboxCount = 25, kMaxImageCount = 65;
-
-std::string fmt(double v, int precision = 3) {
-    std::ostringstream s;
-    s.precision(precision);
-    s << std::fixed << v;
-    return s.str();
-}
 
 double angleBetween(Vec3d a, Vec3d b) {
     // atan2 of cross and dot: accurate for the sub-milliradian angles of ghosts.
@@ -178,7 +172,7 @@ void staticDistortion(const ViewFrame& f, const EyeboxSettings& s, EyePointOptic
 double lookOverDeg(const HudParams& p, const HudOptics& o, Vec3d eye) {
     const double dash = std::atan2(eye.z - p.dashboardHeight, o.windshieldBottomY - eye.y);
     const double hood = std::atan2(eye.z - (p.dashboardHeight - 0.12), o.hoodFrontY - eye.y);
-    return std::min(dash, hood) / kDeg;
+    return std::min(dash, hood) / kRadPerDeg;
 }
 
 // The windshield's second-surface image of an LCD point whose primary image `primary` shows:
@@ -219,8 +213,8 @@ void imagePoints(const HudParams& p, const HudOptics& o, const EyeboxSettings& s
             if (a) {
                 q.traced = true;
                 q.dir = a->dir;
-                q.azimuthDeg = std::atan2(q.dir.x, q.dir.y) / kDeg;
-                q.elevationDeg = std::asin(std::clamp(q.dir.z, -1.0, 1.0)) / kDeg;
+                q.azimuthDeg = std::atan2(q.dir.x, q.dir.y) / kRadPerDeg;
+                q.elevationDeg = std::asin(std::clamp(q.dir.z, -1.0, 1.0)) / kRadPerDeg;
                 q.tanX = f.tanX(q.dir), q.tanY = f.tanY(q.dir);
                 q.vignetted = !passesApertures(p, o, a->chain);
                 q.luminanceFactor = luminanceFactor(p, a->chain);
@@ -250,7 +244,7 @@ void imageCentre(const HudParams& p, const HudOptics& o, EyePointOptics& e) {
     e.vidHM = distanceOf(e.vergenceHDpt);
     e.vidVM = distanceOf(e.vergenceVDpt);
     e.vidM = distanceOf(0.5 * (e.vergenceHDpt + e.vergenceVDpt));
-    e.lookDownDeg = -std::asin(std::clamp(c->dir.z, -1.0, 1.0)) / kDeg;
+    e.lookDownDeg = -std::asin(std::clamp(c->dir.z, -1.0, 1.0)) / kRadPerDeg;
     e.lookOverDeg = lookOverDeg(p, o, e.position);
     e.luminanceFactorCentre = luminanceFactor(p, c->chain);
     if (auto g = ghostOf(o, e.position, {}, *c)) {
@@ -263,7 +257,7 @@ void imageCentre(const HudParams& p, const HudOptics& o, EyePointOptics& e) {
     auto fov = [&](LcdPoint a, LcdPoint b) {
         auto da = aimAtLcd(o, e.position, a, WindshieldPath::Primary, guessDirection(o, p, a));
         auto db = aimAtLcd(o, e.position, b, WindshieldPath::Primary, guessDirection(o, p, b));
-        return da && db ? angleBetween(da->dir, db->dir) / kDeg
+        return da && db ? angleBetween(da->dir, db->dir) / kRadPerDeg
                         : std::numeric_limits<double>::quiet_NaN();
     };
     e.fovHDeg = fov({-o.pgu.halfU, 0}, {o.pgu.halfU, 0});
@@ -307,7 +301,7 @@ void binocular(const HudParams& p, const HudOptics& o, const EyeboxSettings& s, 
         auto r = aimAtLcd(o, e.headCentre + half, q.lcd, WindshieldPath::Primary, q.dir);
         if (!l || !r) continue;
         const double conv = std::atan2(l->dir.x, l->dir.y) - std::atan2(r->dir.x, r->dir.y);
-        const double horizontal = o.virtualImageDistance * std::cos(q.elevationDeg * kDeg);
+        const double horizontal = o.virtualImageDistance * std::cos(q.elevationDeg * kRadPerDeg);
         const double designed = 2 * std::atan(s.ipd / 2 / horizontal);
         q.disparityMrad = 1000 * (conv - designed);
         q.dipvergenceMrad = 1000 * (std::asin(l->dir.z) - std::asin(r->dir.z));
@@ -365,10 +359,11 @@ void checkEyeboxSettings(const EyeboxSettings& s, const HudParams& p) {
     };
     grid("--eyebox-grid", s.eyeboxColumns, s.eyeboxRows, 1, kMaxEyeboxCount);
     grid("--image-grid", s.imageColumns, s.imageRows, 2, kMaxImageCount);
-    if (!(s.ipd > 0)) throw InputError("--ipd " + fmt(s.ipd) + ": must be > 0 m");
+    if (!(s.ipd > 0)) throw InputError("--ipd " + formatFixed(s.ipd, 3) + ": must be > 0 m");
     if (s.ipd > p.eyeboxWidth)
-        throw InputError("--ipd " + fmt(s.ipd) + " m is wider than the eyebox (hud.eye.eyebox: " +
-                         fmt(p.eyeboxWidth) + " m wide): both eyes cannot be inside it");
+        throw InputError("--ipd " + formatFixed(s.ipd, 3) +
+                         " m is wider than the eyebox (hud.eye.eyebox: " +
+                         formatFixed(p.eyeboxWidth, 3) + " m wide): both eyes cannot be inside it");
 }
 
 EyeboxOptics analyseEyebox(const HudParams& p, const HudOptics& o, const EyeboxSettings& s) {

@@ -9,21 +9,14 @@
 #include <vector>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/format.h"
+#include "imphoton/core/math.h"
 #include "imphoton/hud/chain_aim.h"
 #include "imphoton/materials/fresnel.h"
 
 namespace imphoton::hud {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(3);
-    s << std::fixed << v;
-    return s.str();
-}
 
 [[noreturn]] void fail(const std::string& key, const std::string& msg) {
     throw InputError("hud." + key + ": " + msg);
@@ -101,7 +94,8 @@ Vec3d viewDirection(const HudOptics& o, double rightDeg, double upDeg) {
     // Tangent-plane offsets around the look-down ray: a pinhole view of the virtual image.
     const Vec3d right{1, 0, 0};
     const Vec3d up = normalize(cross(right, o.viewDir));
-    return normalize(o.viewDir + right * std::tan(rightDeg * kDeg) + up * std::tan(upDeg * kDeg));
+    return normalize(o.viewDir + right * std::tan(rightDeg * kRadPerDeg) +
+                     up * std::tan(upDeg * kRadPerDeg));
 }
 
 Vec3d concaveSurfacePoint(const HudOptics& o, Vec3d q) {
@@ -258,9 +252,10 @@ void checkParameterRanges(const HudParams& p) {
     if (!(p.eyeboxWidth > 0 && p.eyeboxHeight > 0)) fail("eye.eyebox", "must be > 0");
     if (std::abs(p.eyeOffsetX) > p.eyeboxWidth / 2 + 1e-12 ||
         std::abs(p.eyeOffsetZ) > p.eyeboxHeight / 2 + 1e-12)
-        fail("eye.offset", "(" + fmt(p.eyeOffsetX) + ", " + fmt(p.eyeOffsetZ) +
-                               ") m lies outside the eyebox of " + fmt(p.eyeboxWidth) + " x " +
-                               fmt(p.eyeboxHeight) + " m");
+        fail("eye.offset", "(" + formatFixed(p.eyeOffsetX, 3) + ", " +
+                               formatFixed(p.eyeOffsetZ, 3) + ") m lies outside the eyebox of " +
+                               formatFixed(p.eyeboxWidth, 3) + " x " +
+                               formatFixed(p.eyeboxHeight, 3) + " m");
 }
 
 // The car and the eye in it.
@@ -277,22 +272,22 @@ void placeCarAndEye(const HudParams& p, HudOptics& o) {
         fail("car.driver_offset", "puts the driver less than 0.2 m from the car's side");
     const Vec3d eye = o.eyeCentre;
     if (eye.z > p.roofHeight - 0.05 || eye.z < p.dashboardHeight + 0.05)
-        fail("eye.position", "the eye (z = " + fmt(eye.z) +
+        fail("eye.position", "the eye (z = " + formatFixed(eye.z, 3) +
                                  " m) must be inside the car: between the dashboard top (" +
-                                 fmt(p.dashboardHeight) + " m) and the roof (" + fmt(p.roofHeight) +
-                                 " m), 5 cm clear of both");
+                                 formatFixed(p.dashboardHeight, 3) + " m) and the roof (" +
+                                 formatFixed(p.roofHeight, 3) + " m), 5 cm clear of both");
 }
 
 // The windshield where the look-down ray meets it; returns the ray reflected there.
 Vec3d placeWindshield(const HudParams& p, HudOptics& o) {
     const Vec3d eye = o.eyeCentre;
-    const double delta = p.lookDownDeg * kDeg, beta = p.rakeDeg * kDeg;
+    const double delta = p.lookDownDeg * kRadPerDeg, beta = p.rakeDeg * kRadPerDeg;
     o.viewDir = {0, std::cos(delta), -std::sin(delta)};
     o.windshieldNormal = {0, std::sin(beta), std::cos(beta)};
     const double cosI = dot(o.viewDir, o.windshieldNormal);
     if (!(cosI > 0.17))
         fail("windshield.rake_deg", "the look-down ray meets the windshield at more than 80°");
-    o.incidenceDeg = std::acos(cosI) / kDeg;
+    o.incidenceDeg = std::acos(cosI) / kRadPerDeg;
     o.windshieldPoint = eye + o.viewDir * p.windshieldDistance;
     const Vec3d r1 = reflect(o.viewDir, o.windshieldNormal);
     if (!(r1.z < -0.1))
@@ -315,11 +310,11 @@ Vec3d placeWindshield(const HudParams& p, HudOptics& o) {
 // The beam's directions after the concave mirror (rearwards, to the fold mirror) and after
 // the fold mirror (forwards, to the LCD).
 Vec3d foldBeam(const HudParams& p) {
-    const double e2 = p.foldBeamElevationDeg * kDeg;
+    const double e2 = p.foldBeamElevationDeg * kRadPerDeg;
     return {0, -std::cos(e2), std::sin(e2)};
 }
 Vec3d pguBeam(const HudParams& p) {
-    const double e3 = p.pguBeamElevationDeg * kDeg;
+    const double e3 = p.pguBeamElevationDeg * kRadPerDeg;
     return {0, std::cos(e3), std::sin(e3)};
 }
 
@@ -327,7 +322,7 @@ Vec3d pguBeam(const HudParams& p) {
 // virtual image distance.
 void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
     const Vec3d eye = o.eyeCentre;
-    const double delta = p.lookDownDeg * kDeg;
+    const double delta = p.lookDownDeg * kRadPerDeg;
     const Vec3d d2 = foldBeam(p), d3 = pguBeam(p);
     o.concave.centre = o.windshieldPoint + r1 * p.concaveDistance;
     const Vec3d n2 = normalize(d2 - r1);
@@ -341,7 +336,7 @@ void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
 
     o.objectDistance = p.foldDistance + p.pguDistance;
     o.concaveNormal = n2;
-    o.concaveIncidenceDeg = std::acos(std::clamp(dot(r1 * -1.0, d2), -1.0, 1.0)) / 2 / kDeg;
+    o.concaveIncidenceDeg = std::acos(std::clamp(dot(r1 * -1.0, d2), -1.0, 1.0)) / 2 / kRadPerDeg;
     const double toMirror = p.windshieldDistance + p.concaveDistance;
     if (p.concaveShape == "flat") {
         o.flatConcave = true;
@@ -351,7 +346,8 @@ void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
             fail("virtual_image.distance",
                  "a flat projection mirror puts the virtual image at the unfolded path eye - "
                  "windshield - mirror - fold mirror - LCD (" +
-                     fmt(o.virtualImageDistance) + " m): omit the key or give that distance");
+                     formatFixed(o.virtualImageDistance, 3) +
+                     " m): omit the key or give that distance");
         o.imageDistance = o.objectDistance;
         o.focalLength = o.radiusOfCurvature = std::numeric_limits<double>::infinity();
         o.magnification = 1;
@@ -361,23 +357,25 @@ void placeMirrors(const HudParams& p, Vec3d r1, HudOptics& o) {
         o.imageDistance = p.virtualImageDistance - toMirror;
         if (!(o.imageDistance > o.objectDistance * 1.05))
             fail("virtual_image.distance",
-                 fmt(p.virtualImageDistance) +
+                 formatFixed(p.virtualImageDistance, 3) +
                      " m is too short for this layout: it must exceed "
                      "the unfolded path eye - windshield - concave mirror "
                      "- fold mirror - LCD (" +
-                     fmt(toMirror + o.objectDistance * 1.05) + " m) for a magnified virtual image");
+                     formatFixed(toMirror + o.objectDistance * 1.05, 3) +
+                     " m) for a magnified virtual image");
         const double power = mirrorPowerForImage(
-            o.objectDistance, toMirror, o.concaveIncidenceDeg * kDeg, p.virtualImageDistance);
+            o.objectDistance, toMirror, o.concaveIncidenceDeg * kRadPerDeg, p.virtualImageDistance);
         o.focalLength = 1 / power;
         o.radiusOfCurvature = 2 * o.focalLength;
         o.magnification = o.imageDistance / o.objectDistance;
         o.centreOfCurvature = o.concave.centre + n2 * o.radiusOfCurvature;
     }
     if (o.virtualImageDistance * std::cos(delta) <= o.hoodFrontY - eye.y)
-        fail("virtual_image.distance", fmt(o.virtualImageDistance) +
+        fail("virtual_image.distance", formatFixed(o.virtualImageDistance, 3) +
                                            " m puts the virtual image inside the car: the hood "
                                            "ends " +
-                                           fmt(o.hoodFrontY - eye.y) + " m ahead of the eye");
+                                           formatFixed(o.hoodFrontY - eye.y, 3) +
+                                           " m ahead of the eye");
 
     const Vec3d xAxis{1, 0, 0};
     o.concave.axisU = xAxis;
@@ -426,7 +424,7 @@ void fitLcd(const HudParams& p, HudOptics& o, double tilt) {
         if (dot(vt, v) < 0) vt = vt * -1.0;
         o.pgu.axisV = vt;
     }
-    o.pguTiltDeg = tilt / kDeg;
+    o.pguTiltDeg = tilt / kRadPerDeg;
     fitRect(&o.pgu,
             {onPgu(hh, hv), onPgu(-hh, hv), onPgu(hh, -hv), onPgu(-hh, -hv), onPgu(hh, 0),
              onPgu(-hh, 0), onPgu(0, hv), onPgu(0, -hv)},
@@ -436,7 +434,7 @@ void fitLcd(const HudParams& p, HudOptics& o, double tilt) {
 // The LCD at the asked tilt.
 void designLcd(const HudParams& p, HudOptics& o) {
     if (!(std::abs(p.pguTiltDeg) < 45)) fail("optics.pgu_tilt_deg", "must be in (-45, 45) deg");
-    fitLcd(p, o, p.pguTiltDeg * kDeg);
+    fitLcd(p, o, p.pguTiltDeg * kRadPerDeg);
 }
 
 // Mirror and dashboard apertures from the eyebox over the field of view.
@@ -511,12 +509,14 @@ void checkInsideDashboard(const HudParams& p, HudOptics& o) {
         for (const Vec3d& q : corners(*rect)) {
             lowest = std::min(lowest, q.z);
             if (q.z > p.dashboardHeight - 0.005)
-                fail(key, std::string("the ") + name + " reaches above the dashboard top (z = " +
-                              fmt(q.z) + " m > " + fmt(p.dashboardHeight) + " m)");
+                fail(key, std::string("the ") + name +
+                              " reaches above the dashboard top (z = " + formatFixed(q.z, 3) +
+                              " m > " + formatFixed(p.dashboardHeight, 3) + " m)");
             if (q.y > o.windshieldBottomY - 0.005 || q.y < o.dashboardRearY + 0.005)
-                fail(key, std::string("the ") + name + " reaches outside the dashboard (y = " +
-                              fmt(q.y) + " m, the dashboard spans " + fmt(o.dashboardRearY) +
-                              " .. " + fmt(o.windshieldBottomY) + " m)");
+                fail(key, std::string("the ") + name +
+                              " reaches outside the dashboard (y = " + formatFixed(q.y, 3) +
+                              " m, the dashboard spans " + formatFixed(o.dashboardRearY, 3) +
+                              " .. " + formatFixed(o.windshieldBottomY, 3) + " m)");
         }
     }
     o.dashboardFloorZ = lowest - 0.03;
@@ -528,7 +528,7 @@ void checkInsideDashboard(const HudParams& p, HudOptics& o) {
 // inner one along the look-down ray, its normal tilted by the angle about the horizontal so that
 // the glass thickens up the windshield (t = t0 + s tan(wedge), s measured up the slope).
 void setOuterSurface(const HudParams& p, HudOptics& o, double wedgeRad) {
-    const double beta = p.rakeDeg * kDeg;
+    const double beta = p.rakeDeg * kRadPerDeg;
     const Vec3d upSlope{0, -std::cos(beta), std::sin(beta)};
     o.wedgeMrad = wedgeRad * 1000;
     o.outerPoint = o.windshieldPoint + o.windshieldNormal * p.windshieldThickness;
@@ -546,7 +546,7 @@ void checkWedgeThickness(const HudParams& p, const HudOptics& o) {
             dot(o.outerPoint - q, o.outerNormal) / dot(o.windshieldNormal, o.outerNormal);
         if (!(t > 1e-4))
             fail("windshield.wedge_mrad",
-                 fmt(o.wedgeMrad) + " mrad makes the glass " + fmt(t * 1000) +
+                 formatFixed(o.wedgeMrad, 3) + " mrad makes the glass " + formatFixed(t * 1000, 3) +
                      " mm thick at the windshield's " + edge +
                      " edge: the two surfaces would cross (the glass must stay > 0.1 mm thick)");
     }

@@ -2,11 +2,13 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include "imphoton/core/stopwatch.h"
 
 #include <optional>
 
 #include <chrono>
 
+#include "imphoton/core/stopwatch.h"
 #include "imphoton/geometry/embree_scene.h"
 #include "imphoton/integrators/camera_pass.h"
 #include "imphoton/integrators/camera_path.h"
@@ -19,11 +21,6 @@
 namespace imphoton {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Traces one light path and stores a photon at every non-delta hit after the first — but
 // not where a light at infinity arrives through a window (next-event estimation's light).
@@ -151,7 +148,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     // 1. Forward pass: photons from chunks of light paths, appended in a fixed chunk order
     //    (even chunks, then odd: the two halves of the variance split) so that the map, and
     //    so the image, does not depend on the thread count.
-    auto t0 = Clock::now();
+    Stopwatch step;
     const uint64_t kChunk = lightChunkSize(nL);
     const uint64_t nChunks = (nL + kChunk - 1) / kChunk;
     std::vector<PhotonMap> chunks(nChunks);
@@ -179,21 +176,21 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
         [&] { split = static_cast<uint32_t>(m_map.size()); });
     chunks.clear();
     st.lightCost = static_cast<double>(st.rays);
-    st.forwardS = secondsSince(t0);
+    st.forwardS = step.seconds();
 
     // 2. The map's grid, sized for the typical gather radius of this phase.
-    t0 = Clock::now();
+    step = Stopwatch();
     const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
     const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
     const float rMax = 0.1f * scene.radius();
     m_map.build(std::min(rMax, ctx.photon.radiusFactor * pixelAngle * scene.radius() * scale));
     st.photons = m_map.size();
     st.mapBytes = m_map.bytes();
-    st.mapBuildS = secondsSince(t0);
+    st.mapBuildS = step.seconds();
 
     // 3. Backward pass: E S* to the first non-delta vertex, direct light there by MIS, the
     //    rest from the photon map.
-    t0 = Clock::now();
+    step = Stopwatch();
     std::vector<PmRow> rows;
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
     const PmCamera pc{
@@ -223,7 +220,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     out.quarters = done ? quarters.take() : std::vector<float>();
     st.paths = cameraSamples;
     st.aborted = !done;
-    st.backwardS = secondsSince(t0);
+    st.backwardS = step.seconds();
     return st;
 }
 

@@ -10,13 +10,13 @@
 #include <sstream>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/math.h"
 #include "imphoton/io/text_file.h"
 
 namespace imphoton::io {
 namespace {
 
 constexpr int kMinRle = 8, kMaxRle = 0x7fff;  // new-style run-length scanline widths
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 /// Ward's shared-exponent encoding: the largest component's exponent for all three.
 void toRgbe(double r, double g, double b, unsigned char* out) {
@@ -299,7 +299,7 @@ std::optional<RadianceView> radianceView(const CameraDesc& c) {
     if (c.type == CameraType::Perspective) {
         v.type = 'v';
         v.vv = c.fovDeg;
-        v.vh = 2 * std::atan(std::tan(c.fovDeg * kDeg / 2) * aspect) / kDeg;
+        v.vh = 2 * std::atan(std::tan(c.fovDeg * kRadPerDeg / 2) * aspect) / kRadPerDeg;
     } else if (c.projection == FisheyeProjection::Equidistant) {
         // The image circle spans the shorter side; the angle grows linearly across.
         v.type = 'a';

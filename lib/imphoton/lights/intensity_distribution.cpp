@@ -6,11 +6,10 @@
 #include <string>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/math.h"
 
 namespace imphoton {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// The Hermite slope at a node from the secants on either side (dPrev over hPrev, dNext over
 /// hNext); a missing side gives the other secant. Zero at extrema keeps the curve monotone.
@@ -134,11 +133,12 @@ double IntensityDistribution::intensity(Vec3 d) const {
     const double x = d.x, y = d.y, z = std::clamp<double>(d.z, -1, 1);
     switch (m_data.type) {
         case PhotometryType::C:
-            return at(std::atan2(y, x) / kDeg, std::acos(-z) / kDeg);
+            return at(std::atan2(y, x) / kRadPerDeg, std::acos(-z) / kRadPerDeg);
         case PhotometryType::A:
-            return at(std::atan2(-y, x) / kDeg, std::asin(z) / kDeg);
+            return at(std::atan2(-y, x) / kRadPerDeg, std::asin(z) / kRadPerDeg);
         case PhotometryType::B:
-            return at(std::asin(std::clamp(-y, -1.0, 1.0)) / kDeg, std::atan2(z, x) / kDeg);
+            return at(std::asin(std::clamp(-y, -1.0, 1.0)) / kRadPerDeg,
+                      std::atan2(z, x) / kRadPerDeg);
     }
     return 0.0;
 }
@@ -163,8 +163,8 @@ void IntensityDistribution::buildSampler() {
     const bool typeB = m_data.type == PhotometryType::B;
     // The polar measure: type C mu = -cos(gamma), type A mu = sin(V), type B mu = sin(H).
     const auto measure = [&](double polarDeg) {
-        return m_data.type == PhotometryType::C ? -std::cos(polarDeg * kDeg)
-                                                : std::sin(polarDeg * kDeg);
+        return m_data.type == PhotometryType::C ? -std::cos(polarDeg * kRadPerDeg)
+                                                : std::sin(polarDeg * kRadPerDeg);
     };
     // A single plane (rotational symmetry in type A or B is not defined): sample as type C
     // does after unfolding, i.e. this needs two horizontal angles.
@@ -206,9 +206,9 @@ void IntensityDistribution::buildSampler() {
                     if (cellMax > 0) bound = std::max(bound, 1e-3 * cellMax);
                     SubCell sc;
                     if (typeB)  // azimuth V (vertical angles), polar H (horizontal)
-                        sc = {v0 * kDeg, v1 * kDeg, measure(h0), measure(h1)};
+                        sc = {v0 * kRadPerDeg, v1 * kRadPerDeg, measure(h0), measure(h1)};
                     else
-                        sc = {h0 * kDeg, h1 * kDeg, measure(v0), measure(v1)};
+                        sc = {h0 * kRadPerDeg, h1 * kRadPerDeg, measure(v0), measure(v1)};
                     const double omega = (sc.a1 - sc.a0) * (sc.mu1 - sc.mu0);
                     const double flux = sum / 8.0 * omega;  // corners and centre, Simpson-like
                     m_flux += flux;

@@ -12,6 +12,7 @@
 
 #include "imphoton/core/error.h"
 #include "imphoton/core/format.h"
+#include "imphoton/core/stopwatch.h"
 #include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
 #include "imphoton/render/phase_wire.h"
@@ -93,10 +94,6 @@ uint64_t lightPathsThatFit(uint64_t lightPaths, bool fixed, const MapMemory& m,
         throw InputError(b);
     }
     return static_cast<uint64_t>(fit);
-}
-
-bool timeBudgetReached(double timeS, int phase, double budgetS) {
-    return phase >= 2 && timeS + timeS / phase > budgetS;
 }
 
 double estimateRemaining(const RenderResult& r, const RenderSettings& s) {
@@ -197,12 +194,8 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     res.passes = choice.method->passes(scene.transport(), s.photon);
 
     // A resumed run's clock goes on from the earlier run's time.
-    const auto t0 = std::chrono::steady_clock::now() -
-                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                        std::chrono::duration<double>(resume ? resume->totalTimeS : 0.0));
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
+    const Stopwatch clock(resume ? resume->totalTimeS : 0.0);
+    auto elapsed = [&] { return clock.seconds(); };
 
     // Which limit the run has reached after a phase (empty: none), that phase being the last
     // of `rounds` rounds so far (a round: the phases the ranks render at once; one phase on

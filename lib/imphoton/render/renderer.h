@@ -167,11 +167,6 @@ struct MapMemory {
 };
 uint64_t lightPathsThatFit(uint64_t lightPaths, bool fixed, const MapMemory& m, double budgetBytes);
 
-/// The time-budget rule: after phase `phase` (1-based) ended at `timeS` seconds, a run with
-/// budget `budgetS` starts no phase that would end past the budget (judged from the mean phase
-/// time so far), from phase 2 on.
-bool timeBudgetReached(double timeS, int phase, double budgetS);
-
 /// Seconds still needed by the limit that will end the run first (negative: unknown).
 double estimateRemaining(const RenderResult& r, const RenderSettings& s);
 

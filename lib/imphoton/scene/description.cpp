@@ -11,9 +11,6 @@
 namespace imphoton {
 
 namespace {
-bool finite(Vec3d v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 std::string num(double d) {
     std::ostringstream o;
     o << d;
@@ -48,7 +45,7 @@ void checkCameraDesc(const CameraDesc& c) {
     if (c.width <= 0) throw InputError("camera.width: must be a positive integer");
     if (c.height <= 0) throw InputError("camera.height: must be a positive integer");
     checkImageFits(c.width, c.height, physicalMemoryBytes());
-    if (!finite(c.position) || !finite(c.lookAt) || !finite(c.up))
+    if (!isFinite(c.position) || !isFinite(c.lookAt) || !isFinite(c.up))
         throw InputError("camera: position, look_at and up must be finite");
     const Vec3d fwd = c.lookAt - c.position;
     if (length(fwd) == 0) throw InputError("camera.look_at: must differ from position");

@@ -12,10 +12,6 @@ namespace imphoton {
 
 namespace {
 
-bool finite(Vec3d v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
 Camera buildCamera(const CameraDesc& c, Vec3d origin) {
     checkCameraDesc(c);
     return Camera(c.type, toFloat(c.position - origin), toFloat(c.lookAt - origin), toFloat(c.up),
@@ -77,7 +73,7 @@ std::optional<TriangleMesh> renderMesh(const ObjectDesc& o, Vec3d origin, bool e
     m.positions.reserve(o.mesh.positions.size());
     for (size_t i = 0; i < o.mesh.positions.size(); ++i) {
         const Vec3d& p = o.mesh.positions[i];
-        if (!finite(p))
+        if (!isFinite(p))
             throw InputError(o.name + ": vertex " + std::to_string(i) +
                              " is not finite (NaN or Inf)");
         m.positions.push_back(toFloat(p - origin));
@@ -171,7 +167,7 @@ void Scene::Bounds::grow(Vec3 p, bool delta) {
 
 uint32_t Scene::addSphere(const ObjectDesc& o, GeomInfo gi, Bounds* b) {
     const Material& mat = m_materials[gi.material];
-    if (!finite(o.center) || !std::isfinite(o.radius))
+    if (!isFinite(o.center) || !std::isfinite(o.radius))
         throw InputError(o.name + ": sphere centre and radius must be finite");
     if (!(o.radius > 0)) throw InputError(o.name + ".radius: must be > 0");
     m_spheres.push_back({toFloat(o.center - m_origin), static_cast<float>(o.radius)});

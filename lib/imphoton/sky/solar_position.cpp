@@ -5,18 +5,18 @@
 #include <string>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/math.h"
 #include "imphoton/sky/spa_tables.h"
 
 namespace imphoton::sky {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 double rad(double d) {
-    return d * kDeg;
+    return d * kRadPerDeg;
 }
 double deg(double r) {
-    return r / kDeg;
+    return r / kRadPerDeg;
 }
 double wrap360(double d) {
     d = std::fmod(d, 360.0);

@@ -29,7 +29,7 @@ std::string esc(const std::string& s) {
     return io::escapeMarkup(s);
 }
 
-std::string num(double v, int p = 4) {
+std::string reportNumber(double v, int p = 4) {
     return formatNumber(v, p);
 }
 
@@ -61,8 +61,10 @@ std::string makeReport(const ReportOptions& opt) {
 
         h << "<div class=\"run\"><h2>" << esc(std::filesystem::path(log.scene).filename().string())
           << " — " << esc(log.method) << "</h2>\n<p>" << log.timeS.size() << " phases, "
-          << num(log.totalTimeS) << " s, " << esc(log.stopReason) << "; final estimated error "
-          << (log.estimatedError.empty() ? "–" : num(100 * log.estimatedError.back(), 3) + " %")
+          << reportNumber(log.totalTimeS) << " s, " << esc(log.stopReason)
+          << "; final estimated error "
+          << (log.estimatedError.empty() ? "–"
+                                         : reportNumber(100 * log.estimatedError.back(), 3) + " %")
           << ".</p>\n";
         if (log.output.empty() || !std::filesystem::exists(log.output)) {
             h << "<p>The luminance image named in the log is missing: " << esc(log.output)
@@ -92,9 +94,10 @@ std::string makeReport(const ReportOptions& opt) {
             h << "<h3>Glare</h3><table><tr><th>Ev "
                  "(lx)</th><th>DGP</th><th>UGR</th><th>DGI</th><th>veiling luminance "
                  "(cd/m²)</th><th>sources</th></tr><tr><td>"
-              << num(glare->evLx) << "</td><td>" << num(glare->dgp, 3) << "</td><td>"
-              << num(glare->ugr, 3) << "</td><td>" << num(glare->dgi, 3) << "</td><td>"
-              << num(glare->veilingLuminanceCdM2) << "</td><td>" << glare->sources.size()
+              << reportNumber(glare->evLx) << "</td><td>" << reportNumber(glare->dgp, 3)
+              << "</td><td>" << reportNumber(glare->ugr, 3) << "</td><td>"
+              << reportNumber(glare->dgi, 3) << "</td><td>"
+              << reportNumber(glare->veilingLuminanceCdM2) << "</td><td>" << glare->sources.size()
               << "</td></tr></table>\n";
             if (!glare->sources.empty()) {
                 h << "<table><tr><th>source</th><th>luminance (cd/m²)</th><th>solid angle "
@@ -102,10 +105,11 @@ std::string makeReport(const ReportOptions& opt) {
                      "index</th><th>direction (x right, y up, z view)</th></tr>";
                 for (size_t i = 0; i < glare->sources.size(); ++i) {
                     const auto& s = glare->sources[i];
-                    h << "<tr><td>" << i + 1 << "</td><td>" << num(s.luminanceCdM2) << "</td><td>"
-                      << num(s.solidAngleSr) << "</td><td>" << num(s.positionIndex, 3)
-                      << "</td><td>(" << num(s.direction.x, 3) << ", " << num(s.direction.y, 3)
-                      << ", " << num(s.direction.z, 3) << ")</td></tr>";
+                    h << "<tr><td>" << i + 1 << "</td><td>" << reportNumber(s.luminanceCdM2)
+                      << "</td><td>" << reportNumber(s.solidAngleSr) << "</td><td>"
+                      << reportNumber(s.positionIndex, 3) << "</td><td>("
+                      << reportNumber(s.direction.x, 3) << ", " << reportNumber(s.direction.y, 3)
+                      << ", " << reportNumber(s.direction.z, 3) << ")</td></tr>";
                 }
                 h << "</table>\n";
             }
@@ -124,11 +128,13 @@ std::string makeReport(const ReportOptions& opt) {
                      "<th>Weber</th><th>Michelson</th><th>ratio</th><th>size (arcmin)</th><th>ΔL "
                      "threshold (cd/m²)</th>"
                      "<th>VL</th><th>visible</th></tr><tr><td>"
-                  << num(c.targetCdM2) << "</td><td>" << num(c.backgroundCdM2) << "</td><td>"
-                  << num(c.weber, 3) << "</td><td>" << num(c.michelson, 3) << "</td><td>"
-                  << num(c.ratio, 3) << "</td><td>" << num(c.targetArcmin, 3) << "</td><td>"
-                  << num(c.thresholdDeltaLCdM2, 3) << "</td><td>" << num(c.visibilityLevel, 3)
-                  << "</td><td>" << (c.visible ? "yes" : "no") << "</td></tr></table>\n";
+                  << reportNumber(c.targetCdM2) << "</td><td>" << reportNumber(c.backgroundCdM2)
+                  << "</td><td>" << reportNumber(c.weber, 3) << "</td><td>"
+                  << reportNumber(c.michelson, 3) << "</td><td>" << reportNumber(c.ratio, 3)
+                  << "</td><td>" << reportNumber(c.targetArcmin, 3) << "</td><td>"
+                  << reportNumber(c.thresholdDeltaLCdM2, 3) << "</td><td>"
+                  << reportNumber(c.visibilityLevel, 3) << "</td><td>" << (c.visible ? "yes" : "no")
+                  << "</td></tr></table>\n";
             } else {
                 h << "<p>Masks and image differ in size: no contrast table.</p>\n";
             }

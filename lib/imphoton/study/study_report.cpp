@@ -19,11 +19,11 @@ json opt(const std::optional<double>& v) {
     return v && std::isfinite(*v) ? json(*v) : json(nullptr);
 }
 
-std::string num(double v, int p = 3) {
+std::string summaryNumber(double v, int p = 3) {
     return formatNumber(v, p);
 }
-std::string num(const std::optional<double>& v, int p = 3) {
-    return v ? num(*v, p) : "–";
+std::string summaryNumber(const std::optional<double>& v, int p = 3) {
+    return v ? summaryNumber(*v, p) : "–";
 }
 
 }  // namespace
@@ -114,21 +114,22 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
          "scale). Symbol = the LCD's lit pixels seen through the optics; spot = its black "
          "pixels, lit by the backlight through the panel's finite contrast; background = the "
          "world around the spot. Observer: age "
-      << num(study.observer.ageYears) << ", exposure " << num(study.observer.exposureS) << " s, k "
-      << num(study.observer.k)
+      << summaryNumber(study.observer.ageYears) << ", exposure "
+      << summaryNumber(study.observer.exposureS) << " s, k " << summaryNumber(study.observer.k)
       << " (Adrian's visibility model). Criteria: the symbol passes with CR ≥ "
-      << num(study.criteria.symbolMinContrastRatio) << " and VL ≥ "
-      << num(study.criteria.symbolMinVl) << "; the spot is noticed with VL ≥ "
-      << num(study.criteria.spotMaxVl) << ".</p>\n<div class=\"grid\">\n";
+      << summaryNumber(study.criteria.symbolMinContrastRatio) << " and VL ≥ "
+      << summaryNumber(study.criteria.symbolMinVl) << "; the spot is noticed with VL ≥ "
+      << summaryNumber(study.criteria.spotMaxVl) << ".</p>\n<div class=\"grid\">\n";
     for (const StudyResult& r : results) {
         analysis::FalseColorOptions fc;
         h << "<div class=\"cond\"><h3>" << io::escapeMarkup(r.name) << "</h3>";
         if (!r.view.Y.empty())
             h << "<img alt=\"" << io::escapeMarkup(r.name) << "\" src=\"data:image/png;base64,"
               << io::base64(io::encodePng(analysis::falseColorImage(r.view, fc))) << "\">";
-        h << "<p>LED " << num(r.ledLuminance) << " cd/m² · symbol " << num(r.metrics.symbol.mean)
-          << " · spot " << num(r.metrics.spot.mean) << " · background "
-          << num(r.metrics.background.mean) << " cd/m²</p></div>\n";
+        h << "<p>LED " << summaryNumber(r.ledLuminance) << " cd/m² · symbol "
+          << summaryNumber(r.metrics.symbol.mean) << " · spot "
+          << summaryNumber(r.metrics.spot.mean) << " · background "
+          << summaryNumber(r.metrics.background.mean) << " cd/m²</p></div>\n";
     }
     h << "</div>\n<h2>Numbers</h2>\n<table><tr><th>condition</th><th>LED cd/m²</th>"
          "<th>background cd/m²</th><th>symbol cd/m²</th><th>spot cd/m²</th><th>symbol "
@@ -137,16 +138,17 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
     for (const StudyResult& r : results) {
         const hud::HudMetrics& m = r.metrics;
         auto withSe = [](const hud::RegionLuminance& x) {
-            return num(x.mean) + " ± " + num(x.standardError, 2);
+            return summaryNumber(x.mean) + " ± " + summaryNumber(x.standardError, 2);
         };
-        h << "<tr><td>" << io::escapeMarkup(r.name) << "</td><td>" << num(r.ledLuminance)
+        h << "<tr><td>" << io::escapeMarkup(r.name) << "</td><td>" << summaryNumber(r.ledLuminance)
           << "</td><td>" << withSe(m.background) << "</td><td>" << withSe(m.symbol) << "</td><td>"
-          << withSe(m.spot) << "</td><td>" << num(m.symbolContrastRatio) << "</td><td class=\""
-          << (m.symbolPasses ? "good" : "bad") << "\">" << num(m.symbolVl) << "</td><td>"
-          << num(m.spotContrastRatio) << "</td><td class=\"" << (m.spotNoticed ? "bad" : "good")
-          << "\">" << num(m.spotVl) << "</td><td>" << num(r.dgp) << "</td><td>"
-          << io::escapeMarkup(hud::ledRangeText(m)) << "</td><td>" << num(r.timeS) << "</td><td>"
-          << num(100 * r.estimatedError, 2) << " %</td></tr>\n";
+          << withSe(m.spot) << "</td><td>" << summaryNumber(m.symbolContrastRatio)
+          << "</td><td class=\"" << (m.symbolPasses ? "good" : "bad") << "\">"
+          << summaryNumber(m.symbolVl) << "</td><td>" << summaryNumber(m.spotContrastRatio)
+          << "</td><td class=\"" << (m.spotNoticed ? "bad" : "good") << "\">"
+          << summaryNumber(m.spotVl) << "</td><td>" << summaryNumber(r.dgp) << "</td><td>"
+          << io::escapeMarkup(hud::ledRangeText(m)) << "</td><td>" << summaryNumber(r.timeS)
+          << "</td><td>" << summaryNumber(100 * r.estimatedError, 2) << " %</td></tr>\n";
     }
     h << "</table>\n<h2>The sun</h2>\n<p>The solar disc as the eye sees it through the "
          "windshield (added to the fisheye's glare analysis at its true luminance and size), "
@@ -156,12 +158,13 @@ std::string studyReportHtml(const Study& study, const std::vector<StudyResult>& 
          "cd/m²</th><th>LCD illuminance lx</th><th>reflex cd/m²</th></tr>\n";
     for (const StudyResult& r : results) {
         h << "<tr><td>" << io::escapeMarkup(r.name) << "</td><td>"
-          << num(100 * r.sunVisibleFraction, 3) << " %</td><td>"
-          << (r.sunAngleFromViewDeg ? num(*r.sunAngleFromViewDeg, 3) + "°" : "–") << "</td><td>"
-          << num(r.sunEyeIlluminanceLx) << "</td><td>" << num(r.evLx) << " ± "
-          << num(r.evStdErrLx, 2) << "</td><td>" << num(r.metrics.veilingCdM2) << "</td><td>"
-          << num(r.sunLcdIlluminanceLx) << "</td><td>" << num(r.sunReflexCdM2) << " ± "
-          << num(r.sunReflexStdErrCdM2, 2) << "</td></tr>\n";
+          << summaryNumber(100 * r.sunVisibleFraction, 3) << " %</td><td>"
+          << (r.sunAngleFromViewDeg ? summaryNumber(*r.sunAngleFromViewDeg, 3) + "°" : "–")
+          << "</td><td>" << summaryNumber(r.sunEyeIlluminanceLx) << "</td><td>"
+          << summaryNumber(r.evLx) << " ± " << summaryNumber(r.evStdErrLx, 2) << "</td><td>"
+          << summaryNumber(r.metrics.veilingCdM2) << "</td><td>"
+          << summaryNumber(r.sunLcdIlluminanceLx) << "</td><td>" << summaryNumber(r.sunReflexCdM2)
+          << " ± " << summaryNumber(r.sunReflexStdErrCdM2, 2) << "</td></tr>\n";
     }
     h << "</table>\n<h2>What the study shows</h2>\n<ul>\n";
     for (const std::string& f : studyFindings(study, results))

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/stopwatch.h"
 #include "imphoton/core/student_t.h"
 #include "imphoton/render/renderer.h"
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/stopwatch.h"
 #include "imphoton/hud/hud_optics.h"
 #include "imphoton/sky/daylight.h"
 
@@ -100,7 +101,7 @@ SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
         if (m.cells[i].elevationDeg >= 90 && m.cells[i].azimuthDeg > 0) continue;
         if (static_cast<int>(k++ % static_cast<size_t>(ranks)) == rank) mine.push_back(i);
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     LoadSettings ls;
     ls.seed = s.seed;
     for (;;) {
@@ -115,11 +116,11 @@ SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
         }
         m.photonsPerCell += s.photonsPerRound;
         ++m.rounds;
-        m.timeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        m.timeS = clock.seconds();
         if (onRound && rank == 0) onRound(m.rounds, m.timeS);
         // The leader's clock and interrupt decide for every rank: the same rounds everywhere.
         std::string more(
-            1, (stop && *stop) || m.timeS * (m.rounds + 1) / m.rounds > s.timeS ? '\0' : '\1');
+            1, (stop && *stop) || timeBudgetReached(m.timeS, m.rounds, s.timeS) ? '\0' : '\1');
         if (team) team->broadcast(more);
         if (more[0] == '\0') break;
     }

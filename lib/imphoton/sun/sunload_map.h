@@ -57,7 +57,8 @@ struct SunloadCell {
 
 struct SunloadMapSettings {
     double azimuthStepDeg = 5, elevationStepDeg = 5;
-    /// Total time: rounds of photonsPerRound per cell until it is spent (at least one round).
+    /// Total time: rounds of photonsPerRound per cell until it is spent (at least two rounds,
+    /// the renderer's rule: core/stopwatch.h).
     double timeS = 60;
     uint64_t photonsPerRound = 20000;
     uint64_t seed = 1;

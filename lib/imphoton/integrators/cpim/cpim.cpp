@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imphoton/core/error.h"
+#include "imphoton/core/stopwatch.h"
 #include "imphoton/integrators/cpim/continuation.h"
 #include "imphoton/integrators/cpim/cpim_camera.h"
 #include "imphoton/integrators/cpim/forward_pass.h"
@@ -16,11 +17,6 @@
 namespace imphoton {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Gather, imphoton and filter radii of this phase: pixel footprints along the camera path,
 // shrunk by the progressive schedule, within a millionth and a tenth of the scene's radius.
@@ -118,24 +114,24 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     st.paths = plan.cameraSamples;
 
     // ---- 1. forward rays to the first non-delta event (forward_pass.h) --------------------
-    auto t0 = Clock::now();
+    Stopwatch step;
     const uint64_t chunk = lightChunkSize(nL);
     std::vector<ForwardChunk> chunks =
         traceForward(scene, ctx, nL, chunk, plan.caustics, plan.storeImphotons);
-    st.forwardS = secondsSince(t0);
+    st.forwardS = step.seconds();
 
     // ---- 2. caustic photon map (forward_pass.h) -------------------------------------------
-    t0 = Clock::now();
+    step = Stopwatch();
     std::vector<const ForwardState*> states;
     ForwardHalves fh = collectForward(chunks, nL, chunk, &m_caustics, &states);
     st.rays += fh.rays;
     const RadiusRule radii = radiusRule(scene, ctx);
     buildCausticMap(&m_caustics, cam.position(), radii, ctx.photon.causticRadiusFactor);
     st.causticPhotons = m_caustics.size();
-    st.mapBuildS = secondsSince(t0);
+    st.mapBuildS = step.seconds();
 
     // ---- 3. backward paths: direct light, caustics, imphotons (cpim_camera.h) -------------
-    t0 = Clock::now();
+    step = Stopwatch();
     QuarterSplit quarters(cam.width(), cam.height(), ctx.samplesPerPixel, nL, fh.pathsInHalf);
     const std::vector<LightBound> nearLights = nearLightBounds(scene);
     const CpimCameraSettings cs =
@@ -145,18 +141,18 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // the caustic gathers' in step 3, the imphotons' in step 5, the filter's in step 6.
     out.bias.assign(nL > 0 ? static_cast<size_t>(cam.width()) * cam.height() : 0, 0.f);
     const bool aborted = !traceCameraPaths(scene, ctx, cs, quarters, out, rows);
-    st.backwardS = secondsSince(t0);
+    st.backwardS = step.seconds();
     quarters.finishCameraPass();
 
     // ---- 4. imphoton map (imphoton_pass.h) ------------------------------------------------
-    t0 = Clock::now();
+    step = Stopwatch();
     const uint64_t gatherCandidates = buildImphotonMap(rows, &m_imphotons, &m_filter, &st);
     st.imphotons = m_imphotons.size();
     st.mapBytes = m_caustics.bytes() + m_imphotons.bytes();
-    st.imphotonBuildS = secondsSince(t0);
+    st.imphotonBuildS = step.seconds();
 
     // ---- 4b. the guide: light paths aimed at the imphotons (light_guide.h) -----------------
-    t0 = Clock::now();
+    step = Stopwatch();
     std::vector<ForwardChunk> aimedChunks;
     if (m_imphotons.size() > 0 && !aborted) {
         const ImphotonAim aim = ImphotonAim::of(scene, m_imphotons, ctx.photon.guideLightPaths);
@@ -174,10 +170,10 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
             st.rays += aimedRays;
         }
     }
-    st.guideS = secondsSince(t0);
+    st.guideS = step.seconds();
 
     // ---- 5. the forward rays continue into the imphoton spheres (continuation.h) ----------
-    t0 = Clock::now();
+    step = Stopwatch();
     Continuation c;
     if (m_imphotons.size() > 0 && !aborted)
         c = continueForwardRays(scene, ctx.maxDepth, states, fh.stateSplit, m_imphotons,
@@ -190,14 +186,14 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     // Imphoton weights are per camera sample: a pixel gets 1 / spp of them.
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
     splatImphotons(c, invNL, invSpp, m_imphotons, &m_filter, &out, &quarters);
-    st.continuationS = secondsSince(t0);
+    st.continuationS = step.seconds();
     st.imphotonsStored = plan.storeImphotons && !aborted;
     st.imphotonHits = c.hits;
     st.lightPathsReachingImphotons = c.pathsThatHit;
     st.guidedPathsReachingImphotons = c.aimedPathsThatHit;
 
     // ---- 6. the phase image: path-space filtering at the first vertex ---------------------
-    t0 = Clock::now();
+    step = Stopwatch();
     if (!aborted) {
         const FilterCounts fc = filterFirstVertices(
             m_filter, ctx.photon.filterRadiusFactor * radii.scale, invSpp, out, quarters);
@@ -206,7 +202,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
         st.filterBytes = m_filter.bytes() + fc.bytes;
         st.cameraCost += kMapCandidateCost * static_cast<double>(fc.candidates);
     }
-    st.filterS = secondsSince(t0);
+    st.filterS = step.seconds();
     st.lightCost = static_cast<double>(fh.rays) + c.usedRays +
                    kMapCandidateCost * static_cast<double>(gatherCandidates + c.candidates);
     out.quarters = aborted ? std::vector<float>() : quarters.take();

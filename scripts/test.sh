@@ -33,4 +33,7 @@ BUILD_DIR="${IMPHOTON_BUILD_DIR:-$IMPHOTON_ROOT/build}"
 imphoton_install_deps
 imphoton_configure_build "$BUILD_DIR"
 # The build without MPI and VTK is tested inside this tree (label nompi, tests/CMakeLists.txt).
-(cd "$BUILD_DIR" && ctest --output-on-failure -j2 "${ctest_args[@]}")
+# Three tests at a time on two cores: many are short, single-threaded or waiting on a process
+# start, and a third keeps the cores busy (measured: 190 s for the suite against 273 s with
+# two at a time; four gain nothing more).
+(cd "$BUILD_DIR" && ctest --output-on-failure -j3 "${ctest_args[@]}")

@@ -98,6 +98,21 @@ set_tests_properties(cli.bad_scene_message PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown_material.json: objects\\[0\\].material: unknown material 'steel'"
   LABELS cli)
 
+# docs/cli.md in step with every subcommand's --help; the README's first scene as it is written.
+add_test(NAME cli.docs_match_help
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_cli_test.sh $<TARGET_FILE:imphoton> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli.docs_match_help PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "docs/cli.md matches --help of: render .* sunload")
+add_test(NAME cli.readme_first_scene
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_first_scene_test.sh $<TARGET_FILE:imphoton>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/readme_first_scene)
+set_tests_properties(cli.readme_first_scene PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "README first scene renders")
+
+# docs/architecture.md's library table and digest count against the tree.
+add_test(NAME docs.architecture_claims
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/architecture_claims_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.architecture_claims PROPERTIES LABELS "unit;docs"
+  PASS_REGULAR_EXPRESSION "architecture claims hold")
+
 # The analytic scenes through the command line: the EXR against the closed forms.
 add_executable(imphoton_cli_tests cli/analytic_cli_test.cpp cli/resume_cli_test.cpp)
 target_link_libraries(imphoton_cli_tests PRIVATE imphoton_io GTest::gtest_main imphoton_test_warnings)

@@ -10,7 +10,7 @@
 
 #include "imphoton/core/error.h"
 
-#include "imphoton/integrators/method_registry.h"
+#include "imphoton/render/method_registry.h"
 
 #ifdef IMPHOTON_HAVE_VTK
 #include "meshio/vtk_mesh_reader.h"

@@ -14,7 +14,7 @@
 
 #include "commands.h"
 #include "imphoton/core/error.h"
-#include "imphoton/integrators/method_registry.h"
+#include "imphoton/render/method_registry.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/study/validation.h"
 #include "mpi_session.h"

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "imphoton/core/error.h"
-#include "imphoton/integrators/method_registry.h"
+#include "imphoton/render/method_registry.h"
 #include "imphoton/scene/scene.h"
 #include "imphoton/scenefile/scene_file.h"
 

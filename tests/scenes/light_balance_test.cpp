@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "imphoton/core/student_t.h"
-#include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
+#include "imphoton/render/method_registry.h"
 #include "imphoton/scenefile/scene_file.h"
 
 using namespace imphoton;

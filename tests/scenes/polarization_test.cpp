@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "imphoton/core/error.h"
-#include "imphoton/integrators/method_registry.h"
 #include "imphoton/materials/fresnel.h"
+#include "imphoton/render/method_registry.h"
 #include "imphoton/render/renderer.h"
 #include "imphoton/scenefile/scene_file.h"
 #include "support/stats.h"

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "imphoton/core/error.h"
-#include "imphoton/integrators/method_registry.h"
+#include "imphoton/render/method_registry.h"
 
 using namespace imphoton;
 

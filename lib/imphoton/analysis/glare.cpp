@@ -54,6 +54,91 @@ double eyeIlluminanceStdErr(const LuminanceImage& se, const GlareOptions& opt) {
     return std::sqrt(var);
 }
 
+namespace {
+
+// The task zone's mean luminance (cd/m²), by solid angle over the pixels inside it.
+double taskZoneLuminance(const LuminanceImage& img, const FisheyeGeometry& geo,
+                         const GlareOptions& opt) {
+    double sum = 0, om = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const double dx = x + 0.5 - opt.taskX, dy = y + 0.5 - opt.taskY;
+            if (dx * dx + dy * dy > opt.taskRadiusPx * opt.taskRadiusPx || !geo.inside(x, y))
+                continue;
+            const double w = geo.solidAngle(x, y);
+            sum += double{img.Y[static_cast<size_t>(y) * img.width + x]} * w;
+            om += w;
+        }
+    if (om <= 0) throw InputError("glare: the task zone lies outside the image circle");
+    return sum / om;
+}
+
+// The glare sources among the pixels: those above the threshold, merged into 8-connected
+// components; their direct eye illuminance and veiling luminance added to r.
+void addPixelSources(const LuminanceImage& img, const FisheyeGeometry& geo, const GlareOptions& opt,
+                     GlareResult* out) {
+    GlareResult& r = *out;
+    cv::Mat mask(img.height, img.width, CV_8U, cv::Scalar(0));
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            if (geo.inside(x, y) &&
+                double{img.Y[static_cast<size_t>(y) * img.width + x]} > r.thresholdCdM2)
+                mask.at<uint8_t>(y, x) = 255;
+    cv::Mat labels;
+    const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
+    std::vector<double> sumL(n, 0), sumOm(n, 0);
+    std::vector<Vec3d> dir(n, Vec3d{});
+    std::vector<int> count(n, 0);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const int k = labels.at<int>(y, x);
+            if (k == 0) continue;
+            const double om = geo.solidAngle(x, y);
+            const double l = img.Y[static_cast<size_t>(y) * img.width + x];
+            const Vec3d d = geo.direction(x, y);
+            sumL[k] += l * om;
+            sumOm[k] += om;
+            dir[k] = dir[k] + d * (l * om);
+            ++count[k];
+            r.directEvLx += l * std::max(0.0, d.z) * om;
+            r.veilingLuminanceCdM2 +=
+                l * std::max(0.0, d.z) * om *
+                veilingFactor(std::acos(std::clamp(d.z, -1.0, 1.0)) * kDegPerRad, opt.ageYears,
+                              opt.pigmentation);
+        }
+    for (int k = 1; k < n; ++k) {
+        GlareSource s;
+        s.solidAngleSr = sumOm[k];
+        s.luminanceCdM2 = sumL[k] / sumOm[k];
+        s.direction = normalize(dir[k]);
+        s.positionIndex = positionIndex(s.direction);
+        s.pixels = count[k];
+        r.sources.push_back(s);
+    }
+}
+
+// DGP, UGR and DGI from the sources, the eye illuminance and the background.
+void setGlareIndices(GlareResult* out) {
+    GlareResult& r = *out;
+    double sDgp = 0, sUgr = 0, sDgi = 0;
+    for (const GlareSource& s : r.sources) {
+        const double p2 = s.positionIndex * s.positionIndex;
+        sDgp += s.luminanceCdM2 * s.luminanceCdM2 * s.solidAngleSr / (std::pow(r.evLx, 1.87) * p2);
+        sUgr += s.luminanceCdM2 * s.luminanceCdM2 * s.solidAngleSr / p2;
+        const double bigOmega = s.solidAngleSr / p2;
+        sDgi += 0.478 * std::pow(s.luminanceCdM2, 1.6) * std::pow(bigOmega, 0.8) /
+                (r.backgroundCdM2 + 0.07 * std::sqrt(s.solidAngleSr) * s.luminanceCdM2);
+    }
+    r.dgp = dgpFrom(r.evLx, r.evLx > 0 ? sDgp : 0);
+    // No source: UGR and DGI are undefined; evalglare reports 0.
+    r.ugr = r.sources.empty() || r.backgroundCdM2 <= 0
+                ? 0
+                : 8.0 * std::log10(0.25 / r.backgroundCdM2 * sUgr);
+    r.dgi = r.sources.empty() || sDgi <= 0 ? 0 : 10.0 * std::log10(sDgi);
+}
+
+}  // namespace
+
 GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
     if (img.width <= 0 || img.height <= 0 ||
         img.Y.size() != static_cast<size_t>(img.width) * img.height)
@@ -100,60 +185,12 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
     if (opt.hasTaskZone) {
         if (!(opt.taskRadiusPx > 0))
             throw InputError("glare: the task zone's radius must be > 0 pixels");
-        double sum = 0, om = 0;
-        for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x) {
-                const double dx = x + 0.5 - opt.taskX, dy = y + 0.5 - opt.taskY;
-                if (dx * dx + dy * dy > opt.taskRadiusPx * opt.taskRadiusPx || !geo.inside(x, y))
-                    continue;
-                const double w = geo.solidAngle(x, y);
-                sum += double{img.Y[static_cast<size_t>(y) * img.width + x]} * w;
-                om += w;
-            }
-        if (om <= 0) throw InputError("glare: the task zone lies outside the image circle");
-        r.taskLuminanceCdM2 = sum / om;
+        r.taskLuminanceCdM2 = taskZoneLuminance(img, geo, opt);
         r.thresholdCdM2 =
             (opt.thresholdFactor > 0 ? opt.thresholdFactor : 5.0) * r.taskLuminanceCdM2;
     }
 
-    // Source pixels and their 8-connected components.
-    cv::Mat mask(img.height, img.width, CV_8U, cv::Scalar(0));
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x)
-            if (geo.inside(x, y) &&
-                double{img.Y[static_cast<size_t>(y) * img.width + x]} > r.thresholdCdM2)
-                mask.at<uint8_t>(y, x) = 255;
-    cv::Mat labels;
-    const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
-    std::vector<double> sumL(n, 0), sumOm(n, 0);
-    std::vector<Vec3d> dir(n, Vec3d{});
-    std::vector<int> count(n, 0);
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            const int k = labels.at<int>(y, x);
-            if (k == 0) continue;
-            const double om = geo.solidAngle(x, y);
-            const double l = img.Y[static_cast<size_t>(y) * img.width + x];
-            const Vec3d d = geo.direction(x, y);
-            sumL[k] += l * om;
-            sumOm[k] += om;
-            dir[k] = dir[k] + d * (l * om);
-            ++count[k];
-            r.directEvLx += l * std::max(0.0, d.z) * om;
-            r.veilingLuminanceCdM2 +=
-                l * std::max(0.0, d.z) * om *
-                veilingFactor(std::acos(std::clamp(d.z, -1.0, 1.0)) * kDegPerRad, opt.ageYears,
-                              opt.pigmentation);
-        }
-    for (int k = 1; k < n; ++k) {
-        GlareSource s;
-        s.solidAngleSr = sumOm[k];
-        s.luminanceCdM2 = sumL[k] / sumOm[k];
-        s.direction = normalize(dir[k]);
-        s.positionIndex = positionIndex(s.direction);
-        s.pixels = count[k];
-        r.sources.push_back(s);
-    }
+    addPixelSources(img, geo, opt, &r);
     for (const DiscSource& d : discs) {
         GlareSource s;
         s.solidAngleSr = d.solidAngleSr;
@@ -163,21 +200,7 @@ GlareResult analyseGlare(const LuminanceImage& img, const GlareOptions& opt) {
         r.sources.push_back(s);
     }
     r.backgroundCdM2 = (r.evLx - r.directEvLx) / std::numbers::pi;
-    double sDgp = 0, sUgr = 0, sDgi = 0;
-    for (const GlareSource& s : r.sources) {
-        const double p2 = s.positionIndex * s.positionIndex;
-        sDgp += s.luminanceCdM2 * s.luminanceCdM2 * s.solidAngleSr / (std::pow(r.evLx, 1.87) * p2);
-        sUgr += s.luminanceCdM2 * s.luminanceCdM2 * s.solidAngleSr / p2;
-        const double bigOmega = s.solidAngleSr / p2;
-        sDgi += 0.478 * std::pow(s.luminanceCdM2, 1.6) * std::pow(bigOmega, 0.8) /
-                (r.backgroundCdM2 + 0.07 * std::sqrt(s.solidAngleSr) * s.luminanceCdM2);
-    }
-    r.dgp = dgpFrom(r.evLx, r.evLx > 0 ? sDgp : 0);
-    // No source: UGR and DGI are undefined; evalglare reports 0.
-    r.ugr = r.sources.empty() || r.backgroundCdM2 <= 0
-                ? 0
-                : 8.0 * std::log10(0.25 / r.backgroundCdM2 * sUgr);
-    r.dgi = r.sources.empty() || sDgi <= 0 ? 0 : 10.0 * std::log10(sDgi);
+    setGlareIndices(&r);
     return r;
 }
 

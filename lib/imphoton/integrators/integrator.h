@@ -5,7 +5,9 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imphoton/core/rgb.h"
@@ -16,6 +18,16 @@ namespace imphoton {
 /// cpim: whether light paths from lights at infinity are also aimed at the imphotons
 /// (integrators/cpim/light_guide.h); Auto, the default, leaves it off (measured slower).
 enum class LightGuide : uint8_t { Auto, On, Off };
+/// The words of the scene file and the command line for a LightGuide: "auto", "true", "false".
+inline const char* lightGuideWord(LightGuide g) {
+    return g == LightGuide::On ? "true" : g == LightGuide::Off ? "false" : "auto";
+}
+/// The LightGuide a word names; nullopt for any other word.
+inline std::optional<LightGuide> lightGuideOf(std::string_view word) {
+    for (LightGuide g : {LightGuide::Auto, LightGuide::On, LightGuide::Off})
+        if (word == lightGuideWord(g)) return g;
+    return std::nullopt;
+}
 
 /// Settings of the photon methods (pm, cpim). Radii are footprint based: a pixel's angular
 /// size times the unfolded path length from the camera times a factor, shrunk from phase to

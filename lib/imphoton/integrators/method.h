@@ -1,7 +1,7 @@
 #pragma once
 // The rendering methods and what the rest of imphoton asks of them: each integrator declares
 // its Method (name, factory, the render settings it reads, the passes a scene needs of it and
-// why, its statistics for the log), and the registry (method_registry.h) lists them. The
+// why, its statistics for the log), and the registry (render/method_registry.h) lists them. The
 // renderer, the scene file, the convergence log, the command line, the study and the VTK
 // layer ask the registry; none of them compares method names.
 #include <cstdint>

@@ -15,6 +15,12 @@ float progressiveRadiusScale(uint32_t phase, float alpha) {
     return static_cast<float>(std::sqrt(s2));
 }
 
+RadiusRule RadiusRule::of(const Scene& scene, const PhaseContext& ctx) {
+    const float pixelAngle = std::sqrt(scene.camera().pixelSolidAngle());
+    const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
+    return {pixelAngle, scale, 1e-6f * scene.radius(), 0.1f * scene.radius()};
+}
+
 std::optional<EmittedPath> emitLightPath(const Scene& scene, Pcg32& rng, bool skipInfinite) {
     return emitLightPath(scene, rng, scene.center(), scene.radius(), skipInfinite);
 }

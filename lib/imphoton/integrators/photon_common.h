@@ -23,6 +23,17 @@ inline constexpr uint64_t kGuideStreamOffset = uint64_t{5} << 60;
 /// s_k with s_k² = prod_{i=1..k} (i + alpha) / (i + 1): the radius scale of phase k (0-based).
 float progressiveRadiusScale(uint32_t phase, float alpha);
 
+/// The photon methods' radii (gather discs, imphoton spheres, cpim's filter): factor x pixel
+/// angle x unfolded path length from the camera x the progressive scale of the phase, kept
+/// within a millionth and a tenth of the scene's radius.
+struct RadiusRule {
+    float pixelAngle, scale, rMin, rMax;
+    static RadiusRule of(const Scene& scene, const PhaseContext& ctx);
+    float at(float factor, float pathLength) const {
+        return std::clamp(factor * pixelAngle * pathLength * scale, rMin, rMax);
+    }
+};
+
 /// A light path leaving a light: the ray (origin already offset off an emitting surface)
 /// and its flux weight beta (lm, light selection divided out).
 struct EmittedPath {

@@ -47,7 +47,8 @@ struct PmCamera {
     const PhotonMap& map;
     uint32_t split;  ///< photons below this index are from light-path half 0
     uint64_t lightPaths;
-    float pixelAngle, scale, rMax, radiusFactor;
+    RadiusRule radii;
+    float radiusFactor;
     int maxDepth;
 };
 
@@ -112,8 +113,7 @@ Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* f
             L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true,
                                        &row.rays);
             addBsdfSampledEmission(scene, hit, bsdf, wo, beta, rng, &row.rays, &L);
-            const float r =
-                std::min(pc.rMax, pc.radiusFactor * pc.pixelAngle * pathLength * pc.scale);
+            const float r = pc.radii.at(pc.radiusFactor, pathLength);
             if (pc.lightPaths > 0) {
                 gatherPhotonsSplit(pc.map, hit, bsdf, wo, r, static_cast<double>(pc.lightPaths),
                                    pc.split, Lp, &row.gathers, bias);
@@ -180,10 +180,8 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
 
     // 2. The map's grid, sized for the typical gather radius of this phase.
     step = Stopwatch();
-    const float pixelAngle = std::sqrt(cam.pixelSolidAngle());
-    const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
-    const float rMax = 0.1f * scene.radius();
-    m_map.build(std::min(rMax, ctx.photon.radiusFactor * pixelAngle * scene.radius() * scale));
+    const RadiusRule radii = RadiusRule::of(scene, ctx);
+    m_map.build(radii.at(ctx.photon.radiusFactor, scene.radius()));
     st.photons = m_map.size();
     st.mapBytes = m_map.bytes();
     st.mapBuildS = step.seconds();
@@ -193,8 +191,7 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     step = Stopwatch();
     std::vector<PmRow> rows;
     QuarterSplit quarters(w, h, ctx.samplesPerPixel, nL, pathsInHalf);
-    const PmCamera pc{
-        scene, m_map, split, nL, pixelAngle, scale, rMax, ctx.photon.radiusFactor, ctx.maxDepth};
+    const PmCamera pc{scene, m_map, split, nL, radii, ctx.photon.radiusFactor, ctx.maxDepth};
     // The photon estimate's bias, per pixel, where there are photons (PhaseImage::bias).
     out.bias.assign(nL > 0 ? static_cast<size_t>(w) * h : 0, 0.f);
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);

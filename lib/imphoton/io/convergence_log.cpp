@@ -7,8 +7,8 @@
 #include <variant>
 
 #include "imphoton/core/error.h"
-#include "imphoton/integrators/method_registry.h"
 #include "imphoton/io/text_file.h"
+#include "imphoton/render/method_registry.h"
 
 namespace imphoton::io {
 

@@ -54,6 +54,41 @@ class Header {
     const std::string& m_label;
 };
 
+// The counts of C planes and intensities, and what the symmetry asks of them.
+void checkCounts(const std::string& label, int isym, int mc, int ng) {
+    if (mc < 1 || mc > 100000)
+        throw InputError(label + ":4: the number of C planes (" + std::to_string(mc) +
+                         ") must be at least 1");
+    if (ng < 2 || ng > 100000)
+        throw InputError(label + ":6: the number of intensities per plane (" + std::to_string(ng) +
+                         ") must be at least 2");
+    if ((isym == 2 || isym == 3) && mc % 2 != 0)
+        throw InputError(label + ":4: symmetry " + std::to_string(isym) +
+                         " needs an even number of C planes, the file has " + std::to_string(mc));
+    if (isym == 4 && mc % 4 != 0)
+        throw InputError(label +
+                         ":4: symmetry 4 needs a number of C planes divisible by 4, the "
+                         "file has " +
+                         std::to_string(mc));
+}
+
+// The luminous area (mm in the file): length or diameter, width (0: circular), side heights.
+void readLuminousArea(const Header& f, const std::string& label, PhotometricData* out) {
+    PhotometricData& d = *out;
+    const double la = f.number(16, "the length or diameter of the luminous area (mm)") * 1e-3;
+    const double wa = f.number(17, "the width of the luminous area (mm)") * 1e-3;
+    double ha = 0;
+    for (size_t l = 18; l <= 21; ++l)
+        ha = std::max(ha, f.number(l, "a height of the luminous area (mm)") * 1e-3);
+    if (la < 0 || wa < 0 || ha < 0)
+        throw InputError(label + ":16: the luminous area's dimensions must not be negative");
+    if (la > 0) {
+        d.length = la, d.width = wa > 0 ? wa : la, d.height = ha;
+        d.opening = wa > 0 ? (ha > 0 ? OpeningShape::Box : OpeningShape::Rectangle)
+                           : (ha > 0 ? OpeningShape::Cylinder : OpeningShape::Ellipse);
+    }
+}
+
 }  // namespace
 
 PhotometricData parseEulumdat(const std::string& text, const std::string& label) {
@@ -69,38 +104,13 @@ PhotometricData parseEulumdat(const std::string& text, const std::string& label)
                          " (expected 0 to 4)");
     const int mc = f.integer(4, "the number of C planes Mc");
     const int ng = f.integer(6, "the number of intensities per C plane Ng");
-    if (mc < 1 || mc > 100000)
-        throw InputError(label + ":4: the number of C planes (" + std::to_string(mc) +
-                         ") must be at least 1");
-    if (ng < 2 || ng > 100000)
-        throw InputError(label + ":6: the number of intensities per plane (" + std::to_string(ng) +
-                         ") must be at least 2");
-    if ((isym == 2 || isym == 3) && mc % 2 != 0)
-        throw InputError(label + ":4: symmetry " + std::to_string(isym) +
-                         " needs an even number of C planes, the file has " + std::to_string(mc));
-    if (isym == 4 && mc % 4 != 0)
-        throw InputError(label +
-                         ":4: symmetry 4 needs a number of C planes divisible by 4, the "
-                         "file has " +
-                         std::to_string(mc));
+    checkCounts(label, isym, mc, ng);
     d.keywords = {{"company", trim(f.text(1, "the company identification"))},
                   {"report", trim(f.text(8, "the measurement report number"))},
                   {"luminaire", trim(f.text(9, "the luminaire name"))},
                   {"number", trim(f.text(10, "the luminaire number"))},
                   {"date", trim(f.text(12, "the date and user"))}};
-    // The luminous area (mm): length or diameter, width (0: circular), side heights.
-    const double la = f.number(16, "the length or diameter of the luminous area (mm)") * 1e-3;
-    const double wa = f.number(17, "the width of the luminous area (mm)") * 1e-3;
-    double ha = 0;
-    for (size_t l = 18; l <= 21; ++l)
-        ha = std::max(ha, f.number(l, "a height of the luminous area (mm)") * 1e-3);
-    if (la < 0 || wa < 0 || ha < 0)
-        throw InputError(label + ":16: the luminous area's dimensions must not be negative");
-    if (la > 0) {
-        d.length = la, d.width = wa > 0 ? wa : la, d.height = ha;
-        d.opening = wa > 0 ? (ha > 0 ? OpeningShape::Box : OpeningShape::Rectangle)
-                           : (ha > 0 ? OpeningShape::Cylinder : OpeningShape::Ellipse);
-    }
+    readLuminousArea(f, label, &d);
     const double dff = f.number(22, "the downward flux fraction DFF (%)");
     const double lorl = f.number(23, "the light output ratio LORL (%)");
     const double conversion = f.number(24, "the conversion factor for luminous intensities");

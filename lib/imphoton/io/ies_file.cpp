@@ -61,26 +61,23 @@ void setOpening(double w, double l, double h, const std::string& where, Photomet
 
 }  // namespace
 
-PhotometricData parseIes(const std::string& text, const std::string& label,
-                         const std::string& baseDir) {
-    const std::vector<std::string> lines = detail::splitLines(text);
-    PhotometricData d;
-    d.source = label;
-    if (lines.empty()) throw InputError(label + ": empty file");
+namespace {
+
+// The first line (the standard's version) and the keywords up to the TILT line ([MORE]
+// continues the keyword before it); the index of the TILT line, or lines.size().
+size_t readIesHeader(const std::vector<std::string>& lines, PhotometricData* out, bool* lm1995) {
     size_t li = 0;
     const std::string head = trim(lines[0]);
-    bool lm1995 = false;
     if (head.rfind("IESNA:LM-63-", 0) == 0 || head.rfind("IES:LM-63-", 0) == 0) {
-        d.format = "IES " + head.substr(head.find(':') + 1);
-        lm1995 = head.find("1995") != std::string::npos;
+        out->format = "IES " + head.substr(head.find(':') + 1);
+        *lm1995 = head.find("1995") != std::string::npos;
         li = 1;
     } else if (head.rfind("IESNA91", 0) == 0) {
-        d.format = "IES LM-63-1991";
+        out->format = "IES LM-63-1991";
         li = 1;
     } else {
-        d.format = "IES LM-63-1986";
+        out->format = "IES LM-63-1986";
     }
-    // Keywords up to the TILT line; [MORE] continues the keyword before it.
     for (; li < lines.size(); ++li) {
         const std::string s = trim(lines[li]);
         if (s.rfind("TILT=", 0) == 0 || s.rfind("TILT =", 0) == 0) break;
@@ -88,14 +85,88 @@ PhotometricData parseIes(const std::string& text, const std::string& label,
         if (s[0] == '[' && s.find(']') != std::string::npos) {
             const std::string key = s.substr(0, s.find(']') + 1);
             const std::string value = trim(s.substr(s.find(']') + 1));
-            if (key == "[MORE]" && !d.keywords.empty())
-                d.keywords.back().second += " " + value;
+            if (key == "[MORE]" && !out->keywords.empty())
+                out->keywords.back().second += " " + value;
             else
-                d.keywords.push_back({key, value});
+                out->keywords.push_back({key, value});
         } else {
-            d.keywords.push_back({"", s});  // LM-63-1986: free text
+            out->keywords.push_back({"", s});  // LM-63-1986: free text
         }
     }
+    return li;
+}
+
+// Type C: vertical angles in [0, 180], the horizontal range naming the symmetry.
+void setTypeC(const std::vector<double>& v, const std::vector<double>& hz,
+              const std::vector<double>& cd, const std::string& label, PhotometricData* out) {
+    PhotometricData& d = *out;
+    const size_t nh = hz.size(), nv = v.size();
+    if (v.front() < 0 || v.back() > 180)
+        throw InputError(label + ": type C vertical angles must lie in [0, 180]");
+    CSymmetry sym;
+    const double f = hz.front(), b = hz.back();
+    if (nh == 1 && f == 0)
+        sym = CSymmetry::Rotational;
+    else if (f == 0 && b == 90)
+        sym = CSymmetry::Quadrants;
+    else if (f == 0 && b == 180)
+        sym = CSymmetry::Plane0_180;
+    else if (f == 90 && b == 270)
+        sym = CSymmetry::Plane90_270;
+    else if (f == 0 && b > 180 && b <= 360)
+        sym = CSymmetry::None;
+    else
+        throw InputError(label + ": horizontal angles from " + std::to_string(f) + " to " +
+                         std::to_string(b) +
+                         " are no symmetry of type C (expected 0, 0-90, 0-180, 90-270 or "
+                         "0-360)");
+    d.vertical = v;
+    detail::unfoldTypeC(hz, cd, nv, sym, label, &d);
+}
+
+// Types A and B: angles in [-90, 90] (A: horizontal to [-180, 180]); a table starting at
+// 0 is symmetric about 0 and is mirrored.
+void setTypesAB(const std::vector<double>& v, const std::vector<double>& hz,
+                const std::vector<double>& cd, const std::string& label, PhotometricData* out) {
+    PhotometricData& d = *out;
+    const size_t nh = hz.size(), nv = v.size();
+    const double hLimit = d.type == PhotometryType::A ? 180 : 90;
+    if (v.front() < -90 || v.back() > 90)
+        throw InputError(label + ": type A and B vertical angles must lie in [-90, 90]");
+    if (hz.front() < -hLimit || hz.back() > hLimit)
+        throw InputError(label + ": horizontal angles must lie in [" +
+                         std::to_string(int(-hLimit)) + ", " + std::to_string(int(hLimit)) + "]");
+    if (nh < 2) throw InputError(label + ": types A and B need at least two horizontal angles");
+    const auto mirror = [](const std::vector<double>& a) {
+        std::vector<double> m;
+        for (size_t i = a.size(); i-- > 1;) m.push_back(-a[i]);
+        m.insert(m.end(), a.begin(), a.end());
+        return m;
+    };
+    const bool mirrorH = hz.front() == 0, mirrorV = v.front() == 0;
+    const std::vector<double> H = mirrorH ? mirror(hz) : hz, V = mirrorV ? mirror(v) : v;
+    const auto src = [&](size_t i, size_t n, bool m) {
+        return m ? (i < n - 1 ? n - 1 - i : i - (n - 1)) : i;
+    };
+    d.candela.assign(H.size() * V.size(), 0.0);
+    for (size_t i = 0; i < H.size(); ++i)
+        for (size_t j = 0; j < V.size(); ++j)
+            d.candela[i * V.size() + j] =
+                cd[src(i, hz.size(), mirrorH) * nv + src(j, v.size(), mirrorV)];
+    d.horizontal = H;
+    d.vertical = V;
+}
+
+}  // namespace
+
+PhotometricData parseIes(const std::string& text, const std::string& label,
+                         const std::string& baseDir) {
+    const std::vector<std::string> lines = detail::splitLines(text);
+    PhotometricData d;
+    d.source = label;
+    if (lines.empty()) throw InputError(label + ": empty file");
+    bool lm1995 = false;
+    size_t li = readIesHeader(lines, &d, &lm1995);
     if (li >= lines.size())
         throw InputError(label + ": no TILT= line (is this an IES LM-63 file?)");
     const std::string tilt = trim(trim(lines[li]).substr(trim(lines[li]).find('=') + 1));
@@ -174,57 +245,10 @@ PhotometricData parseIes(const std::string& text, const std::string& label,
                 " values after the candela table (do the angle counts match the file?)");
     if (lumens > 0) d.lampFlux = lamps * lumens * multiplier * ballast;
 
-    if (d.type == PhotometryType::C) {
-        if (v.front() < 0 || v.back() > 180)
-            throw InputError(label + ": type C vertical angles must lie in [0, 180]");
-        CSymmetry sym;
-        const double f = hz.front(), b = hz.back();
-        if (nh == 1 && f == 0)
-            sym = CSymmetry::Rotational;
-        else if (f == 0 && b == 90)
-            sym = CSymmetry::Quadrants;
-        else if (f == 0 && b == 180)
-            sym = CSymmetry::Plane0_180;
-        else if (f == 90 && b == 270)
-            sym = CSymmetry::Plane90_270;
-        else if (f == 0 && b > 180 && b <= 360)
-            sym = CSymmetry::None;
-        else
-            throw InputError(label + ": horizontal angles from " + std::to_string(f) + " to " +
-                             std::to_string(b) +
-                             " are no symmetry of type C (expected 0, 0-90, 0-180, 90-270 or "
-                             "0-360)");
-        d.vertical = v;
-        detail::unfoldTypeC(hz, cd, static_cast<size_t>(nv), sym, label, &d);
-        return d;
-    }
-    // Types A and B: angles in [-90, 90] (A: horizontal to [-180, 180]); a table starting at
-    // 0 is symmetric about 0 and is mirrored.
-    const double hLimit = d.type == PhotometryType::A ? 180 : 90;
-    if (v.front() < -90 || v.back() > 90)
-        throw InputError(label + ": type A and B vertical angles must lie in [-90, 90]");
-    if (hz.front() < -hLimit || hz.back() > hLimit)
-        throw InputError(label + ": horizontal angles must lie in [" +
-                         std::to_string(int(-hLimit)) + ", " + std::to_string(int(hLimit)) + "]");
-    if (nh < 2) throw InputError(label + ": types A and B need at least two horizontal angles");
-    const auto mirror = [](const std::vector<double>& a) {
-        std::vector<double> m;
-        for (size_t i = a.size(); i-- > 1;) m.push_back(-a[i]);
-        m.insert(m.end(), a.begin(), a.end());
-        return m;
-    };
-    const bool mirrorH = hz.front() == 0, mirrorV = v.front() == 0;
-    const std::vector<double> H = mirrorH ? mirror(hz) : hz, V = mirrorV ? mirror(v) : v;
-    const auto src = [&](size_t i, size_t n, bool m) {
-        return m ? (i < n - 1 ? n - 1 - i : i - (n - 1)) : i;
-    };
-    d.candela.assign(H.size() * V.size(), 0.0);
-    for (size_t i = 0; i < H.size(); ++i)
-        for (size_t j = 0; j < V.size(); ++j)
-            d.candela[i * V.size() + j] =
-                cd[src(i, hz.size(), mirrorH) * nv + src(j, v.size(), mirrorV)];
-    d.horizontal = H;
-    d.vertical = V;
+    if (d.type == PhotometryType::C)
+        setTypeC(v, hz, cd, label, &d);
+    else
+        setTypesAB(v, hz, cd, label, &d);
     return d;
 }
 

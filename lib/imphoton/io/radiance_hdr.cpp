@@ -173,6 +173,59 @@ void writeRadianceHdr(const std::string& path, const Film& film, const ExrAttrib
     writeTextFileAtomically(path, out, "Radiance picture");
 }
 
+namespace {
+
+// One scanline's RGBE bytes into `line` (4 per pixel), run-length encoded or flat, from
+// bytes[*pos] on.
+void readScanline(const std::string& bytes, size_t* pos, int y, const std::string& label,
+                  std::vector<unsigned char>* line) {
+    const int w = static_cast<int>(line->size() / 4);
+    const auto fail = [&](const std::string& what) { throw InputError(label + ": " + what); };
+    const auto byte = [&]() -> unsigned char {
+        if (*pos >= bytes.size()) fail("the pixels end early (truncated file)");
+        return static_cast<unsigned char>(bytes[(*pos)++]);
+    };
+    size_t& p = *pos;
+    const bool rle = w >= kMinRle && w <= kMaxRle && p + 4 <= bytes.size() && bytes[p] == 2 &&
+                     bytes[p + 1] == 2 && !(bytes[p + 2] & 0x80);
+    if (!rle) {
+        for (auto& b : *line) b = byte();
+        return;
+    }
+    p += 2;
+    const int lw = (byte() << 8) | byte();
+    if (lw != w) fail("scanline " + std::to_string(y) + " has the wrong length");
+    for (int c = 0; c < 4; ++c)
+        for (int x = 0; x < w;) {
+            int count = byte();
+            if (count > 128) {
+                count -= 128;
+                if (x + count > w) fail("a run overruns scanline " + std::to_string(y));
+                const unsigned char v = byte();
+                for (int k = 0; k < count; ++k) (*line)[4 * static_cast<size_t>(x++) + c] = v;
+            } else {
+                if (count == 0 || x + count > w)
+                    fail("bad run length in scanline " + std::to_string(y));
+                for (int k = 0; k < count; ++k) (*line)[4 * static_cast<size_t>(x++) + c] = byte();
+            }
+        }
+}
+
+// A VIEW line's projection and field of view as the attributes an EXR of imphoton's carries.
+void setViewAttributes(const RadianceView& view, ExrLuminance* img) {
+    if (view.type == 'v') {
+        img->attrs.strings["imphoton:projection"] = "perspective";
+    } else if (view.type == 'a') {
+        img->attrs.strings["imphoton:projection"] = "equidistant";
+    } else {
+        img->attrs.strings["imphoton:projection"] =
+            std::string("radiance -vt") + view.type + " (not read by imphoton)";
+    }
+    if (view.vv > 0) img->attrs.numbers["imphoton:fov_deg"] = view.vv;
+}
+
+}  // namespace
+
 ExrLuminance readRadianceHdrFromMemory(const std::string& bytes, const std::string& label) {
     size_t pos = 0;
     const auto fail = [&](const std::string& what) -> void {
@@ -236,35 +289,8 @@ ExrLuminance readRadianceHdrFromMemory(const std::string& bytes, const std::stri
     img.Y.resize(n);
     img.rgb.resize(n);
     std::vector<unsigned char> line(4 * static_cast<size_t>(w));
-    const auto byte = [&]() -> unsigned char {
-        if (pos >= bytes.size()) fail("the pixels end early (truncated file)");
-        return static_cast<unsigned char>(bytes[pos++]);
-    };
     for (int y = 0; y < h; ++y) {
-        const bool rle = w >= kMinRle && w <= kMaxRle && pos + 4 <= bytes.size() &&
-                         bytes[pos] == 2 && bytes[pos + 1] == 2 && !(bytes[pos + 2] & 0x80);
-        if (rle) {
-            pos += 2;
-            const int lw = (byte() << 8) | byte();
-            if (lw != w) fail("scanline " + std::to_string(y) + " has the wrong length");
-            for (int c = 0; c < 4; ++c)
-                for (int x = 0; x < w;) {
-                    int count = byte();
-                    if (count > 128) {
-                        count -= 128;
-                        if (x + count > w) fail("a run overruns scanline " + std::to_string(y));
-                        const unsigned char v = byte();
-                        for (int k = 0; k < count; ++k) line[4 * static_cast<size_t>(x++) + c] = v;
-                    } else {
-                        if (count == 0 || x + count > w)
-                            fail("bad run length in scanline " + std::to_string(y));
-                        for (int k = 0; k < count; ++k)
-                            line[4 * static_cast<size_t>(x++) + c] = byte();
-                    }
-                }
-        } else {
-            for (auto& b : line) b = byte();
-        }
+        readScanline(bytes, &pos, y, label, &line);
         for (int x = 0; x < w; ++x) {
             double rgb[3];
             fromRgbe(&line[4 * static_cast<size_t>(x)], rgb);
@@ -274,17 +300,7 @@ ExrLuminance readRadianceHdrFromMemory(const std::string& bytes, const std::stri
             img.Y[i] = static_cast<float>(radianceLuminance(rgb[0], rgb[1], rgb[2]) / exposure);
         }
     }
-    if (view) {
-        if (view->type == 'v') {
-            img.attrs.strings["imphoton:projection"] = "perspective";
-        } else if (view->type == 'a') {
-            img.attrs.strings["imphoton:projection"] = "equidistant";
-        } else {
-            img.attrs.strings["imphoton:projection"] =
-                std::string("radiance -vt") + view->type + " (not read by imphoton)";
-        }
-        if (view->vv > 0) img.attrs.numbers["imphoton:fov_deg"] = view->vv;
-    }
+    if (view) setViewAttributes(*view, &img);
     return img;
 }
 

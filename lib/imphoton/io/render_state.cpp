@@ -65,9 +65,7 @@ RunIdentity runIdentity(const RenderSettings& s, const std::string& method, int 
             {"filter radius factor", exact(p.filterRadiusFactor)},
             {"alpha", exact(p.alpha)},
             {"merge depth", std::to_string(p.mergeDepth)},
-            {"guide light paths", p.guideLightPaths == LightGuide::On    ? "true"
-                                  : p.guideLightPaths == LightGuide::Off ? "false"
-                                                                         : "auto"}};
+            {"guide light paths", lightGuideWord(p.guideLightPaths)}};
 }
 
 void writeRenderState(const std::string& path, const RenderResult& r, const RunIdentity& id) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "imphoton/core/error.h"
 #include "imphoton/render/renderer.h"
 
 namespace imphoton {
@@ -31,10 +32,13 @@ inline void applyOverrides(const RenderOverrides& o, RenderSettings* s) {
     if (o.seed >= 0) s->seed = static_cast<uint64_t>(o.seed);
     if (o.threads > 0) s->threads = o.threads;
     if (o.lightPaths >= 0) s->photon.lightPathsPerPhase = static_cast<uint64_t>(o.lightPaths);
-    if (!o.guideLightPaths.empty())
-        s->photon.guideLightPaths = o.guideLightPaths == "true"    ? LightGuide::On
-                                    : o.guideLightPaths == "false" ? LightGuide::Off
-                                                                   : LightGuide::Auto;
+    if (!o.guideLightPaths.empty()) {
+        const std::optional<LightGuide> g = lightGuideOf(o.guideLightPaths);
+        if (!g)
+            throw InputError("guide light paths: must be auto, true or false, got '" +
+                             o.guideLightPaths + "'");
+        s->photon.guideLightPaths = *g;
+    }
     checkRenderSettings(*s);
 }
 

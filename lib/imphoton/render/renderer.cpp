@@ -13,8 +13,8 @@
 #include "imphoton/core/error.h"
 #include "imphoton/core/format.h"
 #include "imphoton/core/stopwatch.h"
-#include "imphoton/integrators/method_registry.h"
 #include "imphoton/render/light_path_balance.h"
+#include "imphoton/render/method_registry.h"
 #include "imphoton/render/phase_wire.h"
 #include "imphoton/scene/description.h"
 
@@ -129,8 +129,56 @@ uint32_t planBlockEnd(uint32_t phase) {
     return end;
 }
 
-RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
-                    const PhaseCallback& onPhase, const RenderResult* resume) {
+namespace {
+
+// One render: the phase loop of render(), split by what each step decides. The leader (or the
+// only process) plans each round, every rank renders its phase of it, and the leader takes the
+// round's phases into the film in order and judges the limits after each.
+class PhaseLoop {
+  public:
+    PhaseLoop(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
+              const PhaseCallback& onPhase, const RenderResult* resume);
+    RenderResult run();
+
+  private:
+    void restore(const RenderResult& resume);
+    std::string limitReached(const PhaseRecord& rec, int rounds) const;
+    uint64_t blockLightPaths();
+    RoundPlan planRound();
+    void renderMine(const RoundPlan& plan, bool renders);
+    bool takeIn(const RoundPlan& plan);
+    PhaseRecord recordPhase(const PhaseOutcome& o);
+    void addWarnings();
+
+    const Scene& m_scene;
+    const RenderSettings& m_settings;  // as given; m_s with the defaults filled in
+    RenderSettings m_s;
+    InterruptFlags* m_interrupt;
+    const PhaseCallback& m_onPhase;
+    MethodChoice m_choice;
+    std::unique_ptr<Integrator> m_integrator;
+    const ProcessTeam* m_team;
+    int m_ranks, m_myRank;
+    bool m_leader;
+    std::optional<tbb::global_control> m_threads;
+    RenderResult m_res;
+    std::optional<LightPathBalance> m_balance;
+    bool m_planned = false;  // what later phases depend on is renewed per plan block
+    Stopwatch m_clock;
+    int m_rounds = 0;
+    double m_mapBudget = 0;  // what the photon maps may take
+    MapMemory m_mapMemory;   // and what they took per light path
+    uint64_t m_cappedAt = 0;
+    uint32_t m_phaseLimit = std::numeric_limits<uint32_t>::max();
+    // Kept from round to round, so that the phase images and the messages reuse their memory:
+    // m_outcomes[r] is rank r's phase of the round at the leader (slot 0: this rank's own).
+    std::vector<PhaseOutcome> m_outcomes;
+    std::string m_sent;
+    std::vector<std::string> m_received;
+};
+
+// The settings and the reference image checked, then the method chosen.
+MethodChoice checkedChoice(const Scene& scene, const RenderSettings& settings) {
     checkRenderSettings(settings);
     if (settings.referenceY &&
         settings.referenceY->size() !=
@@ -139,241 +187,268 @@ RenderResult render(const Scene& scene, const RenderSettings& settings, Interrup
     if (settings.referenceStdErr &&
         (!settings.referenceY || settings.referenceStdErr->size() != settings.referenceY->size()))
         throw InputError("reference image: its standard errors do not match its luminances");
-    const MethodChoice choice = chooseMethod(settings.method, scene.transport());
-    auto integrator = choice.method->make();
-    const ProcessTeam* team = settings.team.get();
-    const int ranks = team ? team->size() : 1;
-    const bool leader = !team || team->rank() == 0;
-    if (team && resume && !leader)
+    return chooseMethod(settings.method, scene.transport());
+}
+
+PhaseLoop::PhaseLoop(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
+                     const PhaseCallback& onPhase, const RenderResult* resume)
+    : m_scene(scene),
+      m_settings(settings),
+      m_s(settings),
+      m_interrupt(interrupt),
+      m_onPhase(onPhase),
+      m_choice(checkedChoice(scene, settings)),
+      m_integrator(m_choice.method->make()),
+      m_team(settings.team.get()),
+      m_ranks(m_team ? m_team->size() : 1),
+      m_myRank(m_team ? m_team->rank() : 0),
+      m_leader(!m_team || m_team->rank() == 0),
+      // A resumed run's clock goes on from the earlier run's time.
+      m_clock(resume ? resume->totalTimeS : 0.0),
+      m_outcomes(static_cast<size_t>(m_ranks)) {
+    if (m_team && resume && !m_leader)
         throw std::logic_error("render: only the leader of a team resumes a run");
-
-    std::optional<tbb::global_control> threads;
     if (settings.threads > 0)
-        threads.emplace(tbb::global_control::max_allowed_parallelism,
-                        static_cast<size_t>(settings.threads));
-
+        m_threads.emplace(tbb::global_control::max_allowed_parallelism,
+                          static_cast<size_t>(settings.threads));
     const Camera& cam = scene.camera();
-    RenderResult res;
-    if (leader) res.film = Film(cam.width(), cam.height(), cam.viewMask());
+    if (m_leader) m_res.film = Film(cam.width(), cam.height(), cam.viewMask());
     // Without any limit a render would never end: fall back to a modest fixed budget.
-    RenderSettings s = settings;
-    if (s.timeS <= 0 && s.targetError <= 0 && s.spp <= 0 && s.phases <= 0) s.phases = 16;
-
+    if (m_s.timeS <= 0 && m_s.targetError <= 0 && m_s.spp <= 0 && m_s.phases <= 0) m_s.phases = 16;
     // The photon methods' light paths per phase, unless the settings fix them.
-    std::optional<LightPathBalance> balance;
-    if (choice.method->balancesLightPaths && s.photon.lightPathsPerPhase == 0)
-        balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase);
-    // What later phases depend on (the balance, the carried state) is renewed per plan block.
-    const bool planned = balance || !integrator->initialCarried().empty();
-    res.integratorState = integrator->initialCarried();
+    if (m_choice.method->balancesLightPaths && m_s.photon.lightPathsPerPhase == 0)
+        m_balance.emplace(static_cast<uint64_t>(cam.width()) * cam.height() * m_s.samplesPerPhase);
+    m_planned = m_balance || !m_integrator->initialCarried().empty();
+    m_res.integratorState = m_integrator->initialCarried();
+    if (resume) restore(*resume);
+    m_res.method = std::string(m_choice.method->name);
+    m_res.methodReason = m_choice.reason;
+    if (scene.transport().polarized) m_res.polarization = scene.transport().polarizedReason;
+    m_res.passes = m_choice.method->passes(scene.transport(), m_s.photon);
 
-    if (resume) {
-        if (resume->method != choice.method->name)
-            throw InputError("resume: the saved run used method " + resume->method + ", not " +
-                             std::string(choice.method->name));
-        if (resume->film.width() != cam.width() || resume->film.height() != cam.height())
-            throw InputError("resume: the saved run is " + std::to_string(resume->film.width()) +
-                             " x " + std::to_string(resume->film.height()) + " pixels, not " +
-                             std::to_string(cam.width()) + " x " + std::to_string(cam.height()));
-        if (static_cast<size_t>(resume->film.phases()) != resume->phases.size())
-            throw InputError("resume: the saved film and phase records disagree");
-        res = *resume;
-        res.warnings.clear();
-        res.stopReason.clear();
-        res.resumedPhases = static_cast<int>(resume->phases.size());
-        if (balance)
-            balance->restore(resume->balanceState);
-        else if (!resume->balanceState.empty())
-            throw InputError("resume: the saved run balanced its light paths, this one fixes them");
-        integrator->checkCarried(resume->integratorState);
-        if (!res.phases.empty()) integrator->checkCarried(resume->blockPlan.carried);
-    }
-    res.method = std::string(choice.method->name);
-    res.methodReason = choice.reason;
-    if (scene.transport().polarized) res.polarization = scene.transport().polarizedReason;
-    res.passes = choice.method->passes(scene.transport(), s.photon);
-
-    // A resumed run's clock goes on from the earlier run's time.
-    const Stopwatch clock(resume ? resume->totalTimeS : 0.0);
-    auto elapsed = [&] { return clock.seconds(); };
-
-    // Which limit the run has reached after a phase (empty: none), that phase being the last
-    // of `rounds` rounds so far (a round: the phases the ranks render at once; one phase on
-    // one process).
-    auto limitReached = [&](const PhaseRecord& rec, int rounds) -> std::string {
-        if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError)
-            return "target error reached";
-        if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget)
-            return "reference error reached";
-        if (s.phases > 0 && rec.phase >= s.phases) return "phase count reached";
-        if (s.spp > 0 && rec.samplesPerPixel >= s.spp) return "samples per pixel reached";
-        // Do not start a round that would end past the budget.
-        if (s.timeS > 0 && rounds > 0 && timeBudgetReached(rec.timeS, rounds, s.timeS))
-            return "time budget reached";
-        return {};
-    };
-    int rounds = static_cast<int>(res.phases.size());  // a resumed run's: one phase each
-    if (resume && !res.phases.empty()) res.stopReason = limitReached(res.phases.back(), rounds);
-
-    // What the photon maps may take, and what they took per light path.
-    const double mapBudget =
-        s.mapMemoryBytes >= 0
-            ? s.mapMemoryBytes
-            : 0.8 * physicalMemoryBytes() -
-                  kBytesPerPixel * static_cast<double>(cam.width()) * cam.height();
-    MapMemory mapMemory;
-    uint64_t cappedAt = 0;
-    // The light paths of a block's phases (0: the settings').
-    auto blockLightPaths = [&] {
-        uint64_t nL = balance ? balance->next() : s.photon.lightPathsPerPhase;
-        if (choice.method->balancesLightPaths && mapBudget > 0) {
-            const uint64_t wanted =
-                nL ? nL : static_cast<uint64_t>(cam.width()) * cam.height() * s.samplesPerPhase;
-            const uint64_t fit = lightPathsThatFit(wanted, !balance, mapMemory, mapBudget);
-            if (fit < wanted) nL = fit, cappedAt = fit;
-        }
-        return nL;
-    };
+    m_rounds = static_cast<int>(m_res.phases.size());  // a resumed run's: one phase each
+    if (resume && !m_res.phases.empty())
+        m_res.stopReason = limitReached(m_res.phases.back(), m_rounds);
+    m_mapBudget = m_s.mapMemoryBytes >= 0
+                      ? m_s.mapMemoryBytes
+                      : 0.8 * physicalMemoryBytes() -
+                            kBytesPerPixel * static_cast<double>(cam.width()) * cam.height();
     // The phases a single process would render before the phase or sample limit.
-    uint32_t phaseLimit = std::numeric_limits<uint32_t>::max();
-    if (s.phases > 0) phaseLimit = static_cast<uint32_t>(s.phases);
-    if (s.spp > 0)
-        phaseLimit = std::min<uint32_t>(
-            phaseLimit, static_cast<uint32_t>((s.spp + s.samplesPerPhase - 1) / s.samplesPerPhase));
+    if (m_s.phases > 0) m_phaseLimit = static_cast<uint32_t>(m_s.phases);
+    if (m_s.spp > 0)
+        m_phaseLimit = std::min<uint32_t>(
+            m_phaseLimit,
+            static_cast<uint32_t>((m_s.spp + m_s.samplesPerPhase - 1) / m_s.samplesPerPhase));
+}
 
-    // Kept from round to round, so that the phase images and the messages reuse their memory:
-    // outcomes[r] is rank r's phase of the round at the leader (slot 0: this rank's own).
-    std::vector<PhaseOutcome> outcomes(static_cast<size_t>(ranks));
-    std::string sent;
-    std::vector<std::string> received;
-    const int myRank = team ? team->rank() : 0;
-    while (true) {
-        // ---- the leader plans the round ----
-        RoundPlan plan;
-        if (leader) {
-            plan.stop = !res.stopReason.empty();
-            const uint32_t done = static_cast<uint32_t>(res.phases.size());
-            if (!plan.stop) {
-                uint32_t end = std::min<uint64_t>(uint64_t{done} + ranks, phaseLimit);
-                if (planned) {
-                    if (done == 0 || planBlockEnd(done - 1) == done)
-                        res.blockPlan = {blockLightPaths(), res.integratorState};
-                    end = std::min(end, planBlockEnd(done));
-                } else {
-                    res.blockPlan.lightPaths = blockLightPaths();  // no block: every round
-                }
-                plan.first = done;
-                plan.count = std::max<uint32_t>(1, end - done);
-                plan.lightPaths = res.blockPlan.lightPaths;
-                plan.carried = res.blockPlan.carried;
-            }
-        }
-        if (team) {
-            std::string bytes = leader ? encodeRoundPlan(plan) : std::string();
-            team->broadcast(bytes);
-            if (!leader) plan = decodeRoundPlan(bytes);
-            res.bytesBetweenRanks += bytes.size() * static_cast<uint64_t>(ranks - 1);
-        }
-        if (plan.stop) break;
+void PhaseLoop::restore(const RenderResult& resume) {
+    const Camera& cam = m_scene.camera();
+    if (resume.method != m_choice.method->name)
+        throw InputError("resume: the saved run used method " + resume.method + ", not " +
+                         std::string(m_choice.method->name));
+    if (resume.film.width() != cam.width() || resume.film.height() != cam.height())
+        throw InputError("resume: the saved run is " + std::to_string(resume.film.width()) + " x " +
+                         std::to_string(resume.film.height()) + " pixels, not " +
+                         std::to_string(cam.width()) + " x " + std::to_string(cam.height()));
+    if (static_cast<size_t>(resume.film.phases()) != resume.phases.size())
+        throw InputError("resume: the saved film and phase records disagree");
+    m_res = resume;
+    m_res.warnings.clear();
+    m_res.stopReason.clear();
+    m_res.resumedPhases = static_cast<int>(resume.phases.size());
+    if (m_balance)
+        m_balance->restore(resume.balanceState);
+    else if (!resume.balanceState.empty())
+        throw InputError("resume: the saved run balanced its light paths, this one fixes them");
+    m_integrator->checkCarried(resume.integratorState);
+    if (!m_res.phases.empty()) m_integrator->checkCarried(resume.blockPlan.carried);
+}
 
-        // ---- every rank renders its phase of the round ----
-        PhaseOutcome& mine = outcomes[0];
-        const bool renders = static_cast<uint32_t>(myRank) < plan.count;
-        if (renders) {
-            const uint32_t index = plan.first + static_cast<uint32_t>(myRank);
-            PhaseContext ctx;
-            ctx.seed = s.seed;
-            ctx.phase = s.phaseOffset + index * s.phaseStride;
-            ctx.index = index;
-            ctx.samplesPerPixel = s.samplesPerPhase;
-            ctx.maxDepth = s.maxDepth;
-            ctx.abort = interrupt ? &interrupt->abort : nullptr;
-            ctx.photon = s.photon;
-            ctx.photon.lightPathsPerPhase = plan.lightPaths;
-            ctx.mapMemoryBytes = std::max(0.0, mapBudget);
-            ctx.carried = plan.carried;
-            const double start = elapsed();
-            mine.stats = integrator->runPhase(scene, ctx, mine.image);
-            mine.timeS = elapsed() - start;
-        }
-        if (team) {
-            // The leader keeps its own phase as it is.
-            sent.clear();
-            if (renders && !leader) encodePhaseOutcome(mine, &sent);
-            team->gatherInto(sent, &received);
-            if (!leader) continue;
-            for (uint32_t r = 1; r < plan.count; ++r) {
-                decodePhaseOutcome(received[r], &outcomes[r]);
-                res.bytesBetweenRanks += received[r].size();
-            }
-        }
-        ++rounds;
+// Which limit the run has reached after a phase (empty: none), that phase being the last of
+// `rounds` rounds so far (a round: the phases the ranks render at once; one phase on one
+// process).
+std::string PhaseLoop::limitReached(const PhaseRecord& rec, int rounds) const {
+    const RenderSettings& s = m_s;
+    if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError)
+        return "target error reached";
+    if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget)
+        return "reference error reached";
+    if (s.phases > 0 && rec.phase >= s.phases) return "phase count reached";
+    if (s.spp > 0 && rec.samplesPerPixel >= s.spp) return "samples per pixel reached";
+    // Do not start a round that would end past the budget.
+    if (s.timeS > 0 && rounds > 0 && timeBudgetReached(rec.timeS, rounds, s.timeS))
+        return "time budget reached";
+    return {};
+}
 
-        // ---- the leader takes in the round's phases in order ----
-        for (uint32_t r = 0; r < plan.count; ++r) {
-            const PhaseOutcome& o = outcomes[r];
-            const PhaseImage& phaseImg = o.image;
-            const PhaseStats& st = o.stats;
-            if (st.aborted) {
-                res.stopReason = "interrupted (running phase discarded)";
-                break;
-            }
-            res.film.addPhase(phaseImg);
-            if (st.lightPaths > 0) {
-                mapMemory.bytesPerLightPath = std::max(
-                    1.0, static_cast<double>(st.mapBytes) / static_cast<double>(st.lightPaths));
-                mapMemory.measured = true;
-            }
-            PhaseRecord rec;
-            rec.phase = static_cast<int>(res.phases.size() + 1);
-            rec.timeS = elapsed();
-            rec.phaseTimeS = o.timeS;
-            rec.noiseError = res.film.relativeError();
-            rec.biasError = res.film.relativeBias();
-            rec.estimatedError = std::hypot(rec.noiseError, rec.biasError);
-            rec.fractionAboveTarget = s.targetError > 0 ? res.film.fractionAbove(s.targetError) : 0;
-            rec.samplesPerPixel = rec.phase * s.samplesPerPhase;
-            rec.stats = st;
-            if (balance) {
-                balance->update(phaseImg, st, res.film);
-                if (balance->cameraVariance() > 0 || balance->lightVariance() > 0) {
-                    rec.cameraVariance = balance->cameraVariance();
-                    rec.lightVariance = balance->lightVariance();
-                    rec.optimalLightRatio = balance->optimalRatio();
-                }
-                res.balanceState = balance->state();
-            }
-            res.integratorState = integrator->carriedAfter(res.integratorState, st);
-            if (s.referenceY)
-                compareWithReference(res.film, *s.referenceY, s.referenceStdErr.get(), &rec);
-            res.droppedSamples += st.droppedSamples;
-            res.truncatedPaths += st.truncatedPaths;
-            res.phases.push_back(rec);
-            res.totalTimeS = rec.timeS;
-            if (onPhase) onPhase(res, s);
-            // A limit reached within a round drops the round's later phases: the run is then
-            // the one a single process would have rendered.
-            res.stopReason = limitReached(rec, r + 1 == plan.count ? rounds : 0);
-            if (!res.stopReason.empty()) break;
-        }
-        if (res.stopReason.empty() && interrupt && interrupt->stop) res.stopReason = "interrupted";
+// The light paths of a block's phases (0: the settings').
+uint64_t PhaseLoop::blockLightPaths() {
+    uint64_t nL = m_balance ? m_balance->next() : m_s.photon.lightPathsPerPhase;
+    if (m_choice.method->balancesLightPaths && m_mapBudget > 0) {
+        const Camera& cam = m_scene.camera();
+        const uint64_t wanted =
+            nL ? nL : static_cast<uint64_t>(cam.width()) * cam.height() * m_s.samplesPerPhase;
+        const uint64_t fit = lightPathsThatFit(wanted, !m_balance, m_mapMemory, m_mapBudget);
+        if (fit < wanted) nL = fit, m_cappedAt = fit;
     }
-    res.totalTimeS = elapsed();
-    if (!leader) return res;
-    if (std::string w = errorRiseWarning(res.phases); !w.empty()) res.warnings.push_back(w);
-    if (cappedAt > 0)
-        res.warnings.push_back("the light paths per phase were held at " +
-                               std::to_string(cappedAt) +
-                               " or fewer so that the photon maps fit in memory (" +
-                               formatGigabytes(mapBudget) + " available to them)");
-    if (settings.spp > 0 && settings.spp % s.samplesPerPhase != 0 && !res.phases.empty())
-        res.warnings.push_back(
-            "render.spp " + std::to_string(settings.spp) + " is not a multiple of " +
-            "render.samples_per_phase (" + std::to_string(s.samplesPerPhase) +
-            "): whole phases were rendered, " + std::to_string(res.phases.back().samplesPerPixel) +
-            " samples per pixel (set samples_per_phase to 1 for exactly " +
-            std::to_string(settings.spp) + ")");
-    return res;
+    return nL;
+}
+
+// The leader's plan of the next round, sent to every rank.
+RoundPlan PhaseLoop::planRound() {
+    RoundPlan plan;
+    if (m_leader) {
+        plan.stop = !m_res.stopReason.empty();
+        const uint32_t done = static_cast<uint32_t>(m_res.phases.size());
+        if (!plan.stop) {
+            uint32_t end = std::min<uint64_t>(uint64_t{done} + m_ranks, m_phaseLimit);
+            if (m_planned) {
+                if (done == 0 || planBlockEnd(done - 1) == done)
+                    m_res.blockPlan = {blockLightPaths(), m_res.integratorState};
+                end = std::min(end, planBlockEnd(done));
+            } else {
+                m_res.blockPlan.lightPaths = blockLightPaths();  // no block: every round
+            }
+            plan.first = done;
+            plan.count = std::max<uint32_t>(1, end - done);
+            plan.lightPaths = m_res.blockPlan.lightPaths;
+            plan.carried = m_res.blockPlan.carried;
+        }
+    }
+    if (m_team) {
+        std::string bytes = m_leader ? encodeRoundPlan(plan) : std::string();
+        m_team->broadcast(bytes);
+        if (!m_leader) plan = decodeRoundPlan(bytes);
+        m_res.bytesBetweenRanks += bytes.size() * static_cast<uint64_t>(m_ranks - 1);
+    }
+    return plan;
+}
+
+// This rank's phase of the round, into m_outcomes[0]; with a team, the ranks' phases to the
+// leader (which keeps its own as it is).
+void PhaseLoop::renderMine(const RoundPlan& plan, bool renders) {
+    PhaseOutcome& mine = m_outcomes[0];
+    if (renders) {
+        const uint32_t index = plan.first + static_cast<uint32_t>(m_myRank);
+        PhaseContext ctx;
+        ctx.seed = m_s.seed;
+        ctx.phase = m_s.phaseOffset + index * m_s.phaseStride;
+        ctx.index = index;
+        ctx.samplesPerPixel = m_s.samplesPerPhase;
+        ctx.maxDepth = m_s.maxDepth;
+        ctx.abort = m_interrupt ? &m_interrupt->abort : nullptr;
+        ctx.photon = m_s.photon;
+        ctx.photon.lightPathsPerPhase = plan.lightPaths;
+        ctx.mapMemoryBytes = std::max(0.0, m_mapBudget);
+        ctx.carried = plan.carried;
+        const double start = m_clock.seconds();
+        mine.stats = m_integrator->runPhase(m_scene, ctx, mine.image);
+        mine.timeS = m_clock.seconds() - start;
+    }
+    if (!m_team) return;
+    m_sent.clear();
+    if (renders && !m_leader) encodePhaseOutcome(mine, &m_sent);
+    m_team->gatherInto(m_sent, &m_received);
+    if (!m_leader) return;
+    for (uint32_t r = 1; r < plan.count; ++r) {
+        decodePhaseOutcome(m_received[r], &m_outcomes[r]);
+        m_res.bytesBetweenRanks += m_received[r].size();
+    }
+}
+
+// The phase `o` taken into the film, the balance and the carried state: its record.
+PhaseRecord PhaseLoop::recordPhase(const PhaseOutcome& o) {
+    const PhaseImage& phaseImg = o.image;
+    const PhaseStats& st = o.stats;
+    m_res.film.addPhase(phaseImg);
+    if (st.lightPaths > 0) {
+        m_mapMemory.bytesPerLightPath =
+            std::max(1.0, static_cast<double>(st.mapBytes) / static_cast<double>(st.lightPaths));
+        m_mapMemory.measured = true;
+    }
+    PhaseRecord rec;
+    rec.phase = static_cast<int>(m_res.phases.size() + 1);
+    rec.timeS = m_clock.seconds();
+    rec.phaseTimeS = o.timeS;
+    rec.noiseError = m_res.film.relativeError();
+    rec.biasError = m_res.film.relativeBias();
+    rec.estimatedError = std::hypot(rec.noiseError, rec.biasError);
+    rec.fractionAboveTarget = m_s.targetError > 0 ? m_res.film.fractionAbove(m_s.targetError) : 0;
+    rec.samplesPerPixel = rec.phase * m_s.samplesPerPhase;
+    rec.stats = st;
+    if (m_balance) {
+        m_balance->update(phaseImg, st, m_res.film);
+        if (m_balance->cameraVariance() > 0 || m_balance->lightVariance() > 0) {
+            rec.cameraVariance = m_balance->cameraVariance();
+            rec.lightVariance = m_balance->lightVariance();
+            rec.optimalLightRatio = m_balance->optimalRatio();
+        }
+        m_res.balanceState = m_balance->state();
+    }
+    m_res.integratorState = m_integrator->carriedAfter(m_res.integratorState, st);
+    if (m_s.referenceY)
+        compareWithReference(m_res.film, *m_s.referenceY, m_s.referenceStdErr.get(), &rec);
+    m_res.droppedSamples += st.droppedSamples;
+    m_res.truncatedPaths += st.truncatedPaths;
+    return rec;
+}
+
+// The leader takes in the round's phases in order; false once a limit is reached.
+bool PhaseLoop::takeIn(const RoundPlan& plan) {
+    for (uint32_t r = 0; r < plan.count; ++r) {
+        if (m_outcomes[r].stats.aborted) {
+            m_res.stopReason = "interrupted (running phase discarded)";
+            return false;
+        }
+        const PhaseRecord rec = recordPhase(m_outcomes[r]);
+        m_res.phases.push_back(rec);
+        m_res.totalTimeS = rec.timeS;
+        if (m_onPhase) m_onPhase(m_res, m_s);
+        // A limit reached within a round drops the round's later phases: the run is then the
+        // one a single process would have rendered.
+        m_res.stopReason = limitReached(rec, r + 1 == plan.count ? m_rounds : 0);
+        if (!m_res.stopReason.empty()) return false;
+    }
+    return true;
+}
+
+void PhaseLoop::addWarnings() {
+    if (std::string w = errorRiseWarning(m_res.phases); !w.empty()) m_res.warnings.push_back(w);
+    if (m_cappedAt > 0)
+        m_res.warnings.push_back("the light paths per phase were held at " +
+                                 std::to_string(m_cappedAt) +
+                                 " or fewer so that the photon maps fit in memory (" +
+                                 formatGigabytes(m_mapBudget) + " available to them)");
+    const int spp = m_settings.spp;
+    if (spp > 0 && spp % m_s.samplesPerPhase != 0 && !m_res.phases.empty())
+        m_res.warnings.push_back("render.spp " + std::to_string(spp) + " is not a multiple of " +
+                                 "render.samples_per_phase (" +
+                                 std::to_string(m_s.samplesPerPhase) +
+                                 "): whole phases were rendered, " +
+                                 std::to_string(m_res.phases.back().samplesPerPixel) +
+                                 " samples per pixel (set samples_per_phase to 1 for exactly " +
+                                 std::to_string(spp) + ")");
+}
+
+RenderResult PhaseLoop::run() {
+    while (true) {
+        const RoundPlan plan = planRound();
+        if (plan.stop) break;
+        renderMine(plan, static_cast<uint32_t>(m_myRank) < plan.count);
+        if (!m_leader) continue;
+        ++m_rounds;
+        if (takeIn(plan) && m_interrupt && m_interrupt->stop) m_res.stopReason = "interrupted";
+    }
+    m_res.totalTimeS = m_clock.seconds();
+    if (m_leader) addWarnings();
+    return std::move(m_res);
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const RenderSettings& settings, InterruptFlags* interrupt,
+                    const PhaseCallback& onPhase, const RenderResult* resume) {
+    return PhaseLoop(scene, settings, interrupt, onPhase, resume).run();
 }
 
 std::string errorRiseWarning(const std::vector<PhaseRecord>& phases) {

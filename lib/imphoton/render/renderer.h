@@ -16,7 +16,7 @@
 namespace imphoton {
 
 struct RenderSettings {
-    std::string method = "auto";  ///< "auto" or a method's name (integrators/method_registry.h)
+    std::string method = "auto";  ///< "auto" or a method's name (render/method_registry.h)
     double timeS = 0;             ///< wall-time budget; 0 = none
     double targetError = 0;       ///< stop when Film::totalRelativeError() <= this; 0 = none
     int spp = 0;                  ///< total samples per pixel; 0 = none

@@ -11,7 +11,7 @@ LightGuide parseGuide(Node& n) {
     const char* key = "guide_light_paths";
     if (!n.has(key)) return LightGuide::Auto;
     const json& v = n.get(key);
-    if (v.is_boolean()) return v.get<bool>() ? LightGuide::On : LightGuide::Off;
+    if (v.is_boolean()) return *lightGuideOf(v.get<bool>() ? "true" : "false");
     if (v.is_string() && v.get<std::string>() == "auto") return LightGuide::Auto;
     std::string got = typeName(v);
     if (v.is_string()) got = std::string("'").append(v.get<std::string>()).append("'");

@@ -33,6 +33,58 @@ std::string reportNumber(double v, int p = 4) {
     return formatNumber(v, p);
 }
 
+// The glare metrics of a fisheye run, and its glare sources.
+void writeGlareTables(std::ostringstream& h, const analysis::GlareResult* glare) {
+    h << "<h3>Glare</h3><table><tr><th>Ev "
+         "(lx)</th><th>DGP</th><th>UGR</th><th>DGI</th><th>veiling luminance "
+         "(cd/m²)</th><th>sources</th></tr><tr><td>"
+      << reportNumber(glare->evLx) << "</td><td>" << reportNumber(glare->dgp, 3) << "</td><td>"
+      << reportNumber(glare->ugr, 3) << "</td><td>" << reportNumber(glare->dgi, 3) << "</td><td>"
+      << reportNumber(glare->veilingLuminanceCdM2) << "</td><td>" << glare->sources.size()
+      << "</td></tr></table>\n";
+    if (!glare->sources.empty()) {
+        h << "<table><tr><th>source</th><th>luminance (cd/m²)</th><th>solid angle "
+             "(sr)</th><th>position "
+             "index</th><th>direction (x right, y up, z view)</th></tr>";
+        for (size_t i = 0; i < glare->sources.size(); ++i) {
+            const auto& s = glare->sources[i];
+            h << "<tr><td>" << i + 1 << "</td><td>" << reportNumber(s.luminanceCdM2) << "</td><td>"
+              << reportNumber(s.solidAngleSr) << "</td><td>" << reportNumber(s.positionIndex, 3)
+              << "</td><td>(" << reportNumber(s.direction.x, 3) << ", "
+              << reportNumber(s.direction.y, 3) << ", " << reportNumber(s.direction.z, 3)
+              << ")</td></tr>";
+        }
+        h << "</table>\n";
+    }
+}
+
+// The contrast and visibility of the target against the background masks.
+void writeContrastTable(std::ostringstream& h, const ReportOptions& opt, const ExrLuminance& e,
+                        const std::string& logPath, const analysis::GlareResult* glare) {
+    const Mask t = io::readMask(opt.targetMask), b = io::readMask(opt.backgroundMask);
+    if (t.width == e.width && t.height == e.height && b.width == e.width && b.height == e.height) {
+        analysis::ContrastInput in =
+            io::contrastInput(e, t, b, io::centralPixelAngle(e, logPath, "", 0));
+        in.veilingCdM2 = glare ? glare->veilingLuminanceCdM2 : 0;
+        in.ageYears = opt.ageYears;
+        const analysis::ContrastResult c = analysis::analyseContrast(in);
+        h << "<h3>Contrast and visibility</h3><table><tr><th>target "
+             "(cd/m²)</th><th>background (cd/m²)</th>"
+             "<th>Weber</th><th>Michelson</th><th>ratio</th><th>size (arcmin)</th><th>ΔL "
+             "threshold (cd/m²)</th>"
+             "<th>VL</th><th>visible</th></tr><tr><td>"
+          << reportNumber(c.targetCdM2) << "</td><td>" << reportNumber(c.backgroundCdM2)
+          << "</td><td>" << reportNumber(c.weber, 3) << "</td><td>" << reportNumber(c.michelson, 3)
+          << "</td><td>" << reportNumber(c.ratio, 3) << "</td><td>"
+          << reportNumber(c.targetArcmin, 3) << "</td><td>"
+          << reportNumber(c.thresholdDeltaLCdM2, 3) << "</td><td>"
+          << reportNumber(c.visibilityLevel, 3) << "</td><td>" << (c.visible ? "yes" : "no")
+          << "</td></tr></table>\n";
+    } else {
+        h << "<p>Masks and image differ in size: no contrast table.</p>\n";
+    }
+}
+
 }  // namespace
 
 std::string makeReport(const ReportOptions& opt) {
@@ -90,55 +142,9 @@ std::string makeReport(const ReportOptions& opt) {
         fc.glare = glare ? &*glare : nullptr;
         h << "<img alt=\"false-colour luminance\" src=\"data:image/png;base64,"
           << io::base64(io::encodePng(analysis::falseColorImage(img, fc))) << "\">\n";
-        if (glare) {
-            h << "<h3>Glare</h3><table><tr><th>Ev "
-                 "(lx)</th><th>DGP</th><th>UGR</th><th>DGI</th><th>veiling luminance "
-                 "(cd/m²)</th><th>sources</th></tr><tr><td>"
-              << reportNumber(glare->evLx) << "</td><td>" << reportNumber(glare->dgp, 3)
-              << "</td><td>" << reportNumber(glare->ugr, 3) << "</td><td>"
-              << reportNumber(glare->dgi, 3) << "</td><td>"
-              << reportNumber(glare->veilingLuminanceCdM2) << "</td><td>" << glare->sources.size()
-              << "</td></tr></table>\n";
-            if (!glare->sources.empty()) {
-                h << "<table><tr><th>source</th><th>luminance (cd/m²)</th><th>solid angle "
-                     "(sr)</th><th>position "
-                     "index</th><th>direction (x right, y up, z view)</th></tr>";
-                for (size_t i = 0; i < glare->sources.size(); ++i) {
-                    const auto& s = glare->sources[i];
-                    h << "<tr><td>" << i + 1 << "</td><td>" << reportNumber(s.luminanceCdM2)
-                      << "</td><td>" << reportNumber(s.solidAngleSr) << "</td><td>"
-                      << reportNumber(s.positionIndex, 3) << "</td><td>("
-                      << reportNumber(s.direction.x, 3) << ", " << reportNumber(s.direction.y, 3)
-                      << ", " << reportNumber(s.direction.z, 3) << ")</td></tr>";
-                }
-                h << "</table>\n";
-            }
-        }
-        if (!opt.targetMask.empty() && !opt.backgroundMask.empty()) {
-            const Mask t = io::readMask(opt.targetMask), b = io::readMask(opt.backgroundMask);
-            if (t.width == e.width && t.height == e.height && b.width == e.width &&
-                b.height == e.height) {
-                analysis::ContrastInput in =
-                    io::contrastInput(e, t, b, io::centralPixelAngle(e, log.output, "", 0));
-                in.veilingCdM2 = glare ? glare->veilingLuminanceCdM2 : 0;
-                in.ageYears = opt.ageYears;
-                const analysis::ContrastResult c = analysis::analyseContrast(in);
-                h << "<h3>Contrast and visibility</h3><table><tr><th>target "
-                     "(cd/m²)</th><th>background (cd/m²)</th>"
-                     "<th>Weber</th><th>Michelson</th><th>ratio</th><th>size (arcmin)</th><th>ΔL "
-                     "threshold (cd/m²)</th>"
-                     "<th>VL</th><th>visible</th></tr><tr><td>"
-                  << reportNumber(c.targetCdM2) << "</td><td>" << reportNumber(c.backgroundCdM2)
-                  << "</td><td>" << reportNumber(c.weber, 3) << "</td><td>"
-                  << reportNumber(c.michelson, 3) << "</td><td>" << reportNumber(c.ratio, 3)
-                  << "</td><td>" << reportNumber(c.targetArcmin, 3) << "</td><td>"
-                  << reportNumber(c.thresholdDeltaLCdM2, 3) << "</td><td>"
-                  << reportNumber(c.visibilityLevel, 3) << "</td><td>" << (c.visible ? "yes" : "no")
-                  << "</td></tr></table>\n";
-            } else {
-                h << "<p>Masks and image differ in size: no contrast table.</p>\n";
-            }
-        }
+        if (glare) writeGlareTables(h, &*glare);
+        if (!opt.targetMask.empty() && !opt.backgroundMask.empty())
+            writeContrastTable(h, opt, e, log.output, glare ? &*glare : nullptr);
         h << "</div>\n";
     }
     h << "<h2>Error against run time</h2>\n"

@@ -135,7 +135,7 @@ Study loadStudy(const std::string& path) {
             if (!(g.is_boolean() || g.is_object() || g.is_array()))
                 o.failAt("observer.sunglasses",
                          std::string("must be ") + hud::HudParams::kSunglassesForms);
-            st.sunglasses = g;
+            st.sunglassesJson = g.dump();
         }
         o.finish();
     }
@@ -169,7 +169,8 @@ Study loadStudy(const std::string& path) {
         for (const StudyCondition& other : st.conditions)
             if (other.name == sc.name) c.failAt(where + ".name", "'" + sc.name + "' is used twice");
         json scene = baseJson;
-        if (!st.sunglasses.is_null()) setPath(scene, "hud.eye.sunglasses", st.sunglasses);
+        if (!st.sunglassesJson.empty())
+            setPath(scene, "hud.eye.sunglasses", json::parse(st.sunglassesJson));
         if (c.has("set")) {
             const json& set = c.get("set");
             if (!set.is_object()) c.failAt(where + ".set", "must be an object of path: value");

@@ -10,7 +10,6 @@
 //    "glare": {"fisheye_size": 96, "time_fraction": 0.2},
 //    "conditions": [{"name": "night, 200 cd/m²", "set": {"hud.pgu.led_luminance": 200}},
 //                   {"name": "low sun ahead", "set": {...}, "expect": {"sun_in_view": true}}]}
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,9 +32,9 @@ struct Study {
     std::string digest;  ///< of the study file's text (core/digest.h), for resuming a study
     double timeS = 20;   ///< per condition, both renders together
     hud::Observer observer;
-    /// The observer's polarized sunglasses ("observer": {"sunglasses": true}), given to every
-    /// condition's HUD as "hud.eye.sunglasses"; null: none.
-    nlohmann::json sunglasses;
+    /// The observer's polarized sunglasses ("observer": {"sunglasses": true}) as JSON text,
+    /// given to every condition's HUD as "hud.eye.sunglasses"; empty: none.
+    std::string sunglassesJson;
     hud::Criteria criteria;
     int fisheyeSize = 96;
     double glareTimeFraction = 0.2;

@@ -18,14 +18,6 @@ namespace imphoton {
 
 namespace {
 
-// Gather, imphoton and filter radii of this phase: pixel footprints along the camera path,
-// shrunk by the progressive schedule, within a millionth and a tenth of the scene's radius.
-RadiusRule radiusRule(const Scene& scene, const PhaseContext& ctx) {
-    const float pixelAngle = std::sqrt(scene.camera().pixelSolidAngle());
-    const float scale = progressiveRadiusScale(ctx.phase, ctx.photon.alpha);
-    return {pixelAngle, scale, 1e-6f * scene.radius(), 0.1f * scene.radius()};
-}
-
 // Whether the guide (light_guide.h) may run, and why; each phase's log says whether it did.
 PassInfo guidePass(const TransportAnalysis& t, const PhotonSettings& p) {
     const char* name = "guide";
@@ -41,6 +33,29 @@ PassInfo guidePass(const TransportAnalysis& t, const PhotonSettings& p) {
             "skipped: render.guide_light_paths is auto, which leaves it off: in the open "
             "scenes measured, continuing the camera paths past starved imphotons converges "
             "faster than guided light paths reaching them; true turns it on"};
+}
+
+// Step 4b: when the guide runs, light paths aimed at the imphotons, merged into the forward
+// states (which then point into the chunks returned), the scene-wide ones weighed against them.
+std::vector<ForwardChunk> guide(const Scene& scene, const PhaseContext& ctx, uint64_t nL,
+                                uint64_t chunk, const ImphotonMap& imphotons,
+                                std::vector<ForwardChunk>* chunks,
+                                std::vector<const ForwardState*>* states, ForwardHalves* fh,
+                                PhaseStats* st) {
+    std::vector<ForwardChunk> aimedChunks;
+    const ImphotonAim aim = ImphotonAim::of(scene, imphotons, ctx.photon.guideLightPaths);
+    st->guide = aim.on();
+    st->guideSpheres = aim.spheres().size();
+    st->guideDensityGain = aim.densityGain();
+    if (!aim.on()) return aimedChunks;
+    const double used = static_cast<double>(st->mapBytes + states->size() * sizeof(ForwardState));
+    aimedChunks = traceAimed(scene, ctx, nL, chunk, aim, used);
+    weighAgainstAim(chunks, aim);
+    for (const ForwardChunk& a : aimedChunks) st->guidedLightPaths += a.states.size();
+    const uint64_t aimedRays = mergeAimed(aimedChunks, nL, chunk, states, &fh->stateSplit);
+    fh->rays += aimedRays;
+    st->rays += aimedRays;
+    return aimedChunks;
 }
 
 }  // namespace
@@ -125,7 +140,7 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
     std::vector<const ForwardState*> states;
     ForwardHalves fh = collectForward(chunks, nL, chunk, &m_caustics, &states);
     st.rays += fh.rays;
-    const RadiusRule radii = radiusRule(scene, ctx);
+    const RadiusRule radii = RadiusRule::of(scene, ctx);
     buildCausticMap(&m_caustics, cam.position(), radii, ctx.photon.causticRadiusFactor);
     st.causticPhotons = m_caustics.size();
     st.mapBuildS = step.seconds();
@@ -153,23 +168,10 @@ PhaseStats Cpim::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImag
 
     // ---- 4b. the guide: light paths aimed at the imphotons (light_guide.h) -----------------
     step = Stopwatch();
+    // Kept to the end of step 5: `states` points into them.
     std::vector<ForwardChunk> aimedChunks;
-    if (m_imphotons.size() > 0 && !aborted) {
-        const ImphotonAim aim = ImphotonAim::of(scene, m_imphotons, ctx.photon.guideLightPaths);
-        st.guide = aim.on();
-        st.guideSpheres = aim.spheres().size();
-        st.guideDensityGain = aim.densityGain();
-        if (aim.on()) {
-            const double used =
-                static_cast<double>(st.mapBytes + states.size() * sizeof(ForwardState));
-            aimedChunks = traceAimed(scene, ctx, nL, chunk, aim, used);
-            weighAgainstAim(&chunks, aim);
-            for (const ForwardChunk& a : aimedChunks) st.guidedLightPaths += a.states.size();
-            const uint64_t aimedRays = mergeAimed(aimedChunks, nL, chunk, &states, &fh.stateSplit);
-            fh.rays += aimedRays;
-            st.rays += aimedRays;
-        }
-    }
+    if (m_imphotons.size() > 0 && !aborted)
+        aimedChunks = guide(scene, ctx, nL, chunk, m_imphotons, &chunks, &states, &fh, &st);
     st.guideS = step.seconds();
 
     // ---- 5. the forward rays continue into the imphoton spheres (continuation.h) ----------

@@ -17,15 +17,6 @@
 
 namespace imphoton {
 
-/// Radii from the pixel footprint: factor x pixel angle x unfolded path length x the
-/// progressive scale of the phase, kept within [rMin, rMax].
-struct RadiusRule {
-    float pixelAngle, scale, rMin, rMax;
-    float at(float factor, float pathLength) const {
-        return std::clamp(factor * pixelAngle * pathLength * scale, rMin, rMax);
-    }
-};
-
 /// What the camera samples of one image row leave behind.
 struct CpimRow : CameraRow {
     GatherCounts gathers;

@@ -1,4 +1,4 @@
-#include "imphoton/integrators/method_registry.h"
+#include "imphoton/render/method_registry.h"
 
 #include "imphoton/core/error.h"
 #include "imphoton/integrators/cpim/cpim.h"

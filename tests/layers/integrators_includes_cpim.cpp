@@ -1,0 +1,3 @@
+// Must not compile: integrators/ is below integrators/cpim/, which builds on it (tests/layers).
+#include "imphoton/integrators/path_tracer.h"
+#include "imphoton/integrators/cpim/cpim.h"

@@ -44,6 +44,74 @@ std::string replaceExtension(const std::string& path, const std::string& ext) {
     return p.string();
 }
 
+// --reference: the image the render's error is measured against (rank 0 reads it).
+void readReference(const RenderOptions& o, const CameraDesc& camera, RenderSettings* s) {
+    const io::ExrLuminance ref = io::readExrLuminance(o.reference);
+    if (ref.width != camera.width || ref.height != camera.height)
+        throw InputError(o.reference + ": reference is " + std::to_string(ref.width) + " x " +
+                         std::to_string(ref.height) + " pixels, the render " +
+                         std::to_string(camera.width) + " x " + std::to_string(camera.height));
+    s->referenceY = std::make_shared<const std::vector<float>>(ref.Y);
+    if (ref.Ystderr.size() == ref.Y.size())
+        s->referenceStdErr = std::make_shared<const std::vector<float>>(ref.Ystderr);
+    s->referenceTarget = o.referenceTarget;
+}
+
+// The scene file's and the build's warnings, the luminaires and the environment it resolved.
+void announce(const scenefile::SceneFile& sf, const SceneBuildReport& report, bool quiet,
+              const MpiSession& mpi) {
+    for (const auto& w : sf.warnings) std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+    for (const auto& w : report.warnings)
+        std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
+    if (!quiet)
+        for (const auto& l : sf.luminaires)
+            std::fprintf(stderr, "imphoton: luminaire %s\n", l.c_str());
+    if (!sf.environmentSummary.empty() && !quiet)
+        std::fprintf(stderr, "imphoton: environment: %s\n", sf.environmentSummary.c_str());
+    if (!quiet && mpi.distributed())
+        std::fprintf(stderr, "imphoton: %d ranks render the phases, rank 0 writes\n", mpi.size());
+}
+
+// Where the render writes: -o OUT.exr (default: SCENE.exr in the working folder), or
+// -o OUT.hdr for a Radiance picture with the EXR beside it (it alone keeps the error bars);
+// the PNG preview beside the EXR, the log beside it unless --log says otherwise.
+struct OutputPaths {
+    std::string exr, hdr, png, log;
+    explicit OutputPaths(const RenderOptions& o) {
+        exr = o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".exr" : o.output;
+        if (std::string ext = std::filesystem::path(exr).extension().string();
+            ext == ".hdr" || ext == ".pic") {
+            hdr = exr;
+            exr = replaceExtension(exr, ".exr");
+        }
+        png = replaceExtension(exr, ".png");
+        log = o.log.empty() ? replaceExtension(exr, ".log.json") : o.log;
+    }
+};
+
+// The one-line result, the warnings and where the files are.
+void printSummary(const std::string& scene, const RenderResult& r, const OutputPaths& paths) {
+    const PhaseRecord& last = r.phases.back();
+    const std::string resumedNote =
+        r.resumedPhases > 0 ? " (" + std::to_string(r.resumedPhases) + " resumed)" : "";
+    // The photon methods' error has a noise and a bias part (Film::relativeBias).
+    char parts[96] = "";
+    if (r.film.hasBias() && std::isfinite(last.estimatedError))
+        std::snprintf(parts, sizeof parts, " (noise %.3g %%, bias %.3g %%)",
+                      100.0 * last.noiseError, 100.0 * last.biasError);
+    std::printf(
+        "rendered %s with %s: %d phases%s, %d spp, %.2f s, estimated error %.3g %%%s (%s)\n",
+        scene.c_str(), r.method.c_str(), last.phase, resumedNote.c_str(), last.samplesPerPixel,
+        r.totalTimeS, 100.0 * last.estimatedError, parts, r.stopReason.c_str());
+    for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
+    if (r.droppedSamples > 0)
+        std::printf("warning: %llu samples were NaN/Inf/negative and dropped\n",
+                    static_cast<unsigned long long>(r.droppedSamples));
+    std::printf("luminance image: %s\n", paths.exr.c_str());
+    if (!paths.hdr.empty()) std::printf("Radiance picture: %s\n", paths.hdr.c_str());
+    std::printf("preview:         %s\nconvergence log: %s\n", paths.png.c_str(), paths.log.c_str());
+}
+
 int run(const RenderOptions& o) {
     // Under MPI the ranks share the phases (core/process_team.h): every rank builds the scene,
     // rank 0 alone reads the reference and the state, reports and writes.
@@ -57,48 +125,15 @@ int run(const RenderOptions& o) {
     applyOverrides(o.render, &s);
     if (mpi.distributed())
         s.team = std::shared_ptr<const ProcessTeam>(&mpi, [](const ProcessTeam*) {});
-    if (!o.reference.empty() && leader) {
-        const io::ExrLuminance ref = io::readExrLuminance(o.reference);
-        if (ref.width != sf.scene.camera.width || ref.height != sf.scene.camera.height)
-            throw InputError(o.reference + ": reference is " + std::to_string(ref.width) + " x " +
-                             std::to_string(ref.height) + " pixels, the render " +
-                             std::to_string(sf.scene.camera.width) + " x " +
-                             std::to_string(sf.scene.camera.height));
-        s.referenceY = std::make_shared<const std::vector<float>>(ref.Y);
-        if (ref.Ystderr.size() == ref.Y.size())
-            s.referenceStdErr = std::make_shared<const std::vector<float>>(ref.Ystderr);
-        s.referenceTarget = o.referenceTarget;
-    }
+    if (!o.reference.empty() && leader) readReference(o, sf.scene.camera, &s);
 
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
     if (sf.hud) hud::verifyHud(*scene, *sf.hud, o.scene);
-    if (leader) {
-        for (const auto& w : sf.warnings)
-            std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
-        for (const auto& w : report.warnings)
-            std::fprintf(stderr, "imphoton: warning: %s\n", w.c_str());
-    }
-    if (!quiet)
-        for (const auto& l : sf.luminaires)
-            std::fprintf(stderr, "imphoton: luminaire %s\n", l.c_str());
-    if (!sf.environmentSummary.empty() && !quiet)
-        std::fprintf(stderr, "imphoton: environment: %s\n", sf.environmentSummary.c_str());
-    if (!quiet && mpi.distributed())
-        std::fprintf(stderr, "imphoton: %d ranks render the phases, rank 0 writes\n", mpi.size());
+    if (leader) announce(sf, report, quiet, mpi);
 
-    std::string out =
-        o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".exr" : o.output;
-    // -o OUT.hdr: a Radiance picture for Radiance's tools, and the EXR beside it (it alone
-    // keeps the error bars).
-    std::string hdr;
-    if (std::string ext = std::filesystem::path(out).extension().string();
-        ext == ".hdr" || ext == ".pic") {
-        hdr = out;
-        out = replaceExtension(out, ".exr");
-    }
-    const std::string png = replaceExtension(out, ".png");
-    const std::string log = o.log.empty() ? replaceExtension(out, ".log.json") : o.log;
+    const OutputPaths paths(o);
+    const std::string &out = paths.exr, &hdr = paths.hdr, &png = paths.png, &log = paths.log;
     if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty() && leader)
         std::filesystem::create_directories(dir);
 
@@ -164,25 +199,7 @@ int run(const RenderOptions& o) {
 
     writeAll(r);
 
-    const PhaseRecord& last = r.phases.back();
-    const std::string resumedNote =
-        r.resumedPhases > 0 ? " (" + std::to_string(r.resumedPhases) + " resumed)" : "";
-    // The photon methods' error has a noise and a bias part (Film::relativeBias).
-    char parts[96] = "";
-    if (r.film.hasBias() && std::isfinite(last.estimatedError))
-        std::snprintf(parts, sizeof parts, " (noise %.3g %%, bias %.3g %%)",
-                      100.0 * last.noiseError, 100.0 * last.biasError);
-    std::printf(
-        "rendered %s with %s: %d phases%s, %d spp, %.2f s, estimated error %.3g %%%s (%s)\n",
-        o.scene.c_str(), r.method.c_str(), last.phase, resumedNote.c_str(), last.samplesPerPixel,
-        r.totalTimeS, 100.0 * last.estimatedError, parts, r.stopReason.c_str());
-    for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
-    if (r.droppedSamples > 0)
-        std::printf("warning: %llu samples were NaN/Inf/negative and dropped\n",
-                    static_cast<unsigned long long>(r.droppedSamples));
-    std::printf("luminance image: %s\n", out.c_str());
-    if (!hdr.empty()) std::printf("Radiance picture: %s\n", hdr.c_str());
-    std::printf("preview:         %s\nconvergence log: %s\n", png.c_str(), log.c_str());
+    printSummary(o.scene, r, paths);
     return flags.stop ? 130 : 0;
 }
 

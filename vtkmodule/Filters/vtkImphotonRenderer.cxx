@@ -228,6 +228,99 @@ std::optional<sky::EnvironmentDesc> environmentOf(vtkInformationVector* in) {
     return e;
 }
 
+// Rank 0's film: every rank's accumulators merged in rank order (nullopt on the other
+// ranks); the phases each rank rendered go to phasesPerProcess.
+std::optional<Film> gatherFilms(vtkMultiProcessController* ctrl, const Film& mine,
+                                const std::vector<uint8_t>& view,
+                                std::vector<double>* phasesPerProcess) {
+    vtkNew<vtkDoubleArray> packed, all;
+    packFilm(mine, packed);
+    ctrl->Gather(packed, all, 0);
+    if (ctrl->GetLocalProcessId() != 0) return std::nullopt;
+    const vtkIdType size = packed->GetNumberOfValues();
+    const int w = mine.width(), h = mine.height();
+    Film merged(w, h, view);
+    for (int k = 0; k < ctrl->GetNumberOfProcesses(); ++k) {
+        merged.merge(unpackFilm(all->GetPointer(k * size), w, h, view));
+        (*phasesPerProcess)[static_cast<size_t>(k)] = all->GetValue(k * size);
+    }
+    return merged;
+}
+
+// The image's point arrays: luminance (the scalars), RGB, the standard error and, for the
+// photon methods, the bias estimate.
+void writeImageArrays(const Film& film, int w, int h, vtkImageData* output) {
+    output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
+    output->SetSpacing(1, 1, 1);
+    output->SetOrigin(0, 0, 0);
+    const vtkIdType n = static_cast<vtkIdType>(w) * h;
+    vtkNew<vtkFloatArray> lum, rgb, se, bias;
+    lum->SetName("Luminance");
+    rgb->SetName("RGB");
+    rgb->SetNumberOfComponents(3);
+    se->SetName("LuminanceStdErr");
+    lum->SetNumberOfValues(n);
+    rgb->SetNumberOfTuples(n);
+    se->SetNumberOfValues(n);
+    bias->SetName("LuminanceBias");
+    if (film.hasBias()) bias->SetNumberOfValues(n);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // Film rows run from the top, VTK's from the bottom.
+            const size_t i = static_cast<size_t>(h - 1 - y) * w + x;
+            const vtkIdType j = static_cast<vtkIdType>(y) * w + x;
+            lum->SetValue(j, static_cast<float>(film.meanY(i)));
+            const Rgb c = film.mean(i);
+            rgb->SetTypedTuple(j, &c.r);
+            se->SetValue(j, static_cast<float>(film.stdErrY(i)));
+            if (film.hasBias()) bias->SetValue(j, static_cast<float>(film.meanBiasY(i)));
+        }
+    output->GetPointData()->SetScalars(lum);
+    output->GetPointData()->AddArray(rgb);
+    output->GetPointData()->AddArray(se);
+    if (film.hasBias()) output->GetPointData()->AddArray(bias);
+}
+
+// How the work was shared: the number of processes and the phases each rendered.
+struct TeamShare {
+    int ranks;
+    std::vector<double> phasesPerProcess;
+};
+
+// The field data: the convergence log, the method, the stop reason, the error history, the
+// team, and what the glare and contrast filters need to read the image.
+void writeFieldData(const RenderResult& r, const RenderSettings& requested,
+                    const imphoton::vtkfilters::AssembledScene& as, const SceneBuildReport& report,
+                    const Camera& camera, const TeamShare& team, vtkFieldData* fd) {
+    io::LogContext ctx;
+    ctx.scenePath = as.label;
+    ctx.width = camera.width();
+    ctx.height = camera.height();
+    ctx.triangles = report.triangles;
+    ctx.lights = as.file.scene.lights.size();
+    addString(fd, "ConvergenceLog", io::convergenceLogJson(r, requested, ctx));
+    addString(fd, "Method", r.method);
+    addString(fd, "StopReason", r.stopReason);
+    addField<vtkDoubleArray>(fd, "RelativeError", {r.film.totalRelativeError()});
+    std::vector<double> times, errors;
+    for (const PhaseRecord& rec : r.phases) {
+        times.push_back(rec.timeS);
+        errors.push_back(rec.estimatedError);
+    }
+    addField<vtkDoubleArray>(fd, "PhaseTime", times);
+    addField<vtkDoubleArray>(fd, "PhaseError", errors);
+    addField<vtkDoubleArray>(fd, "Processes", {static_cast<double>(team.ranks)});
+    addField<vtkDoubleArray>(fd, "PhasesPerProcess", team.phasesPerProcess);
+    // What the glare and contrast filters need to read the image.
+    const CameraDesc& cd = as.file.scene.camera;
+    addString(fd, "Projection",
+              cd.type == CameraType::Perspective              ? "perspective"
+              : cd.projection == FisheyeProjection::Equisolid ? "equisolid"
+                                                              : "equidistant");
+    addField<vtkDoubleArray>(fd, "FieldOfView", {cd.fovDeg});
+    addField<vtkDoubleArray>(fd, "PixelSolidAngle", {camera.pixelSolidAngle()});
+}
+
 }  // namespace
 
 int vtkImphotonRenderer::RequestInformation(vtkInformation*, vtkInformationVector** inputVector,
@@ -338,18 +431,10 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
     try {
         if (ranks > 1) {
             // Rank 0 gathers every rank's accumulators and merges them in rank order.
-            vtkNew<vtkDoubleArray> mine, all;
-            packFilm(r.film, mine);
-            ctrl->Gather(mine, all, 0);
-            if (rank != 0) return 1;  // the image is emitted once, by rank 0
-            const vtkIdType size = mine->GetNumberOfValues();
-            const auto view = scene->camera().viewMask();
-            Film merged(w, h, view);
-            for (int k = 0; k < ranks; ++k) {
-                merged.merge(unpackFilm(all->GetPointer(k * size), w, h, view));
-                phasesPerProcess[static_cast<size_t>(k)] = all->GetValue(k * size);
-            }
-            r.film = std::move(merged);
+            std::optional<Film> merged =
+                gatherFilms(ctrl, r.film, scene->camera().viewMask(), &phasesPerProcess);
+            if (!merged) return 1;  // the image is emitted once, by rank 0
+            r.film = std::move(*merged);
         }
         if (ranks == 1) phasesPerProcess[0] = r.film.phases();
         for (const std::string& w : r.warnings) vtkWarningMacro(<< w);
@@ -358,64 +443,10 @@ int vtkImphotonRenderer::RequestData(vtkInformation*, vtkInformationVector** inp
         this->LastPhases = film.phases();
         this->LastTime = r.totalTimeS;
 
-        output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
-        output->SetSpacing(1, 1, 1);
-        output->SetOrigin(0, 0, 0);
-        const vtkIdType n = static_cast<vtkIdType>(w) * h;
-        vtkNew<vtkFloatArray> lum, rgb, se, bias;
-        lum->SetName("Luminance");
-        rgb->SetName("RGB");
-        rgb->SetNumberOfComponents(3);
-        se->SetName("LuminanceStdErr");
-        lum->SetNumberOfValues(n);
-        rgb->SetNumberOfTuples(n);
-        se->SetNumberOfValues(n);
-        bias->SetName("LuminanceBias");
-        if (film.hasBias()) bias->SetNumberOfValues(n);
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                // Film rows run from the top, VTK's from the bottom.
-                const size_t i = static_cast<size_t>(h - 1 - y) * w + x;
-                const vtkIdType j = static_cast<vtkIdType>(y) * w + x;
-                lum->SetValue(j, static_cast<float>(film.meanY(i)));
-                const Rgb c = film.mean(i);
-                rgb->SetTypedTuple(j, &c.r);
-                se->SetValue(j, static_cast<float>(film.stdErrY(i)));
-                if (film.hasBias()) bias->SetValue(j, static_cast<float>(film.meanBiasY(i)));
-            }
-        output->GetPointData()->SetScalars(lum);
-        output->GetPointData()->AddArray(rgb);
-        output->GetPointData()->AddArray(se);
-        if (film.hasBias()) output->GetPointData()->AddArray(bias);
+        writeImageArrays(film, w, h, output);
 
-        vtkFieldData* fd = output->GetFieldData();
-        io::LogContext ctx;
-        ctx.scenePath = as.label;
-        ctx.width = w;
-        ctx.height = h;
-        ctx.triangles = report.triangles;
-        ctx.lights = as.file.scene.lights.size();
-        addString(fd, "ConvergenceLog", io::convergenceLogJson(r, requested, ctx));
-        addString(fd, "Method", r.method);
-        addString(fd, "StopReason", r.stopReason);
-        addField<vtkDoubleArray>(fd, "RelativeError", {this->LastRelativeError});
-        std::vector<double> times, errors;
-        for (const PhaseRecord& rec : r.phases) {
-            times.push_back(rec.timeS);
-            errors.push_back(rec.estimatedError);
-        }
-        addField<vtkDoubleArray>(fd, "PhaseTime", times);
-        addField<vtkDoubleArray>(fd, "PhaseError", errors);
-        addField<vtkDoubleArray>(fd, "Processes", {static_cast<double>(ranks)});
-        addField<vtkDoubleArray>(fd, "PhasesPerProcess", phasesPerProcess);
-        // What the glare and contrast filters need to read the image.
-        const CameraDesc& cd = as.file.scene.camera;
-        addString(fd, "Projection",
-                  cd.type == CameraType::Perspective              ? "perspective"
-                  : cd.projection == FisheyeProjection::Equisolid ? "equisolid"
-                                                                  : "equidistant");
-        addField<vtkDoubleArray>(fd, "FieldOfView", {cd.fovDeg});
-        addField<vtkDoubleArray>(fd, "PixelSolidAngle", {scene->camera().pixelSolidAngle()});
+        writeFieldData(r, requested, as, report, scene->camera(),
+                       {ranks, std::move(phasesPerProcess)}, output->GetFieldData());
         this->UpdateProgress(1.0);
     } catch (const std::exception& e) {
         output->Initialize();

@@ -90,18 +90,24 @@ MeshD horizontal(double x0, double x1, double y0, double y1, double z, bool up) 
     return makeRectangle({x0, y0, z}, {0, y1 - y0, 0}, {x1 - x0, 0, 0});
 }
 
-}  // namespace
+// The cabin's extent across (X0..X1) and its dashboard and roof heights, shared by the parts.
+struct CabinBox {
+    double X0, X1, zd, zr;
+    CabinBox(const HudParams& p, const HudOptics& o)
+        : X0(o.carCentreX - p.cabinWidth / 2),
+          X1(o.carCentreX + p.cabinWidth / 2),
+          zd(p.dashboardHeight),
+          zr(p.roofHeight) {}
+};
 
-HudBuild buildHud(const HudParams& p, SceneDescription* s,
-                  std::shared_ptr<const ImageRgb> picture) {
-    HudBuild b;
-    b.params = p;
-    b.optics = designOptics(p);
-    b.params.virtualImageDistance = b.optics.virtualImageDistance;  // a flat mirror's follows
-    b.params.wedgeMrad = b.optics.wedgeMrad;                        // "auto" resolved
-    const HudOptics& o = b.optics;
+// The diffuse materials of the cabin (the optics' own are HudBuild's).
+struct CabinMaterials {
+    uint32_t dash, housing, headliner, body, seats;
+};
 
-    // --- the picture on the LCD ----------------------------------------------------------
+// The picture on the LCD: the one given, or the symbols drawn at the LCD's aspect.
+void choosePicture(const HudParams& p, const HudOptics& o, std::shared_ptr<const ImageRgb> picture,
+                   HudBuild& b) {
     if (picture) {
         b.picture = std::move(picture);
         b.pictureSource = p.imagePath;
@@ -111,9 +117,11 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
         b.picture = std::make_shared<ImageRgb>(drawSymbols(p.symbols, w, h));
         b.pictureSource = p.symbols;
     }
+}
 
-    b.firstObject = s->objects.size();
-    // --- materials -------------------------------------------------------------------------
+CabinMaterials addMaterials(const HudParams& p, const HudOptics& o, SceneDescription* s,
+                            HudBuild& b) {
+    CabinMaterials m;
     b.windshieldMaterial =
         p.windshieldModel == "coated"
             ? addMaterial(s,
@@ -132,18 +140,21 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
     if (p.pguPolarized) lcd.polarizationAxis = toFloat(pguPolarizationAxis(o, p));
     lcd.texture = o.pguMirrored ? std::make_shared<ImageRgb>(mirrored(*b.picture)) : b.picture;
     b.pguMaterial = addMaterial(s, std::move(lcd), "hud.lcd");
-    const uint32_t dash = addMaterial(
-        s, Material::diffuse(Rgb(static_cast<float>(p.dashboardReflectance))), "hud.dashboard");
-    const uint32_t housing = addMaterial(s, Material::diffuse(Rgb(0.03f)), "hud.housing");
-    const uint32_t headliner = addMaterial(
-        s, Material::diffuse(Rgb(static_cast<float>(p.headlinerReflectance))), "hud.headliner");
-    const uint32_t body =
+    m.dash = addMaterial(s, Material::diffuse(Rgb(static_cast<float>(p.dashboardReflectance))),
+                         "hud.dashboard");
+    m.housing = addMaterial(s, Material::diffuse(Rgb(0.03f)), "hud.housing");
+    m.headliner = addMaterial(s, Material::diffuse(Rgb(static_cast<float>(p.headlinerReflectance))),
+                              "hud.headliner");
+    m.body =
         addMaterial(s, Material::diffuse(Rgb(static_cast<float>(p.bodyReflectance))), "hud.body");
-    const uint32_t seats = addMaterial(s, Material::diffuse(Rgb(0.1f)), "hud.seats");
+    m.seats = addMaterial(s, Material::diffuse(Rgb(0.1f)), "hud.seats");
+    return m;
+}
 
-    // --- optics ------------------------------------------------------------------------------
-    const double X0 = o.carCentreX - p.cabinWidth / 2, X1 = o.carCentreX + p.cabinWidth / 2;
-    const double zd = p.dashboardHeight, zr = p.roofHeight;
+// The windshield (with its p film), the two mirrors and the LCD.
+void addOptics(const HudParams& p, const HudOptics& o, const CabinBox& c, SceneDescription* s,
+               const HudBuild& b) {
+    const double X0 = c.X0, X1 = c.X1, zd = c.zd, zr = c.zr;
     const std::array<Vec3d, 4> inner = {
         Vec3d{X0, o.windshieldBottomY, zd}, Vec3d{X1, o.windshieldBottomY, zd},
         Vec3d{X1, o.windshieldTopY, zr}, Vec3d{X0, o.windshieldTopY, zr}};
@@ -175,39 +186,47 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
                                 r.axisV * (2 * r.halfV)),
                   b.pguMaterial);
     }
+}
 
-    // --- dashboard with the opening, and the housing under it -------------------------------
+// The dashboard with the opening, and the housing under it.
+void addDashboard(const HudOptics& o, const CabinBox& c, SceneDescription* s,
+                  const CabinMaterials& m) {
+    const double X0 = c.X0, X1 = c.X1, zd = c.zd;
     const Rect& h = o.dashOpening;
     const double hx0 = h.centre.x - h.halfU, hx1 = h.centre.x + h.halfU;
     const double hy0 = h.centre.y - h.halfV, hy1 = h.centre.y + h.halfV;
     const double yR = o.dashboardRearY, yF = o.windshieldBottomY, zf = o.dashboardFloorZ;
-    addObject(s, "dashboard left", horizontal(X0, hx0, yR, yF, zd, true), dash);
-    addObject(s, "dashboard right", horizontal(hx1, X1, yR, yF, zd, true), dash);
-    addObject(s, "dashboard front", horizontal(hx0, hx1, hy1, yF, zd, true), dash);
-    addObject(s, "dashboard rear", horizontal(hx0, hx1, yR, hy0, zd, true), dash);
+    addObject(s, "dashboard left", horizontal(X0, hx0, yR, yF, zd, true), m.dash);
+    addObject(s, "dashboard right", horizontal(hx1, X1, yR, yF, zd, true), m.dash);
+    addObject(s, "dashboard front", horizontal(hx0, hx1, hy1, yF, zd, true), m.dash);
+    addObject(s, "dashboard rear", horizontal(hx0, hx1, yR, hy0, zd, true), m.dash);
     addObject(s, "dashboard face", makeRectangle({X0, yR, zf}, {X1 - X0, 0, 0}, {0, 0, zd - zf}),
-              dash);
-    addObject(s, "housing floor", horizontal(X0, X1, yR, yF, zf, true), housing);
+              m.dash);
+    addObject(s, "housing floor", horizontal(X0, X1, yR, yF, zf, true), m.housing);
     addObject(s, "housing front", makeRectangle({X0, yF, zf}, {0, 0, zd - zf}, {X1 - X0, 0, 0}),
-              housing);
+              m.housing);
+}
 
-    // --- the cabin: roof, doors, seat back, hood ---------------------------------------------
+// The cabin: roof, doors, seat back, hood.
+void addCabin(const HudOptics& o, const CabinBox& c, SceneDescription* s, const CabinMaterials& m) {
+    const double X0 = c.X0, X1 = c.X1, zd = c.zd, zr = c.zr;
+    const double yF = o.windshieldBottomY, yR = o.dashboardRearY;
     const double yBack = o.eye.y - 0.6;
-    addObject(s, "roof", horizontal(X0, X1, yBack, o.windshieldTopY, zr, false), headliner);
+    addObject(s, "roof", horizontal(X0, X1, yBack, o.windshieldTopY, zr, false), m.headliner);
     for (double x : {X0, X1})
         addObject(s, x == X0 ? "left door" : "right door",
-                  makeRectangle({x, yBack, 0.3}, {0, yF - yBack, 0}, {0, 0, zd - 0.3}), body);
+                  makeRectangle({x, yBack, 0.3}, {0, yF - yBack, 0}, {0, 0, zd - 0.3}), m.body);
     addObject(s, "seat back", makeRectangle({X0, yBack, 0.3}, {0, 0, zr - 0.3}, {X1 - X0, 0, 0}),
-              seats);
-    addObject(s, "cabin floor", horizontal(X0, X1, yBack, yR, 0.3, true), seats);
+              m.seats);
+    addObject(s, "cabin floor", horizontal(X0, X1, yBack, yR, 0.3, true), m.seats);
     addObject(s, "hood",
               makeQuad({Vec3d{X0, yF, zd - 0.02}, Vec3d{X1, yF, zd - 0.02},
                         Vec3d{X1, o.hoodFrontY, zd - 0.12}, Vec3d{X0, o.hoodFrontY, zd - 0.12}}),
-              body);
+              m.body);
+}
 
-    b.objectCount = s->objects.size() - b.firstObject;
-
-    // --- the eye --------------------------------------------------------------------------
+// The eye: the driver's view, through the sunglasses if worn.
+void placeEye(const HudParams& p, const HudOptics& o, SceneDescription* s) {
     s->camera.type = CameraType::Perspective;
     s->camera.position = o.eye;
     s->camera.lookAt = o.eye + o.viewDir;
@@ -220,6 +239,28 @@ HudBuild buildHud(const HudParams& p, SceneDescription* s,
         s->camera.analyzerTransmittance = p.sunglassesTransmittance;
         s->camera.analyzerExtinction = p.sunglassesExtinction;
     }
+}
+
+}  // namespace
+
+HudBuild buildHud(const HudParams& p, SceneDescription* s,
+                  std::shared_ptr<const ImageRgb> picture) {
+    HudBuild b;
+    b.params = p;
+    b.optics = designOptics(p);
+    b.params.virtualImageDistance = b.optics.virtualImageDistance;  // a flat mirror's follows
+    b.params.wedgeMrad = b.optics.wedgeMrad;                        // "auto" resolved
+    const HudOptics& o = b.optics;
+    choosePicture(p, o, std::move(picture), b);
+
+    b.firstObject = s->objects.size();
+    const CabinMaterials m = addMaterials(p, o, s, b);
+    const CabinBox c(p, o);
+    addOptics(p, o, c, s, b);
+    addDashboard(o, c, s, m);
+    addCabin(o, c, s, m);
+    b.objectCount = s->objects.size() - b.firstObject;
+    placeEye(p, o, s);
     return b;
 }
 

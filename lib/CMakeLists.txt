@@ -102,7 +102,7 @@ add_library(imphoton::hud ALIAS imphoton_hud)
 # and routes.
 imphoton_layer(imphoton_sun FOLDERS sun
   SOURCES imphoton/sun/sun_view.cpp imphoton/sun/sunload.cpp imphoton/sun/sunload_map.cpp
-    imphoton/sun/sunload_series.cpp
+    imphoton/sun/sunload_estimators.cpp imphoton/sun/sunload_series.cpp
   PUBLIC imphoton_integrators imphoton_hud imphoton_sky)
 add_library(imphoton::sun ALIAS imphoton_sun)
 

@@ -37,7 +37,7 @@ struct SunloadOptions {
     uint64_t photonsPerMoment = 200000;
     sun::SunloadMapSettings map;
     double binMm = 2.5;
-    std::string method = "photons";
+    std::string method{sun::sunloadEstimators().front()->name};
     bool quiet = false;
 };
 
@@ -223,9 +223,16 @@ int run(const SunloadOptions& o) {
                          ": hud: the scene has no 'hud' block (sunload maps a HUD's LCD)");
     if (!(o.binMm > 0)) throw InputError("--bin-mm: must be > 0");
     const sun::HudSunload h = sun::makeHudSunload(sf.scene, *sf.hud, o.binMm);
-    if (!o.date.empty() || !o.route.empty()) return runSeries(o, sf, h);
+    if (!o.date.empty() || !o.route.empty()) {
+        // The series traces photons at each moment; path tracing is the map's reference only.
+        if (sun::findSunloadEstimator(o.method) != sun::sunloadEstimators().front())
+            throw InputError("--method " + o.method + ": the time series (--date, --route) " +
+                             "traces " + std::string(sun::sunloadEstimators().front()->name) +
+                             "; --method applies to the map");
+        return runSeries(o, sf, h);
+    }
     sun::SunloadMapSettings ms = o.map;
-    ms.pathTracing = o.method == "pt";
+    ms.estimator = sun::findSunloadEstimator(o.method);  // the option's check knows the names
     InterruptFlags flags;
     InterruptGuard guard(&flags);
     // Under MPI the ranks trace the sun directions in turn; rank 0 reports.
@@ -313,10 +320,13 @@ Runner addSunloadCommand(CLI::App& app) {
         ->check(positive());
     c->add_option("--bin-mm", o->binMm, "Size of the LCD bins the peak is found on (default 2.5)");
     c->add_option("--seed", o->map.seed, "Random seed (default 1)");
-    c->add_option("--method", o->method,
-                  "photons (default: caustic photons from the sun) or pt (path tracing from the "
-                  "LCD, which must find the solar disc by chance: a reference for comparison)")
-        ->check(CLI::IsMember({"photons", "pt"}));
+    std::string methodHelp = "How the flux on the LCD is estimated:";
+    for (const sun::SunloadEstimator* e : sun::sunloadEstimators())
+        methodHelp += std::string(e == sun::sunloadEstimators().front() ? " " : "; or ") +
+                      std::string(e->name) + " (" + std::string(e->description) +
+                      (e == sun::sunloadEstimators().front() ? ", the default)" : ")");
+    c->add_option("--method", o->method, methodHelp)
+        ->check(CLI::IsMember(sun::sunloadEstimatorNames()));
     c->add_option("--date", o->date,
                   "A parked day (YYYY-MM-DD): the time series of the LCD's sun-load every "
                   "--step-min minutes, sun from the solar position of each moment");

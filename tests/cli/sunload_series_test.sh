@@ -11,6 +11,12 @@ mkdir -p "$out"
     --plot "$out/day.svg" > "$out/day.json"
 "$imphoton" sunload "$scene" --route "$route" --start 2026-06-21T11:00:00+02:00 --step-min 5 \
     --photons 20000 > "$out/route.json"
+# The series traces photons; path tracing is the map's reference and is refused here by name.
+if "$imphoton" sunload "$scene" --date 2026-06-21 --method pt > /dev/null 2> "$out/err.txt"; then
+    echo "--method pt with --date must fail"; exit 1
+fi
+grep -qF -- "--method pt: the time series (--date, --route) traces photons; --method applies to the map" "$out/err.txt" \
+    || { cat "$out/err.txt"; exit 1; }
 python3 - "$out" <<'PY'
 import json, os, sys, xml.dom.minidom
 out = sys.argv[1]

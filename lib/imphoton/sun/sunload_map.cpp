@@ -108,11 +108,8 @@ SunloadMap sunloadMap(const HudSunload& h, const SunloadMapSettings& s,
         for (size_t i : mine) {
             const SunloadCell& c = m.cells[i];
             const Vec3 toSun = toFloat(vehicleSunDirection(c.azimuthDeg, c.elevationDeg));
-            tallies[i].add(s.pathTracing ? traceSunOnReceiverByPathTracing(*h.scene, h.lcd, toSun,
-                                                                           ls, i, m.photonsPerCell,
-                                                                           s.photonsPerRound)
-                                         : traceSunOnReceiver(*h.scene, h.lcd, h.aim, toSun, ls, i,
-                                                              m.photonsPerCell, s.photonsPerRound));
+            tallies[i].add(
+                s.estimator->trace(*h.scene, h, toSun, ls, i, m.photonsPerCell, s.photonsPerRound));
         }
         m.photonsPerCell += s.photonsPerRound;
         ++m.rounds;

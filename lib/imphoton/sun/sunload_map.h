@@ -14,6 +14,7 @@
 #include "imphoton/core/process_team.h"
 #include "imphoton/hud/hud_build.h"
 #include "imphoton/sun/sunload.h"
+#include "imphoton/sun/sunload_estimators.h"
 
 namespace imphoton::sun {
 
@@ -62,9 +63,10 @@ struct SunloadMapSettings {
     double timeS = 60;
     uint64_t photonsPerRound = 20000;
     uint64_t seed = 1;
-    /// Path tracing from the LCD instead of photons (traceSunOnReceiverByPathTracing): the
-    /// reference for the benchmark; photonsPerRound is then its paths per round.
-    bool pathTracing = false;
+    /// How the flux on the LCD is estimated (sunload_estimators.h): the caustic photons by
+    /// default, or path tracing from the LCD, the benchmark's reference (photonsPerRound is
+    /// then its paths per round).
+    const SunloadEstimator* estimator = sunloadEstimators().front();
     /// The clear-sky beam (sky/daylight.h) that turns concentrations into lx.
     int dayOfYear = 172;
     double turbidity = 2.5, pressureMbar = 1013.25;

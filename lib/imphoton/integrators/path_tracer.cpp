@@ -1,82 +1,58 @@
 #include "imphoton/integrators/path_tracer.h"
 
 #include "imphoton/integrators/camera_pass.h"
-#include "imphoton/integrators/camera_path.h"
+#include "imphoton/integrators/camera_walk.h"
 #include "imphoton/integrators/direct_lighting.h"
-#include "imphoton/integrators/polarized_chain.h"
-#include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
 
 namespace {
 
-// The BSDF at a path vertex. Built in place by the caller: returning it wrapped in an
-// optional cost 8 % of the path tracer's cycles (the variant is copied through memory).
+// The BSDF at a path vertex, built in place (camera_walk.h says why).
 SurfaceBsdf surfaceBsdf(const Scene& scene, const SurfaceHit& hit) {
     return {scene.material(hit.materialId).bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
 }
+
+// The path tracer's part of the walk (camera_walk.h): every emission it finds, by MIS after a
+// non-delta vertex, and next-event estimation at every non-delta vertex.
+struct PtHooks {
+    static constexpr bool kStopsAtLastVertex = true;
+    const Scene& scene;
+    const Rgb* firstDirect;  // x_1's direct light when computed ahead (runPhase's packets)
+    uint64_t* rays;
+    Rgb L{};
+    bool wasTruncated = false;
+
+    void escaped(const Ray& ray, const CameraPathState& st, int) {
+        const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
+        L += st.beta * (st.cameraChain ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
+                                       : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevN,
+                                                       st.prevPdf));
+    }
+    void emitter(const Ray& ray, const SurfaceHit& hit, const Material&, const CameraPathState& st,
+                 int, float polarized) {
+        L += st.beta *
+             (emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevN, st.prevPdf) *
+              polarized);
+    }
+    void truncated() { wasTruncated = true; }
+    Walk nonDeltaVertex(const CameraVertex& v, const CameraPathState& st, Pcg32& rng) {
+        L += st.beta * (v.depth == 0 && firstDirect
+                            ? *firstDirect
+                            : estimateDirect(scene, v.hit, v.bsdf, v.wo, rng,
+                                             TransportMode::Radiance, true, rays));
+        return Walk::Continue;
+    }
+};
 
 }  // namespace
 
 Rgb PathTracer::Li(const Scene& scene, Ray ray, const SurfaceHit* firstHit, const Rgb* firstDirect,
                    Pcg32& rng, int maxDepth, uint64_t* rays, bool* truncated) {
-    Rgb L;
-    CameraPathState st;
-    st.view.start(ray.d);
-    // Polarization along the path's specular chains, in polarized scenes only.
-    PolarizedChain chain;
-    PolarizedChain* polar = nullptr;
-    if (scene.transport().polarized) {
-        chain.start(scene, ray.d);
-        polar = &chain;
-    }
-    const Rgb& beta = st.beta;
-    *truncated = false;
-
-    for (int depth = 0;; ++depth) {
-        SurfaceHit hit;
-        ++*rays;
-        if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
-            const bool mis = !st.lastDelta || st.window.unbentTo(ray.d);
-            Rgb e = st.cameraChain
-                        ? infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d))
-                        : emissionFound(scene, ray, nullptr, mis, st.prevP, st.prevN, st.prevPdf);
-            if (polar) e *= static_cast<float>(polar->depolarize());
-            L += beta * e;
-            break;
-        }
-        const Vec3 wo = -ray.d;
-
-        // Emission seen by this ray.
-        if (hit.lightId >= 0) {
-            Rgb e = emissionFound(scene, ray, &hit, !st.lastDelta, st.prevP, st.prevN, st.prevPdf);
-            if (polar)
-                e *= static_cast<float>(polar->emitted(scene.material(hit.materialId), ray.d));
-            L += beta * e;
-        }
-        if (depth + 1 >= maxDepth) {
-            *truncated = true;
-            break;
-        }
-        const SurfaceBsdf bsdf = surfaceBsdf(scene, hit);
-        if (isAbsorber(bsdf.bsdf)) break;
-        // A diffuse or glossy vertex depolarizes before its direct light is estimated.
-        if (polar && !bsdf.isDelta()) st.beta *= static_cast<float>(polar->depolarize());
-        if (!bsdf.isDelta())
-            L += beta * (depth == 0 && firstDirect
-                             ? *firstDirect
-                             : estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance,
-                                              true, rays));
-
-        const auto next = st.scatter(scene, hit, bsdf, wo, rng);
-        if (!next) break;
-        if (polar && bsdf.isDelta())  // the non-delta events depolarized above
-            polar->deltaEvent(scene.material(hit.materialId), hit.ng, ray.d, next->d);
-        ray = *next;
-        if (!st.survivesRoulette(rng)) break;
-        if (beta.isBlack()) break;
-    }
-    return L;
+    PtHooks hooks{scene, firstDirect, rays};
+    walkCameraPath(scene, ray, firstHit, rng, maxDepth, rays, hooks);
+    *truncated = hooks.wasTruncated;
+    return hooks.L;
 }
 
 PhaseStats PathTracer::runPhase(const Scene& scene, const PhaseContext& ctx, PhaseImage& out) {

@@ -2,19 +2,13 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include "imphoton/core/stopwatch.h"
-
-#include <optional>
-
-#include <chrono>
 
 #include "imphoton/core/stopwatch.h"
 #include "imphoton/geometry/embree_scene.h"
 #include "imphoton/integrators/camera_pass.h"
-#include "imphoton/integrators/camera_path.h"
+#include "imphoton/integrators/camera_walk.h"
 #include "imphoton/integrators/direct_lighting.h"
 #include "imphoton/integrators/photon_common.h"
-#include "imphoton/integrators/polarized_chain.h"
 #include "imphoton/integrators/quarter_split.h"
 #include "imphoton/integrators/window_chain.h"
 
@@ -74,62 +68,40 @@ void addBsdfSampledEmission(const Scene& scene, const SurfaceHit& hit, const Sur
             *L += fb * T * emissionFound(scene, Ray{r2.o, exit}, nullptr, true, hit.p, n, bs->pdf);
 }
 
-// One camera sample: E S* to the first non-delta vertex, direct light there by MIS; the
-// photons of light-path half l go to Lp[l], the photon estimate's bias to *bias, the rest is
-// returned.
-Rgb pmCameraSample(const PmCamera& pc, const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng,
-                   PmRow& row, Rgb Lp[2], Rgb* bias) {
-    const Scene& scene = pc.scene;
-    Ray ray = cameraRay;
-    CameraPathState st;
-    st.view.start(ray.d);
-    PolarizedChain polar;  // along the delta chain, in polarized scenes only
-    polar.start(scene, ray.d);
-    const Rgb& beta = st.beta;
-    Rgb L;
-    float pathLength = 0;
-    for (int depth = 0; depth < pc.maxDepth; ++depth) {
-        SurfaceHit hit;
-        ++row.rays;
-        if (!cameraPathVertex(scene, ray, depth, firstHit, &hit)) {
-            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
-            for (uint32_t li : infiniteLightsSeenByCamera(scene, st.view.unbentTo(ray.d)))
-                L += beta * infiniteLe(scene.lights()[li], ray.d);
-            break;
-        }
-        pathLength += hit.t;
-        const Material& mat = scene.material(hit.materialId);
-        const Vec3 wo = -ray.d;
-        if (hit.lightId >= 0) {
-            Rgb e = mat.emission(hit.uv, dot(hit.ng, wo));
-            if (polar.active) e *= static_cast<float>(polar.emitted(mat, ray.d));
-            L += beta * e;
-        }
-        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-        if (isAbsorber(bsdf.bsdf)) break;
-        if (!bsdf.isDelta()) {
-            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
-            // x1: NEE + BSDF-sampled emitter hits (MIS), then the photon estimate.
-            L += beta * estimateDirect(scene, hit, bsdf, wo, rng, TransportMode::Radiance, true,
-                                       &row.rays);
-            addBsdfSampledEmission(scene, hit, bsdf, wo, beta, rng, &row.rays, &L);
-            const float r = pc.radii.at(pc.radiusFactor, pathLength);
-            if (pc.lightPaths > 0) {
-                gatherPhotonsSplit(pc.map, hit, bsdf, wo, r, static_cast<double>(pc.lightPaths),
-                                   pc.split, Lp, &row.gathers, bias);
-                Lp[0] *= beta;
-                Lp[1] *= beta;
-                *bias *= beta;
-            }
-            break;
-        }
-        const auto next = st.scatter(scene, hit, bsdf, wo, rng);
-        if (!next) break;
-        if (polar.active) polar.deltaEvent(mat, hit.ng, ray.d, next->d);
-        ray = *next;
+// One camera sample's part of the walk (camera_walk.h): E S* to the first non-delta vertex,
+// direct light there by MIS, then the photon estimate; the photons of light-path half l go to
+// Lp[l], the estimate's bias to bias, the rest to L.
+struct PmHooks {
+    static constexpr bool kStopsAtLastVertex = false;
+    const PmCamera& pc;
+    PmRow& row;
+    Rgb L{}, Lp[2]{}, bias{};
+
+    void escaped(const Ray& ray, const CameraPathState& st, int) {
+        for (uint32_t li : infiniteLightsSeenByCamera(pc.scene, st.view.unbentTo(ray.d)))
+            L += st.beta * infiniteLe(pc.scene.lights()[li], ray.d);
     }
-    return L;
-}
+    void emitter(const Ray& ray, const SurfaceHit& hit, const Material& mat,
+                 const CameraPathState& st, int, float polarized) {
+        L += st.beta * (mat.emission(hit.uv, dot(hit.ng, -ray.d)) * polarized);
+    }
+    void truncated() {}
+    Walk nonDeltaVertex(const CameraVertex& v, const CameraPathState& st, Pcg32& rng) {
+        const Scene& scene = pc.scene;
+        L += st.beta * estimateDirect(scene, v.hit, v.bsdf, v.wo, rng, TransportMode::Radiance,
+                                      true, &row.rays);
+        addBsdfSampledEmission(scene, v.hit, v.bsdf, v.wo, st.beta, rng, &row.rays, &L);
+        if (pc.lightPaths > 0) {
+            gatherPhotonsSplit(
+                pc.map, v.hit, v.bsdf, v.wo, pc.radii.at(pc.radiusFactor, v.pathLength),
+                static_cast<double>(pc.lightPaths), pc.split, Lp, &row.gathers, &bias);
+            Lp[0] *= st.beta;
+            Lp[1] *= st.beta;
+            bias *= st.beta;
+        }
+        return Walk::Stop;
+    }
+};
 
 }  // namespace
 
@@ -195,17 +167,17 @@ PhaseStats PhotonMapper::runPhase(const Scene& scene, const PhaseContext& ctx, P
     // The photon estimate's bias, per pixel, where there are photons (PhaseImage::bias).
     out.bias.assign(nL > 0 ? static_cast<size_t>(w) * h : 0, 0.f);
     const float invSpp = 1.f / static_cast<float>(ctx.samplesPerPixel);
-    const bool done = runCameraPass(scene, ctx, out, rows,
-                                    [&](const Ray& cameraRay, const SurfaceHit* firstHit,
-                                        Pcg32& rng, PmRow& row, size_t pixel, int sample) {
-                                        Rgb Lp[2], bias;
-                                        const Rgb L = pmCameraSample(pc, cameraRay, firstHit, rng,
-                                                                     row, Lp, &bias);
-                                        const Rgb v = quarters.addSample(pixel, sample, L, Lp);
-                                        if (nL > 0 && isValidSample(v) && bias.isFinite())
-                                            out.bias[pixel] += bias.luminance() * invSpp;
-                                        return v;
-                                    });
+    const bool done = runCameraPass(
+        scene, ctx, out, rows,
+        [&](const Ray& cameraRay, const SurfaceHit* firstHit, Pcg32& rng, PmRow& row, size_t pixel,
+            int sample) {
+            PmHooks path{pc, row};
+            walkCameraPath(scene, cameraRay, firstHit, rng, pc.maxDepth, &row.rays, path);
+            const Rgb v = quarters.addSample(pixel, sample, path.L, path.Lp);
+            if (nL > 0 && isValidSample(v) && path.bias.isFinite())
+                out.bias[pixel] += path.bias.luminance() * invSpp;
+            return v;
+        });
     for (const PmRow& r : rows) {
         st.rays += r.rays;
         st.cameraCost += static_cast<double>(r.rays);

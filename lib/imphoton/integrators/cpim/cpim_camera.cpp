@@ -2,10 +2,7 @@
 
 #include <limits>
 
-#include "imphoton/integrators/camera_path.h"
 #include "imphoton/integrators/direct_lighting.h"
-#include "imphoton/integrators/polarized_chain.h"
-#include "imphoton/integrators/window_chain.h"
 
 namespace imphoton {
 
@@ -29,86 +26,64 @@ std::vector<LightBound> nearLightBounds(const Scene& scene) {
 }
 
 void CpimCameraPath::trace(const Ray& cameraRay, const SurfaceHit* firstHit) {
+    walkCameraPath(m_set.scene, cameraRay, firstHit, m_rng, m_set.maxDepth, &m_row.rays, *this);
+}
+
+// Emission the path finds: full weight through the camera's delta chain, MIS weight right
+// after a non-delta vertex, and nothing after delta events that follow a non-delta vertex
+// (the caustic map's share) — but for a window chain to a light at infinity, next-event
+// estimation's (window_chain.h).
+void CpimCameraPath::escaped(const Ray& ray, const CameraPathState& st, int nonDelta) {
     const Scene& scene = m_set.scene;
-    Ray ray = cameraRay;
-    CameraPathState st;
-    st.view.start(ray.d);
-    PolarizedChain polar;  // along the delta chain, in polarized scenes only
-    polar.start(scene, ray.d);
+    if (nonDelta == 0)
+        *m_cameraOut += st.beta * infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d));
+    else if (!st.lastDelta || st.window.unbentTo(ray.d))
+        *m_cameraOut +=
+            st.beta * emissionFound(scene, ray, nullptr, true, st.prevP, st.prevN, st.prevPdf);
+}
+
+void CpimCameraPath::emitter(const Ray& ray, const SurfaceHit& hit, const Material&,
+                             const CameraPathState& st, int nonDelta, float polarized) {
+    if (nonDelta == 0 || !st.lastDelta)
+        *m_cameraOut += st.beta * (emissionFound(m_set.scene, ray, &hit, nonDelta > 0, st.prevP,
+                                                 st.prevN, st.prevPdf) *
+                                   polarized);
+}
+
+Walk CpimCameraPath::nonDeltaVertex(const CameraVertex& v, const CameraPathState& st, Pcg32& rng) {
+    const Scene& scene = m_set.scene;
     const Rgb& beta = st.beta;
-    float pathLength = 0;
-    int diffuse = 0;
-    bool probed = false;
-    for (int depth = 0; depth < m_set.maxDepth; ++depth) {
-        SurfaceHit hit;
-        ++m_row.rays;
-        const bool found = cameraPathVertex(scene, ray, depth, firstHit, &hit);
-        // Emission seen by this ray: full weight through the camera's delta chain, MIS
-        // weight right after a non-delta vertex, and nothing after delta events that
-        // follow a non-delta vertex (caustic map's share) — but for a window chain to a
-        // light at infinity, next-event estimation's (window_chain.h).
-        const bool countEmission = diffuse == 0 || !st.lastDelta;
-        if (!found) {
-            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
-            if (diffuse == 0)
-                *m_cameraOut += beta * infiniteSeenByCamera(scene, ray.d, st.view.unbentTo(ray.d));
-            else if (countEmission || st.window.unbentTo(ray.d))
-                *m_cameraOut +=
-                    beta * emissionFound(scene, ray, nullptr, true, st.prevP, st.prevN, st.prevPdf);
-            break;
-        }
-        pathLength += hit.t;
-        const Material& mat = scene.material(hit.materialId);
-        const Vec3 wo = -ray.d;
-        if (hit.lightId >= 0 && countEmission)
-            *m_cameraOut +=
-                beta *
-                emissionFound(scene, ray, &hit, diffuse > 0, st.prevP, st.prevN, st.prevPdf) *
-                (polar.active ? static_cast<float>(polar.emitted(mat, ray.d)) : 1.f);
-        const SurfaceBsdf bsdf{mat.bsdfAt(hit.uv), Frame::fromNormal(hit.ns)};
-        if (isAbsorber(bsdf.bsdf)) break;
-        const bool delta = bsdf.isDelta();
-        if (!delta) {
-            if (polar.active) st.beta *= static_cast<float>(polar.depolarize());
-            ++diffuse;
-            if (m_set.caustics.size()) {
-                Rgb parts[2], b;
-                gatherPhotonsSplit(m_set.caustics, hit, bsdf, wo,
-                                   m_set.radii.at(m_set.causticFactor, pathLength),
-                                   m_set.lightPaths, m_set.causticSplit, parts, &m_row.gathers, &b);
-                m_lightOut[0] += beta * parts[0];
-                m_lightOut[1] += beta * parts[1];
-                bias += beta * b;
-            }
-            const float rImphoton = m_set.radii.at(m_set.imphotonFactor, pathLength);
-            // The merge vertex; in a probe phase (continuing, yet storing) the imphoton is
-            // only counted and the path goes on.
-            const bool merge = !m_set.continuePastMerge || (m_set.storeImphotons && !probed);
-            if (merge &&
-                storeImphotonHere(mat, diffuse, m_set.mergeDepth, hit.p, rImphoton, m_set.lights)) {
-                storeImphoton(hit, wo, beta, rImphoton);
-                if (!m_set.continuePastMerge) {
-                    *m_cameraOut +=
-                        beta * estimateDirect(scene, hit, bsdf, wo, m_rng, TransportMode::Radiance,
-                                              false, &m_row.rays);
-                    break;
-                }
-                probed = true;
-            }
-            *m_cameraOut += beta * estimateDirect(scene, hit, bsdf, wo, m_rng,
-                                                  TransportMode::Radiance, true, &m_row.rays);
-            // Only a Lambertian x_1 is filtered: there the light after the bounce, over the
-            // albedo, does not depend on the direction the camera looks from.
-            if (diffuse == 1 && m_set.filterFactor > 0.f)
-                if (const auto* d = std::get_if<DiffuseBsdf>(&bsdf.bsdf))
-                    startFilter(hit, wo, beta, d->rho, pathLength);
-        }
-        const auto next = st.scatter(scene, hit, bsdf, wo, m_rng);
-        if (!next) break;
-        if (polar.active && delta) polar.deltaEvent(mat, hit.ng, ray.d, next->d);
-        ray = *next;
-        if (!st.survivesRoulette(m_rng)) break;
+    if (m_set.caustics.size()) {
+        Rgb parts[2], b;
+        gatherPhotonsSplit(m_set.caustics, v.hit, v.bsdf, v.wo,
+                           m_set.radii.at(m_set.causticFactor, v.pathLength), m_set.lightPaths,
+                           m_set.causticSplit, parts, &m_row.gathers, &b);
+        m_lightOut[0] += beta * parts[0];
+        m_lightOut[1] += beta * parts[1];
+        bias += beta * b;
     }
+    const float rImphoton = m_set.radii.at(m_set.imphotonFactor, v.pathLength);
+    // The merge vertex; in a probe phase (continuing, yet storing) the imphoton is only
+    // counted and the path goes on.
+    const bool merge = !m_set.continuePastMerge || (m_set.storeImphotons && !m_probed);
+    if (merge && storeImphotonHere(v.material, v.nonDelta, m_set.mergeDepth, v.hit.p, rImphoton,
+                                   m_set.lights)) {
+        storeImphoton(v.hit, v.wo, beta, rImphoton);
+        if (!m_set.continuePastMerge) {
+            *m_cameraOut += beta * estimateDirect(scene, v.hit, v.bsdf, v.wo, rng,
+                                                  TransportMode::Radiance, false, &m_row.rays);
+            return Walk::Stop;
+        }
+        m_probed = true;
+    }
+    *m_cameraOut += beta * estimateDirect(scene, v.hit, v.bsdf, v.wo, rng, TransportMode::Radiance,
+                                          true, &m_row.rays);
+    // Only a Lambertian x_1 is filtered: there the light after the bounce, over the albedo,
+    // does not depend on the direction the camera looks from.
+    if (v.nonDelta == 1 && m_set.filterFactor > 0.f)
+        if (const auto* d = std::get_if<DiffuseBsdf>(&v.bsdf.bsdf))
+            startFilter(v.hit, v.wo, beta, d->rho, v.pathLength);
+    return Walk::Continue;
 }
 
 void CpimCameraPath::commitFilter() {

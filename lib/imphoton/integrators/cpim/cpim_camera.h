@@ -9,6 +9,7 @@
 
 #include "imphoton/core/rng.h"
 #include "imphoton/integrators/camera_pass.h"
+#include "imphoton/integrators/camera_walk.h"
 #include "imphoton/integrators/cpim/first_vertex_filter.h"
 #include "imphoton/integrators/cpim/sample_tag.h"
 #include "imphoton/integrators/photon_common.h"
@@ -91,6 +92,14 @@ class CpimCameraPath {
     Rgb afterBounce() const { return m_afterCamera + m_afterLight[0] + m_afterLight[1]; }
     void commitFilter();
 
+    // The walk's hooks (camera_walk.h).
+    static constexpr bool kStopsAtLastVertex = false;
+    void escaped(const Ray& ray, const CameraPathState& st, int nonDelta);
+    void emitter(const Ray& ray, const SurfaceHit& hit, const Material& m,
+                 const CameraPathState& st, int nonDelta, float polarized);
+    void truncated() {}
+    Walk nonDeltaVertex(const CameraVertex& v, const CameraPathState& st, Pcg32& rng);
+
   private:
     void storeImphoton(const SurfaceHit& hit, Vec3 wo, Rgb beta, float r);
     void startFilter(const SurfaceHit& hit, Vec3 wo, Rgb beta, const Rgb& albedo, float pathLength);
@@ -107,6 +116,7 @@ class CpimCameraPath {
     Rgb m_afterCamera, m_afterLight[2];
     Rgb* m_cameraOut = &camera;
     Rgb* m_lightOut = light;
+    bool m_probed = false;  // a probe phase's imphoton was counted: the path went on past it
 };
 
 /// Step 3 over the image: every camera sample traced, its value (or NaN, to be dropped, when

@@ -212,6 +212,15 @@ add_test(NAME cli.report_in_chromium
           ${CMAKE_CURRENT_BINARY_DIR}/cli/fisheye.log.json ${CMAKE_CURRENT_BINARY_DIR}/cli/report)
 set_tests_properties(cli.report_in_chromium PROPERTIES FIXTURES_REQUIRED fisheye
   PASS_REGULAR_EXPRESSION "report test passed" LABELS cli TIMEOUT 180)
+# The report's contrast table agrees with imphoton contrast (same image, masks and observer).
+add_test(NAME cli.report_contrast_agrees
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_contrast_test.sh $<TARGET_FILE:imphoton>
+          ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_target.png
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_background.png
+          ${CMAKE_CURRENT_BINARY_DIR}/cli/report_contrast)
+set_tests_properties(cli.report_contrast_agrees PROPERTIES
+  PASS_REGULAR_EXPRESSION "report and contrast agree" LABELS cli)
 add_test(NAME cli.contrast_auto
   COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr --auto
           --region ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_lamp_region.png)

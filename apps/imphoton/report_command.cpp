@@ -27,7 +27,9 @@ Runner addReportCommand(CLI::App& app) {
                   "Background mask (PNG) for the contrast table");
     c->add_option("--glare-threshold", o->glareThresholdCdM2,
                   "Glare-source threshold in cd/m² (default 2000)");
-    c->add_option("--age", o->ageYears, "Observer age in years (default 25)");
+    c->add_option("--age", o->ageYears,
+                  "Observer age in years (default: as glare and contrast, 25 for the veiling "
+                  "luminance, 23 for visibility)");
     c->add_option("--title", o->title, "Page title");
     return [o, out] {
         const std::string html = study::makeReport(*o);

@@ -66,7 +66,7 @@ void writeContrastTable(std::ostringstream& h, const ReportOptions& opt, const E
         analysis::ContrastInput in =
             io::contrastInput(e, t, b, io::centralPixelAngle(e, logPath, "", 0));
         in.veilingCdM2 = glare ? glare->veilingLuminanceCdM2 : 0;
-        in.ageYears = opt.ageYears;
+        if (opt.ageYears) in.ageYears = *opt.ageYears;
         const analysis::ContrastResult c = analysis::analyseContrast(in);
         h << "<h3>Contrast and visibility</h3><table><tr><th>target "
              "(cd/m²)</th><th>background (cd/m²)</th>"
@@ -135,7 +135,7 @@ std::string makeReport(const ReportOptions& opt) {
             const auto fov = e.attrs.numbers.find("imphoton:fov_deg");
             if (fov != e.attrs.numbers.end()) g.fovDeg = fov->second;
             g.thresholdCdM2 = opt.glareThresholdCdM2;
-            g.ageYears = opt.ageYears;
+            if (opt.ageYears) g.ageYears = *opt.ageYears;
             glare = analysis::analyseGlare(img, g);
         }
         analysis::FalseColorOptions fc;

@@ -5,6 +5,10 @@ method, median of several seeds; writes a Markdown table and one SVG plot per sc
 Usage (from the repository root, after building):
   scripts/time_to_error.py [--target 0.05] [--budget 60] [--seeds 1 2 3] [--out out/tte]
       [--scenes hud ...] [--methods pt cpim cpim-guided ...] [--no-plots]
+      [--region symbol|spot|lcd|MASK.png]
+
+--region also times the error over that region alone (render --reference-region): the runs
+then go on until both the whole image and the region are below the target.
 """
 import argparse
 import json
@@ -19,12 +23,25 @@ SCENES = {  # scene: (width, height)
     "single_plane": (128, 96),
     "hud": (240, 120),  # data/hud/hud.json; not in the default list (its reference is long)
     "street_canyon": (160, 120),  # an open scene in sunlight; not in the default list either
+    # data/hud/sun_reflex.json: the HUD turned so that the sun focuses onto its LCD; its
+    # reference is cpim's (a path tracer finds the sun through three specular bounces by
+    # chance only): data/references/hud_sun_reflex_cpim.exr
+    "hud_sun_reflex": (240, 120),
 }
+REFERENCES = {"hud_sun_reflex": "data/references/hud_sun_reflex_cpim.exr"}
 DEFAULT_SCENES = ["glass_sphere", "mirror_room", "cornell", "single_plane"]
 
 
 def scene_path(scene):
-    return "data/hud/hud.json" if scene == "hud" else f"data/scenes/{scene}.json"
+    if scene == "hud":
+        return "data/hud/hud.json"
+    if scene == "hud_sun_reflex":
+        return "data/hud/sun_reflex.json"
+    return f"data/scenes/{scene}.json"
+
+
+def reference_path(scene):
+    return REFERENCES.get(scene, f"data/references/{scene}_pt.exr")
 METHODS = ["pt", "pm", "cpim"]  # auto runs one of these, bit for bit: its row is that method's
 # Rows beyond the methods: a method with settings of its own.
 VARIANTS = {"cpim-guided": ["--method", "cpim", "--guide-light-paths", "true"]}
@@ -34,9 +51,9 @@ def method_args(method):
     return VARIANTS.get(method, ["--method", method])
 
 
-def first_time_below(log, target):
+def first_time_below(log, target, key="reference_error"):
     for p in log["phases"]:
-        e = p.get("reference_error")
+        e = p.get(key)
         if e is not None and e <= target:
             return p["time_s"], (p.get("map_bytes", 0), p.get("filter_bytes", 0)), p["phase"]
     return None, None, None
@@ -65,6 +82,7 @@ def main():
     ap.add_argument("--scenes", nargs="+", default=DEFAULT_SCENES, choices=list(SCENES))
     ap.add_argument("--methods", nargs="+", default=METHODS, choices=METHODS + list(VARIANTS))
     ap.add_argument("--no-plots", action="store_true", help="leave docs/convergence-*.svg as they are")
+    ap.add_argument("--region", help="also time the error over this region (render --reference-region)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rows = []
@@ -72,18 +90,22 @@ def main():
         w, h = SCENES[scene]
         logs = []
         for method in a.methods:
-            times, mems, shares = [], [], []
+            times, mems, shares, region_times = [], [], [], []
             for seed in a.seeds:
                 stem = f"{a.out}/{scene}_{method}_{seed}"
                 subprocess.run([a.bin, "render", scene_path(scene), *method_args(method), "--seed", str(seed),
                                 "--width", str(w), "--height", str(h), "--time", str(a.budget),
-                                "--target-error", "0", "--reference", f"data/references/{scene}_pt.exr",
+                                "--target-error", "0", "--reference", reference_path(scene),
                                 "--reference-target", str(a.target),
+                                *(["--reference-region", a.region] if a.region else []),
                                 "-o", stem + ".exr", "--log", stem + ".log.json", "--quiet"],
                                check=True, stdout=subprocess.DEVNULL)
                 log = json.load(open(stem + ".log.json"))
                 t, mem, phase = first_time_below(log, a.target)
                 times.append(t if t is not None else float("inf"))
+                if a.region:
+                    rt = first_time_below(log, a.target, "reference_region_error")[0]
+                    region_times.append(rt if rt is not None else float("inf"))
                 mems.append(mem or (0, 0))
                 share = reaching_share(log, phase)
                 if share is not None:
@@ -95,11 +117,12 @@ def main():
             # map bytes and cpim's filter layer (its records and pixel index), the median of each
             mem = tuple(statistics.median(m[k] for m in mems) for k in range(2))
             reach = f"{100 * statistics.median(shares):.3g} %" if shares else "—"
-            rows.append((scene, method, resolved, med, mem, times, reach))
+            region = (statistics.median(region_times), region_times) if a.region else None
+            rows.append((scene, method, resolved, med, mem, times, reach, region))
         if a.no_plots:
             continue
         subprocess.run([a.bin, "convergence", *logs, "-o", f"docs/convergence-{scene}.svg",
-                        "--title", f"{scene}: mean relative error against the path-traced reference"],
+                        "--title", f"{scene}: mean relative error against {reference_path(scene)}"],
                        check=True, stdout=subprocess.DEVNULL)
     for scene in a.scenes:
         w, h = SCENES[scene]
@@ -110,13 +133,15 @@ def main():
         log = json.load(open(stem + ".log.json"))
         print(f"- {scene}: auto runs `{log['method']}` ({log.get('method_reason', '')})")
     print()
-    print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) | "
+    region_head = f" {a.region}: time to {100 * a.target:g} % (median s) | runs (s) |" if a.region else ""
+    print(f"| scene | method | ran | time to {100 * a.target:g} % (median s) | runs (s) |{region_head} "
           "map memory at that point | cpim filter layer | light paths reaching an imphoton |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    for scene, method, resolved, med, mem, times, reach in rows:
-        fmt = lambda t: "not reached" if t == float("inf") else f"{t:.2f}"
-        print(f"| {scene} | {method} | {resolved} | {fmt(med)} | {', '.join(fmt(t) for t in times)} | "
-              f"{mem[0] / 1e6:.1f} MB | {mem[1] / 1e6:.1f} MB | {reach} |")
+    print("| --- " * (8 + (2 if a.region else 0)) + "|")
+    fmt = lambda t: "not reached" if t == float("inf") else f"{t:.2f}"
+    for scene, method, resolved, med, mem, times, reach, region in rows:
+        region_cells = f" {fmt(region[0])} | {', '.join(fmt(t) for t in region[1])} |" if region else ""
+        print(f"| {scene} | {method} | {resolved} | {fmt(med)} | {', '.join(fmt(t) for t in times)} |"
+              f"{region_cells} {mem[0] / 1e6:.1f} MB | {mem[1] / 1e6:.1f} MB | {reach} |")
 
 
 if __name__ == "__main__":

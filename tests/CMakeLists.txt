@@ -221,6 +221,19 @@ add_test(NAME cli.report_contrast_agrees
           ${CMAKE_CURRENT_BINARY_DIR}/cli/report_contrast)
 set_tests_properties(cli.report_contrast_agrees PROPERTIES
   PASS_REGULAR_EXPRESSION "report and contrast agree" LABELS cli)
+# --reference-region: a HUD's regions need a HUD, and any region a reference.
+add_test(NAME cli.reference_region_needs_hud
+  COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --width 128 --height 128
+          --phases 1 --reference ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr
+          --reference-region spot -o ${CMAKE_CURRENT_BINARY_DIR}/cli/region.exr)
+set_tests_properties(cli.reference_region_needs_hud PROPERTIES
+  PASS_REGULAR_EXPRESSION "--reference-region spot: .*cornell.json has no 'hud' block \\(give a mask PNG instead\\)"
+  LABELS cli)
+add_test(NAME cli.reference_region_needs_reference
+  COMMAND imphoton render ${PROJECT_SOURCE_DIR}/data/scenes/cornell.json --phases 1
+          --reference-region spot -o ${CMAKE_CURRENT_BINARY_DIR}/cli/region.exr)
+set_tests_properties(cli.reference_region_needs_reference PROPERTIES
+  PASS_REGULAR_EXPRESSION "--reference-region: needs --reference" LABELS cli)
 add_test(NAME cli.contrast_auto
   COMMAND imphoton contrast ${PROJECT_SOURCE_DIR}/data/references/cornell_pt.exr --auto
           --region ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/cornell_lamp_region.png)

@@ -1,5 +1,6 @@
 // imphoton render SCENE.json: render a scene to an EXR (R, G, B, Y in cd/m², Y.stderr),
 // a PNG preview beside it and a JSON convergence log.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +34,7 @@ struct RenderOptions {
     int width = 0, height = 0;
     std::string reference;
     double referenceTarget = 0;
+    std::string referenceRegion;
     bool quiet = false;
     double checkpointS = 60;
     std::string resume;
@@ -55,6 +57,36 @@ void readReference(const RenderOptions& o, const CameraDesc& camera, RenderSetti
     if (ref.Ystderr.size() == ref.Y.size())
         s->referenceStdErr = std::make_shared<const std::vector<float>>(ref.Ystderr);
     s->referenceTarget = o.referenceTarget;
+}
+
+// --reference-region: a HUD's region traced through its optics at the render's size
+// (hud/hud_regions.h: "symbol", "spot" or "lcd", the two together), or a mask PNG.
+std::shared_ptr<const std::vector<uint8_t>> readRegion(const RenderOptions& o, const Scene& scene,
+                                                       const scenefile::SceneFile& sf) {
+    const std::string& what = o.referenceRegion;
+    const int w = scene.camera().width(), h = scene.camera().height();
+    if (what == "symbol" || what == "spot" || what == "lcd") {
+        if (!sf.hud)
+            throw InputError("--reference-region " + what + ": " + o.scene +
+                             " has no 'hud' block (give a mask PNG instead)");
+        const hud::HudRegions r = hud::traceRegions(scene, *sf.hud);
+        auto m = std::make_shared<std::vector<uint8_t>>(r.symbol.size(), 0);
+        for (size_t i = 0; i < m->size(); ++i)
+            (*m)[i] = what == "symbol" ? r.symbol[i]
+                      : what == "spot" ? r.spot[i]
+                                       : static_cast<uint8_t>(r.symbol[i] || r.spot[i]);
+        if (std::none_of(m->begin(), m->end(), [](uint8_t v) { return v != 0; }))
+            throw InputError("--reference-region " + what + ": no pixel of the " +
+                             std::to_string(w) + " x " + std::to_string(h) +
+                             " image lies wholly inside the HUD's " + what);
+        return m;
+    }
+    io::Mask mask = io::readMask(what);
+    if (mask.width != w || mask.height != h)
+        throw InputError(what + ": mask is " + std::to_string(mask.width) + " x " +
+                         std::to_string(mask.height) + " pixels, the render " + std::to_string(w) +
+                         " x " + std::to_string(h));
+    return std::make_shared<const std::vector<uint8_t>>(std::move(mask.inside));
 }
 
 // The scene file's and the build's warnings, the luminaires and the environment it resolved.
@@ -130,6 +162,10 @@ int run(const RenderOptions& o) {
     SceneBuildReport report;
     auto scene = Scene::build(sf.scene, &report);
     if (sf.hud) hud::verifyHud(*scene, *sf.hud, o.scene);
+    if (!o.referenceRegion.empty()) {
+        if (o.reference.empty()) throw InputError("--reference-region: needs --reference");
+        if (leader) s.referenceRegion = readRegion(o, *scene, sf);
+    }
     if (leader) announce(sf, report, quiet, mpi);
 
     const OutputPaths paths(o);
@@ -274,9 +310,13 @@ Runner addRenderCommand(CLI::App& app) {
          "--checkpoint", o->checkpointS,
          "Write the outputs every S seconds while rendering (default 60; 0 = only at the end)")
         ->check(nonNegative());
+    c->add_option("--reference-region", o->referenceRegion,
+                  "With --reference: also record the true error over a region alone "
+                  "(reference_region_error): symbol, spot (the LCD's dark area seen through the "
+                  "optics) or lcd (both) of a HUD scene, or a mask PNG (non-black pixels inside)");
     c->add_option("--reference-target", o->referenceTarget,
-                  "With --reference: stop once the mean relative error against it is at most this "
-                  "(time-to-error measurements)")
+                  "With --reference: stop once the mean relative error against it is at most this, "
+                  "over --reference-region too when given (time-to-error measurements)")
         ->check(nonNegative());
     c->add_option(
         "--resume", o->resume,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "imphoton/core/error.h"
 #include "imphoton/core/rng.h"
 #include "imphoton/render/renderer.h"
 #include "support/scenes.h"
@@ -89,4 +90,53 @@ TEST(ReferenceError, NoStandardErrorsNoExcess) {
     const RenderResult r = render(*scene, s);
     EXPECT_TRUE(std::isfinite(r.phases.back().referenceRelMse));
     EXPECT_TRUE(std::isnan(r.phases.back().referenceRelMseExcess));
+}
+
+TEST(ReferenceError, TheRegionsErrorIsTheMeanOverItsPixelsAlone) {
+    // The error over a region is the mean relative error over its pixels with a positive
+    // reference: over every pixel it is the whole image's; over the left half, the mean of
+    // |I - R| / R there, computed here from the film.
+    auto scene = Scene::build(lampOverPlane());
+    const RenderResult truth = render(*scene, settings(2, 16));
+    const size_t n = truth.film.meanYs().size();
+    auto refY = std::make_shared<std::vector<float>>(n);
+    for (size_t i = 0; i < n; ++i) (*refY)[i] = static_cast<float>(truth.film.meanY(i));
+
+    RenderSettings st = settings(1, 4);
+    st.referenceY = refY;
+    st.referenceRegion = std::make_shared<std::vector<uint8_t>>(n, 1);
+    const PhaseRecord whole = render(*scene, st).phases.back();
+    EXPECT_EQ(whole.referenceRegionError, whole.referenceError);
+
+    auto left = std::make_shared<std::vector<uint8_t>>(n, 0);
+    for (size_t i = 0; i < n; ++i) (*left)[i] = i % 32 < 16;
+    st.referenceRegion = left;
+    const RenderResult r = render(*scene, st);
+    double rel = 0;
+    int count = 0;
+    for (size_t i = 0; i < n; ++i)
+        if ((*left)[i] && (*refY)[i] > 0)
+            rel += std::fabs(r.film.meanY(i) - (*refY)[i]) / (*refY)[i], ++count;
+    ASSERT_GT(count, 0);
+    EXPECT_NEAR(r.phases.back().referenceRegionError, rel / count, 1e-12);
+    EXPECT_NE(r.phases.back().referenceRegionError, r.phases.back().referenceError);
+    // Without a region the records carry none.
+    st.referenceRegion.reset();
+    EXPECT_TRUE(std::isnan(render(*scene, st).phases.back().referenceRegionError));
+}
+
+TEST(ReferenceError, ARegionNeedsAReferenceOfItsSize) {
+    auto scene = Scene::build(lampOverPlane());
+    RenderSettings st = settings(1, 1);
+    st.referenceRegion = std::make_shared<std::vector<uint8_t>>(32 * 32, 1);
+    EXPECT_THROW(
+        {
+            try {
+                render(*scene, st);
+            } catch (const InputError& e) {
+                EXPECT_STREQ(e.what(), "reference region: needs a reference image of its size");
+                throw;
+            }
+        },
+        InputError);
 }

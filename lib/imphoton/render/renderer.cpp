@@ -23,7 +23,8 @@ namespace imphoton {
 namespace {
 
 void compareWithReference(const Film& film, const std::vector<float>& ref,
-                          const std::vector<float>* refSe, PhaseRecord* rec) {
+                          const std::vector<float>* refSe, const std::vector<uint8_t>* region,
+                          PhaseRecord* rec) {
     double meanRef = 0;
     size_t n = 0;
     for (size_t i = 0; i < ref.size(); ++i)
@@ -31,18 +32,21 @@ void compareWithReference(const Film& film, const std::vector<float>& ref,
     if (n == 0) return;
     meanRef /= static_cast<double>(n);
     const double eps2 = 1e-4 * meanRef * meanRef;
-    double rel = 0, relMse = 0, refNoise = 0;
+    double rel = 0, relMse = 0, refNoise = 0, regionRel = 0;
+    size_t regionN = 0;
     for (size_t i = 0; i < ref.size(); ++i) {
         if (!film.hasView(i) || !(ref[i] > 0)) continue;
         const double d = film.meanY(i) - double{ref[i]};
         const double norm = double{ref[i]} * double{ref[i]} + eps2;
         rel += std::fabs(d) / double{ref[i]};
+        if (region && (*region)[i]) regionRel += std::fabs(d) / double{ref[i]}, ++regionN;
         relMse += d * d / norm;
         if (refSe) refNoise += double{(*refSe)[i]} * double{(*refSe)[i]} / norm;
     }
     rec->referenceError = rel / static_cast<double>(n);
     rec->referenceRelMse = relMse / static_cast<double>(n);
     if (refSe) rec->referenceRelMseExcess = (relMse - refNoise) / static_cast<double>(n);
+    if (regionN > 0) rec->referenceRegionError = regionRel / static_cast<double>(regionN);
 }
 
 }  // namespace
@@ -187,6 +191,9 @@ MethodChoice checkedChoice(const Scene& scene, const RenderSettings& settings) {
     if (settings.referenceStdErr &&
         (!settings.referenceY || settings.referenceStdErr->size() != settings.referenceY->size()))
         throw InputError("reference image: its standard errors do not match its luminances");
+    if (settings.referenceRegion &&
+        (!settings.referenceY || settings.referenceRegion->size() != settings.referenceY->size()))
+        throw InputError("reference region: needs a reference image of its size");
     return chooseMethod(settings.method, scene.transport());
 }
 
@@ -271,7 +278,9 @@ std::string PhaseLoop::limitReached(const PhaseRecord& rec, int rounds) const {
     const RenderSettings& s = m_s;
     if (s.targetError > 0 && rec.phase >= s.minPhases && rec.estimatedError <= s.targetError)
         return "target error reached";
-    if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget)
+    // With a region, both the whole image and the region must be there.
+    if (s.referenceTarget > 0 && rec.referenceError <= s.referenceTarget &&
+        (!s.referenceRegion || rec.referenceRegionError <= s.referenceTarget))
         return "reference error reached";
     if (s.phases > 0 && rec.phase >= s.phases) return "phase count reached";
     if (s.spp > 0 && rec.samplesPerPixel >= s.spp) return "samples per pixel reached";
@@ -387,7 +396,8 @@ PhaseRecord PhaseLoop::recordPhase(const PhaseOutcome& o) {
     }
     m_res.integratorState = m_integrator->carriedAfter(m_res.integratorState, st);
     if (m_s.referenceY)
-        compareWithReference(m_res.film, *m_s.referenceY, m_s.referenceStdErr.get(), &rec);
+        compareWithReference(m_res.film, *m_s.referenceY, m_s.referenceStdErr.get(),
+                             m_s.referenceRegion.get(), &rec);
     m_res.droppedSamples += st.droppedSamples;
     m_res.truncatedPaths += st.truncatedPaths;
     return rec;

@@ -52,8 +52,12 @@ struct RenderSettings {
     /// Optional standard error of referenceY (same layout): the records then also carry the
     /// relMSE with the reference's own noise taken out.
     std::shared_ptr<const std::vector<float>> referenceStdErr;
-    /// With a reference: also stop once the true mean relative error is at most this (0 = off);
-    /// for time-to-error measurements.
+    /// Optional region of the image (same layout, non-zero inside): the records then also
+    /// carry the true error over its pixels alone (a HUD's symbol or bright spot, where the
+    /// light the methods differ on lands). Needs referenceY.
+    std::shared_ptr<const std::vector<uint8_t>> referenceRegion;
+    /// With a reference: also stop once the true mean relative error is at most this (0 = off),
+    /// over the region too when there is one; for time-to-error measurements.
     double referenceTarget = 0;
 };
 
@@ -77,6 +81,8 @@ struct PhaseRecord {
     /// the mean reference luminance.
     double referenceError = std::numeric_limits<double>::quiet_NaN();
     double referenceRelMse = std::numeric_limits<double>::quiet_NaN();
+    /// referenceError over RenderSettings::referenceRegion's pixels alone (NaN without one).
+    double referenceRegionError = std::numeric_limits<double>::quiet_NaN();
     /// referenceRelMse less the reference's own share, mean of se_R² / (R² + eps²): since
     /// E[(I - R)²] = E[(I - T)²] + se_R² for a reference R independent of the image I and
     /// unbiased for the truth T, an unbiased estimate of the image's own relMSE (noise and

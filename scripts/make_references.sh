@@ -25,5 +25,16 @@ done
 # one ran 600 s on two threads (2026-12-22, 56 472 samples per pixel, estimated error 0.29 %).
 "$BIN" render data/scenes/street_canyon.json --method pt --seed 12345 --time $((T * 5 / 4)) --target-error 0 \
   --threads "$THREADS" -o data/references/street_canyon_pt.exr --log data/references/street_canyon_pt.log.json --quiet
+# The HUD with the sun focused onto its LCD (240 x 120, data/hud/sun_reflex.json): cpim's, since
+# a path tracer reaches the LCD's reflex only by hitting the sun through three specular
+# bounces by chance; the committed one ran 2400 s on one thread (2026-12-25).
+"$BIN" render data/hud/sun_reflex.json --method cpim --seed 12345 --width 240 --height 120 \
+  --time $((T * 5)) --target-error 0 --threads "$THREADS" -o data/references/hud_sun_reflex_cpim.exr \
+  --log data/references/hud_sun_reflex_cpim.log.json --quiet
+# The HUD at night in its low beams (240 x 120, data/hud/night.json); the committed one ran
+# 1800 s on one thread (2026-12-25).
+"$BIN" render data/hud/night.json --method pt --seed 12345 --width 240 --height 120 \
+  --time $((T * 15 / 4)) --target-error 0 --threads "$THREADS" -o data/references/hud_night_pt.exr \
+  --log data/references/hud_night_pt.log.json --quiet
 # The EXR headers keep method, seed, samples and time; the per-phase logs are too big to commit.
 rm -f data/references/*.png data/references/*.log.json

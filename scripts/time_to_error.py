@@ -27,6 +27,7 @@ SCENES = {  # scene: (width, height)
     # reference is cpim's (a path tracer finds the sun through three specular bounces by
     # chance only): data/references/hud_sun_reflex_cpim.exr
     "hud_sun_reflex": (240, 120),
+    "hud_night": (240, 120),  # data/hud/night.json: the HUD at 22:00 in the low beams, LED 30 cd/m²
 }
 REFERENCES = {"hud_sun_reflex": "data/references/hud_sun_reflex_cpim.exr"}
 DEFAULT_SCENES = ["glass_sphere", "mirror_room", "cornell", "single_plane"]
@@ -37,6 +38,8 @@ def scene_path(scene):
         return "data/hud/hud.json"
     if scene == "hud_sun_reflex":
         return "data/hud/sun_reflex.json"
+    if scene == "hud_night":
+        return "data/hud/night.json"
     return f"data/scenes/{scene}.json"
 
 

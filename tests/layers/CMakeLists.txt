@@ -14,6 +14,6 @@ endforeach ()
 set_tests_properties(layers.core_includes_render PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "core_includes_render.cpp:3:[0-9]+: fatal error: imphoton/render/film.h: No such file or directory")
 set_tests_properties(layers.integrators_includes_cpim PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "integrators_includes_cpim.cpp:3:[0-9]+: fatal error: imphoton/integrators/cpim/cpim.h: No such file or directory")
+  PASS_REGULAR_EXPRESSION "integrators_includes_cpim.cpp:2:[0-9]+: fatal error: imphoton/integrators/cpim/cpim.h: No such file or directory")
 set_tests_properties(layers.render_includes_below PROPERTIES LABELS unit
   FAIL_REGULAR_EXPRESSION "error")

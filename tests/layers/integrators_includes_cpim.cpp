@@ -1,3 +1,3 @@
 // Must not compile: integrators/ is below integrators/cpim/, which builds on it (tests/layers).
-#include "imphoton/integrators/path_tracer.h"
 #include "imphoton/integrators/cpim/cpim.h"
+#include "imphoton/integrators/path_tracer.h"

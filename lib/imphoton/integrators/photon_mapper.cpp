@@ -85,7 +85,6 @@ struct PmHooks {
                  const CameraPathState& st, int, float polarized) {
         L += st.beta * (mat.emission(hit.uv, dot(hit.ng, -ray.d)) * polarized);
     }
-    void truncated() {}
     Walk nonDeltaVertex(const CameraVertex& v, const CameraPathState& st, Pcg32& rng) {
         const Scene& scene = pc.scene;
         L += st.beta * estimateDirect(scene, v.hit, v.bsdf, v.wo, rng, TransportMode::Radiance,

@@ -97,7 +97,6 @@ class CpimCameraPath {
     void escaped(const Ray& ray, const CameraPathState& st, int nonDelta);
     void emitter(const Ray& ray, const SurfaceHit& hit, const Material& m,
                  const CameraPathState& st, int nonDelta, float polarized);
-    void truncated() {}
     Walk nonDeltaVertex(const CameraVertex& v, const CameraPathState& st, Pcg32& rng);
 
   private:
